@@ -1,0 +1,1 @@
+# Applications: thin mains over the VTK classes.

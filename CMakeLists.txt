@@ -1,0 +1,69 @@
+# RidgeValley: ridge and valley lines on triangle meshes via multi-level CS-RBF implicit fitting
+# (Ohtake, Belyaev & Seidel, SIGGRAPH 2004), as VTK filters, a ParaView plugin and a command-line tool.
+cmake_minimum_required(VERSION 3.16)
+project(RidgeValley VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# ParaView's plugin machinery only produces loadable plugins from shared libraries.
+set(BUILD_SHARED_LIBS ON)
+option(BUILD_TESTING "Build the RidgeValley tests" ON)
+option(RIDGEVALLEY_ENABLE_SANITIZERS "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+set(RIDGEVALLEY_DATA_DIR "" CACHE PATH
+  "Directory holding the real scans (stanford-bunny.obj, igea.ply, ...); tests that need them are skipped when empty")
+
+if(RIDGEVALLEY_ENABLE_SANITIZERS)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(ParaView 5.11 REQUIRED COMPONENTS
+  RemotingCore RemotingServerManager RemotingClientServerStream WrapClientServer ProcessXML)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+include(GNUInstallDirs)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR};${ParaView_PREFIX_PATH}/${CMAKE_INSTALL_LIBDIR}/paraview-5.11")
+
+# The VTK module. Its vtk.module lives in Filters/ (next to its sources): vtk_module_build adds the folder
+# holding each vtk.module as a subdirectory, so a vtk.module at the repository root cannot be built.
+vtk_module_scan(
+  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
+  REQUEST_MODULES RidgeValley::Filters
+  PROVIDES_MODULES ridgevalley_modules
+  ENABLE_TESTS OFF)
+vtk_module_build(
+  MODULES ${ridgevalley_modules}
+  INSTALL_EXPORT RidgeValley
+  PACKAGE RidgeValley
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/RidgeValley"
+  CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/RidgeValley"
+  VERSION "${PROJECT_VERSION}"
+  SOVERSION "1")
+
+# The ParaView plugin (XML over the module's classes).
+paraview_plugin_scan(
+  PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
+  PROVIDES_PLUGINS ridgevalley_plugins
+  ENABLE_BY_DEFAULT ON)
+paraview_plugin_build(
+  PLUGINS ${ridgevalley_plugins}
+  RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
+  LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  LIBRARY_SUBDIRECTORY "paraview-plugins"
+  PLUGINS_FILE_NAME "ridgevalley.plugins.xml"
+  DISABLE_XML_DOCUMENTATION ON)
+
+add_subdirectory(Applications)
+
+if(BUILD_TESTING)
+  enable_testing()
+  add_subdirectory(Testing)
+endif()

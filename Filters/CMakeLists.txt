@@ -1,0 +1,42 @@
+# RidgeValley::Filters: the numerical core (Core/, no VTK) and the VTK classes over it.
+set(classes
+  vtkCSRBFImplicitFitter
+  vtkCSRBFImplicitFunction
+  vtkDifferentiableImplicitFunction
+  vtkImplicitSurfaceSource
+  vtkPolynomialImplicitFunction)
+
+# The VTK-free numerical core: Eigen and the standard library only, tested directly by Testing/Cxx.
+set(core_sources
+  Core/rvCellGrid.cxx
+  Core/rvCSRBFFit.cxx
+  Core/rvCSRBFModel.cxx
+  Core/rvJet.cxx
+  Core/rvMeshNormals.cxx
+  Core/rvPointHierarchy.cxx
+  Core/rvPolynomial.cxx
+  Core/rvProjection.cxx
+  Core/rvSparseSolver.cxx
+  Core/rvWendland.cxx)
+set(core_headers
+  Core/rvCellGrid.h
+  Core/rvCSRBFFit.h
+  Core/rvCSRBFModel.h
+  Core/rvExecution.h
+  Core/rvJet.h
+  Core/rvMeshNormals.h
+  Core/rvPointHierarchy.h
+  Core/rvPolynomial.h
+  Core/rvProjection.h
+  Core/rvSparseSolver.h
+  Core/rvWendland.h)
+
+vtk_module_add_module(RidgeValley::Filters
+  CLASSES ${classes}
+  HEADERS vtkRidgeValleyArrayNames.h ${core_headers}
+  SOURCES ${core_sources} vtkRidgeValleyMesh.cxx
+  PRIVATE_HEADERS vtkRidgeValleyExecution.h vtkRidgeValleyMesh.h)
+# Core headers are included without a prefix, so installed headers stay flat under include/RidgeValley.
+vtk_module_include(RidgeValley::Filters PUBLIC
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Core>")
+vtk_module_link(RidgeValley::Filters PRIVATE Eigen3::Eigen)

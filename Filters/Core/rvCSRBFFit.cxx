@@ -1,0 +1,209 @@
+#include "rvCSRBFFit.h"
+
+#include "rvSparseSolver.h"
+#include "rvWendland.h"
+
+#include <chrono>
+#include <cmath>
+
+namespace rv
+{
+
+namespace
+{
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point t0)
+{
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+/**
+ * Assembles Phi + rho I for one level (its centres are already in the model, sorted by bucket) and the
+ * right-hand side -F_{k-1}(c_j) - sum_i g_i(c_j) phi_ij. Two passes (count, fill) keep peak memory at
+ * the matrix itself; rows are independent, so threads write disjoint ranges.
+ */
+void AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, double rho,
+  SparseSymmetricMatrix& A, std::vector<double>& rhs)
+{
+  const CSRBFLevel& level = model.Levels[k];
+  const std::size_t n = level.GetNumberOfCenters();
+  const double sigma = level.SupportRadius;
+  const double sigma2 = sigma * sigma;
+  const double invSigma = 1.0 / sigma;
+  const double gs = model.GradientScale;
+  const double* c = level.Centers.data();
+  const double* nrm = level.Normals.data();
+  constexpr std::size_t grain = 256;
+
+  std::vector<std::uint64_t> counts(n + 1, 0);
+  ctx.For(0, n, grain,
+    [&](std::size_t j0, std::size_t j1)
+    {
+      for (std::size_t j = j0; j < j1; ++j)
+      {
+        const double* x = c + 3 * j;
+        std::uint64_t count = 0;
+        level.Grid.ForEachNearbyRange(x,
+          [&](std::size_t b, std::size_t e)
+          {
+            for (std::size_t i = b; i < e; ++i)
+            {
+              const double u0 = x[0] - c[3 * i], u1 = x[1] - c[3 * i + 1], u2 = x[2] - c[3 * i + 2];
+              count += (u0 * u0 + u1 * u1 + u2 * u2 < sigma2) ? 1 : 0;
+            }
+          });
+        counts[j + 1] = count;
+      }
+    });
+  A.RowStart.assign(n + 1, 0);
+  for (std::size_t j = 0; j < n; ++j)
+  {
+    A.RowStart[j + 1] = A.RowStart[j] + counts[j + 1];
+  }
+  counts.clear();
+  counts.shrink_to_fit();
+  A.Columns.resize(A.RowStart[n]);
+  A.Values.resize(A.RowStart[n]);
+  A.Diagonal.assign(n, 1.0 + rho);
+  rhs.assign(n, 0.0);
+
+  ctx.For(0, n, grain,
+    [&](std::size_t j0, std::size_t j1)
+    {
+      for (std::size_t j = j0; j < j1; ++j)
+      {
+        const double* x = c + 3 * j;
+        std::uint64_t e = A.RowStart[j];
+        double linear = 0.0;
+        level.Grid.ForEachNearbyRange(x,
+          [&](std::size_t b, std::size_t end)
+          {
+            for (std::size_t i = b; i < end; ++i)
+            {
+              const double u0 = x[0] - c[3 * i], u1 = x[1] - c[3 * i + 1], u2 = x[2] - c[3 * i + 2];
+              const double r2 = u0 * u0 + u1 * u1 + u2 * u2;
+              if (r2 < sigma2)
+              {
+                const double phi = WendlandC4::Value(std::sqrt(r2) * invSigma);
+                A.Columns[e] = static_cast<std::uint32_t>(i);
+                A.Values[e] = static_cast<float>(i == j ? phi + rho : phi);
+                ++e;
+                // g_i(c_j) = s n_i . (c_j - c_i)
+                linear +=
+                  gs * (nrm[3 * i] * u0 + nrm[3 * i + 1] * u1 + nrm[3 * i + 2] * u2) * phi;
+              }
+            }
+          });
+        // F_{k-1}: levels 1..k-1 only (this level's coefficients are still zero, but its g_i are not).
+        const double previous = k == 0 ? model.BaseValue : model.EvaluateValue(x, k);
+        rhs[j] = -previous - linear;
+      }
+    });
+}
+} // namespace
+
+int ChooseFinestDepth(const PointOctree& tree, std::size_t n, double occupancy)
+{
+  const double target = occupancy * static_cast<double>(n);
+  for (int depth = 1; depth < PointOctree::MaxDepth; ++depth)
+  {
+    if (static_cast<double>(tree.CountOccupiedCells(depth)) >= target)
+    {
+      return depth;
+    }
+  }
+  return PointOctree::MaxDepth;
+}
+
+CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t n,
+  const CSRBFFitParameters& params, const ExecutionContext& ctx)
+{
+  const auto t0 = Clock::now();
+  CSRBFFitResult result;
+  if (n == 0)
+  {
+    result.Error = "no points to fit";
+    return result;
+  }
+  result.Cube = ComputeBoundingCube(points, n);
+  if (!(result.Cube.Edge > 0.0) || !std::isfinite(result.Cube.Edge))
+  {
+    result.Error = "the points do not span a bounding box (all coincide or are not finite)";
+    return result;
+  }
+  const BoundingCube& cube = result.Cube;
+  CSRBFModel& model = result.Model;
+  model.BaseValue = params.BaseValue;
+  // Normalised frame of the paper: cube edge 20, diagonal d = 20 sqrt(3).
+  model.GradientScale = 20.0 / cube.Edge;
+
+  const PointOctree tree(points, n, cube);
+  const int autoDepth = ChooseFinestDepth(tree, n, params.FinestLevelOccupancy);
+  const int maxLevel = params.MaximumLevel < 1 ? 1 : params.MaximumLevel;
+  const bool capped = autoDepth > maxLevel;
+  const int numLevels = capped ? maxLevel : autoDepth;
+
+  // Progress: each level's share is proportional to its number of centres (its cost).
+  std::vector<OrientedPoints> levels(numLevels);
+  std::vector<std::size_t> dropped(numLevels, 0);
+  double totalWork = 0.0;
+  for (int k = 0; k < numLevels; ++k)
+  {
+    const bool inputLevel = (k == numLevels - 1) && !capped;
+    if (inputLevel)
+    {
+      levels[k].Points.assign(points, points + 3 * n);
+      levels[k].Normals.assign(normals, normals + 3 * n);
+    }
+    else
+    {
+      levels[k] = tree.Cluster(points, normals, k + 1, &dropped[k]);
+    }
+    totalWork += static_cast<double>(levels[k].Size());
+  }
+
+  double doneWork = 0.0;
+  for (int k = 0; k < numLevels; ++k)
+  {
+    const auto tLevel = Clock::now();
+    CSRBFLevelReport report;
+    report.Level = k + 1;
+    report.InputPoints = (k == numLevels - 1) && !capped;
+    report.DroppedCenters = dropped[k];
+    report.SupportRadius = params.SupportFactor * std::sqrt(3.0) * cube.CellSize(k + 1);
+    model.AddLevel(report.SupportRadius, levels[k].Points, levels[k].Normals);
+    levels[k] = OrientedPoints(); // the model holds the (sorted) copy now
+    report.NumberOfCenters = model.Levels[k].GetNumberOfCenters();
+
+    SparseSymmetricMatrix A;
+    std::vector<double> rhs;
+    AssembleLevel(ctx, model, k, params.Regularization, A, rhs);
+    report.NumberOfNonZeros = A.GetNumberOfNonZeros();
+    report.MatrixBytes = A.GetMemorySize();
+    if (ctx.Aborted())
+    {
+      result.Aborted = true;
+      return result;
+    }
+    const ConjugateGradientReport cg = SolveJacobiPCG(
+      ctx, A, rhs, model.Levels[k].Coefficients, params.SolverTolerance, params.MaximumIterations);
+    if (cg.Aborted)
+    {
+      result.Aborted = true;
+      return result;
+    }
+    report.Iterations = cg.Iterations;
+    report.RelativeResidual = cg.RelativeResidual;
+    report.Converged = cg.Converged;
+    report.Seconds = SecondsSince(tLevel);
+    result.Levels.push_back(report);
+    doneWork += static_cast<double>(report.NumberOfCenters);
+    ctx.ReportProgress(doneWork / totalWork);
+  }
+  result.Success = true;
+  result.Seconds = SecondsSince(t0);
+  return result;
+}
+
+} // namespace rv

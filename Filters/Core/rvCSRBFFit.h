@@ -1,0 +1,81 @@
+// RidgeValley numerical core (no VTK): the multi-level CS-RBF fit of oriented points.
+#ifndef rvCSRBFFit_h
+#define rvCSRBFFit_h
+
+#include "rvCSRBFModel.h"
+#include "rvExecution.h"
+#include "rvPointHierarchy.h"
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace rv
+{
+
+/**
+ * Parameters of the fit (Ohtake, Belyaev & Seidel 2004, Section 2; Ohtake et al., SMI 2003).
+ *
+ * Levels k = 1..n use the octree of the points' bounding cube (edge a) at depth k, cells of edge
+ * h_k = a / 2^k. Level k's support radius is sigma_k = SupportFactor * sqrt(3) * h_k, i.e. SupportFactor
+ * cell diagonals. The finest level n is the input points themselves, and n is the smallest depth at
+ * which at least FinestLevelOccupancy * N cells are occupied (the depth whose cells match the point
+ * spacing), capped at MaximumLevel; when the cap applies, every level including the last is a
+ * clustering and the input is never interpolated directly.
+ */
+struct CSRBFFitParameters
+{
+  double SupportFactor = 3.0;
+  double Regularization = 0.1;
+  int MaximumLevel = 16;
+  double FinestLevelOccupancy = 0.5;
+  double SolverTolerance = 1e-7;
+  int MaximumIterations = 2000;
+  double BaseValue = 1.0;
+};
+
+struct CSRBFLevelReport
+{
+  int Level = 0;                    ///< 1-based, coarse to fine
+  bool InputPoints = false;         ///< this level's centres are the input points
+  std::size_t NumberOfCenters = 0;
+  std::size_t DroppedCenters = 0;   ///< cells left out for cancelling normals
+  std::size_t NumberOfNonZeros = 0; ///< of Phi + rho I
+  double SupportRadius = 0.0;       ///< in input units
+  int Iterations = 0;
+  double RelativeResidual = 0.0;
+  bool Converged = false;
+  double Seconds = 0.0;
+  std::size_t MatrixBytes = 0;
+};
+
+struct CSRBFFitResult
+{
+  bool Success = false;
+  bool Aborted = false;
+  std::string Error;
+  CSRBFModel Model;
+  BoundingCube Cube;
+  std::vector<CSRBFLevelReport> Levels;
+  double Seconds = 0.0;
+};
+
+/**
+ * Fits F = 1 + sum_k O_k to n points with unit normals (xyz interleaved), bottom-up: level k's
+ * coefficients solve
+ *
+ *   (Phi_k + rho I) lambda = -F_{k-1}(c_j) - sum_i g_i(c_j) phi_ij,   (Phi_k)_ji = psi(|c_j - c_i| / sigma_k)
+ *
+ * by Jacobi-preconditioned CG, so that F_k(c_j) = -rho lambda_j ~ 0 at the level's centres. Points and
+ * normals must be finite and the normals unit length and consistently oriented (outwards); the caller
+ * validates input (the VTK filter does). Work runs through ctx (threads, progress, abort).
+ */
+CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t n,
+  const CSRBFFitParameters& params, const ExecutionContext& ctx);
+
+/// The finest depth the rule of CSRBFFitParameters picks for this octree and point count (uncapped).
+int ChooseFinestDepth(const PointOctree& tree, std::size_t n, double occupancy);
+
+} // namespace rv
+
+#endif

@@ -1,0 +1,82 @@
+// RidgeValley numerical core (no VTK): a multi-level CS-RBF implicit function and its evaluation.
+#ifndef rvCSRBFModel_h
+#define rvCSRBFModel_h
+
+#include "rvCellGrid.h"
+#include "rvJet.h"
+
+#include <cstddef>
+#include <vector>
+
+namespace rv
+{
+
+/**
+ * One level k of the fit: centres c_i with unit normals n_i, coefficients lambda_i and a common support
+ * radius sigma_k. Its contribution is
+ *
+ *   O_k(x) = sum_i (s n_i . (x - c_i) + lambda_i) psi(|x - c_i| / sigma_k)
+ *
+ * with psi the normalised Wendland C^4 kernel (rvWendland.h) and s the model's GradientScale. Centres
+ * are kept sorted by grid bucket (see CellGrid), which is the order in which they are stored and written.
+ */
+struct CSRBFLevel
+{
+  double SupportRadius = 0.0;
+  std::vector<double> Centers;      ///< 3 per centre
+  std::vector<double> Normals;      ///< 3 per centre, unit length
+  std::vector<double> Coefficients; ///< lambda_i, one per centre
+  CellGrid Grid;                    ///< buckets of edge SupportRadius over Centers
+
+  std::size_t GetNumberOfCenters() const { return this->Coefficients.size(); }
+};
+
+/**
+ * F(x) = BaseValue + sum_{k=1..n} O_k(x): the fitted implicit function, in the coordinates of the input
+ * data. Sign convention: F < 0 inside, F > 0 outside, grad F points outwards along the data normals;
+ * BaseValue = +1 is F far from the data.
+ *
+ * GradientScale s is the factor that makes F identical to the paper's function in its normalised frame
+ * (bounding cube of diagonal 20 sqrt 3): s = 20 / (input bounding-cube edge). With it, F's values are
+ * lengths of that normalised frame, whatever the input's units.
+ *
+ * Evaluation is read-only and re-entrant: any number of threads may evaluate concurrently.
+ */
+class CSRBFModel
+{
+public:
+  double BaseValue = 1.0;
+  double GradientScale = 1.0;
+  std::vector<CSRBFLevel> Levels;
+
+  /**
+   * Appends a level with the given centres and normals (coefficients zero). The centres are reordered by
+   * bucket; the permutation (sorted position j holds input centre order[j]) is returned so callers can
+   * reorder per-centre data of their own.
+   */
+  std::vector<std::size_t> AddLevel(
+    double supportRadius, const std::vector<double>& centers, const std::vector<double>& normals);
+
+  int GetNumberOfLevels() const { return static_cast<int>(this->Levels.size()); }
+  std::size_t GetNumberOfCenters() const;
+
+  /// Levels used when numLevels <= 0 or > n: all of them.
+  int ClampLevels(int numLevels) const
+  {
+    const int n = this->GetNumberOfLevels();
+    return (numLevels <= 0 || numLevels > n) ? n : numLevels;
+  }
+
+  /// F_numLevels(x) (numLevels <= 0: all levels).
+  double EvaluateValue(const double x[3], int numLevels = 0) const;
+
+  /// Value and derivatives up to `order` (0..4) of F_numLevels at x.
+  void EvaluateJet(const double x[3], int order, Jet& jet, int numLevels = 0) const;
+
+  /// Value and derivatives of one level's O_k alone, added to `acc`.
+  void AccumulateLevel(int level, const double x[3], int order, Jet& acc) const;
+};
+
+} // namespace rv
+
+#endif

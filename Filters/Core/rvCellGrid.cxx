@@ -1,0 +1,98 @@
+#include "rvCellGrid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+
+namespace rv
+{
+
+std::vector<std::size_t> CellGrid::Build(const double* points, std::size_t n, double cellSize)
+{
+  *this = CellGrid();
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  if (n == 0 || !(cellSize > 0.0))
+  {
+    return order;
+  }
+  double lo[3], hi[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    lo[a] = std::numeric_limits<double>::max();
+    hi[a] = std::numeric_limits<double>::lowest();
+  }
+  for (std::size_t p = 0; p < n; ++p)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      lo[a] = std::min(lo[a], points[3 * p + a]);
+      hi[a] = std::max(hi[a], points[3 * p + a]);
+    }
+  }
+  this->CellSize = cellSize;
+  this->InverseCellSize = 1.0 / cellSize;
+  for (int a = 0; a < 3; ++a)
+  {
+    this->Origin[a] = lo[a];
+    const double cells = std::floor((hi[a] - lo[a]) * this->InverseCellSize) + 1.0;
+    if (!(cells < 2097152.0)) // 2^21 per axis keeps the 63-bit key exact
+    {
+      throw std::invalid_argument("rv::CellGrid: too many cells for the point extent");
+    }
+    this->Dims[a] = static_cast<long long>(cells);
+  }
+
+  std::vector<std::uint64_t> keys(n);
+  for (std::size_t p = 0; p < n; ++p)
+  {
+    long long c[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      c[a] = static_cast<long long>((points[3 * p + a] - this->Origin[a]) * this->InverseCellSize);
+      c[a] = std::min(std::max(c[a], 0LL), this->Dims[a] - 1);
+    }
+    keys[p] = this->Key(c[0], c[1], c[2]);
+  }
+  std::stable_sort(order.begin(), order.end(),
+    [&keys](std::size_t a, std::size_t b) { return keys[a] < keys[b]; });
+
+  std::size_t occupied = 0;
+  for (std::size_t j = 0; j < n; ++j)
+  {
+    if (j == 0 || keys[order[j]] != keys[order[j - 1]])
+    {
+      ++occupied;
+    }
+  }
+  std::size_t capacity = 16;
+  while (capacity < 2 * occupied)
+  {
+    capacity *= 2;
+  }
+  this->Slots.assign(capacity, Slot());
+  this->Mask = capacity - 1;
+  this->NumberOfOccupied = occupied;
+  std::size_t begin = 0;
+  for (std::size_t j = 1; j <= n; ++j)
+  {
+    if (j == n || keys[order[j]] != keys[order[begin]])
+    {
+      const std::uint64_t key = keys[order[begin]];
+      std::size_t h = static_cast<std::size_t>(Hash(key)) & this->Mask;
+      while (this->Slots[h].Key != EmptyKey)
+      {
+        h = (h + 1) & this->Mask;
+      }
+      this->Slots[h].Key = key;
+      this->Slots[h].Begin = begin;
+      this->Slots[h].End = j;
+      begin = j;
+    }
+  }
+  return order;
+}
+
+} // namespace rv

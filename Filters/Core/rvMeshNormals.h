@@ -1,0 +1,24 @@
+// RidgeValley numerical core (no VTK): vertex normals of a triangle mesh.
+#ifndef rvMeshNormals_h
+#define rvMeshNormals_h
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace rv
+{
+
+/**
+ * Vertex normals as the normalised sum of the incident triangles' normals weighted by triangle area
+ * (the sum of the un-normalised cross products (b - a) x (c - a), which are 2 area n_T). The winding of
+ * the triangles sets the orientation (counter-clockwise seen from outside gives outward normals).
+ * Vertices with no incident triangle of non-zero area get a zero normal; `valid` marks the others.
+ */
+void ComputeAreaWeightedNormals(const double* points, std::size_t numPoints,
+  const std::vector<std::int64_t>& triangles, std::vector<double>& normals,
+  std::vector<unsigned char>& valid);
+
+} // namespace rv
+
+#endif

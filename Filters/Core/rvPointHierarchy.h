@@ -1,0 +1,65 @@
+// RidgeValley numerical core (no VTK): bounding cube and octree clustering of oriented points.
+#ifndef rvPointHierarchy_h
+#define rvPointHierarchy_h
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace rv
+{
+
+/// The axis-aligned cube the octree subdivides: centred on the points' bounding box, edge = its
+/// largest extent. Depth d has cells of edge Edge / 2^d.
+struct BoundingCube
+{
+  double Origin[3] = { 0.0, 0.0, 0.0 }; ///< lower corner
+  double Edge = 0.0;
+
+  double CellSize(int depth) const;
+  /// Length of the main diagonal, sqrt(3) Edge.
+  double Diagonal() const;
+};
+
+/// Points (xyz interleaved) with unit normals, in a fixed order.
+struct OrientedPoints
+{
+  std::vector<double> Points;
+  std::vector<double> Normals;
+  std::size_t Size() const { return this->Points.size() / 3; }
+};
+
+/**
+ * The octree over a point set, stored as the points' Morton codes at depth MaxDepth in sorted order:
+ * the cells of any coarser depth d are contiguous runs of equal (code >> 3 (MaxDepth - d)), so every
+ * level of the hierarchy is one linear pass and its cells come out in Morton order.
+ */
+class PointOctree
+{
+public:
+  static constexpr int MaxDepth = 21;
+
+  PointOctree(const double* points, std::size_t n, const BoundingCube& cube);
+
+  /// Number of non-empty cells at depth d (1..MaxDepth).
+  std::size_t CountOccupiedCells(int depth) const;
+
+  /**
+   * One representative per non-empty cell of depth d: the centroid of the cell's points and the
+   * normalised sum of their normals. A cell whose normals nearly cancel (|sum| < 0.1 count, e.g. the
+   * two sheets of a thin plate) has no reliable orientation and is left out; `dropped` counts them.
+   */
+  OrientedPoints Cluster(const double* points, const double* normals, int depth,
+    std::size_t* dropped = nullptr) const;
+
+private:
+  std::vector<std::uint64_t> Codes;     ///< sorted Morton codes
+  std::vector<std::uint32_t> Order;     ///< point index of each sorted code
+};
+
+/// The cube for a point set; Edge == 0 when all points coincide (or n == 0).
+BoundingCube ComputeBoundingCube(const double* points, std::size_t n);
+
+} // namespace rv
+
+#endif

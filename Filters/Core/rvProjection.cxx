@@ -1,0 +1,59 @@
+#include "rvProjection.h"
+
+#include <cmath>
+
+namespace rv
+{
+
+ProjectionResult ProjectOntoSurface(const JetFunction& f, const double start[3], double tolerance,
+  int maxIterations, double maxStep, double maxDistance)
+{
+  ProjectionResult result;
+  double x[3] = { start[0], start[1], start[2] };
+  Jet jet;
+  for (int it = 0; it <= maxIterations; ++it)
+  {
+    f(x, 1, jet);
+    const double g2 = jet.Gradient[0] * jet.Gradient[0] + jet.Gradient[1] * jet.Gradient[1] +
+      jet.Gradient[2] * jet.Gradient[2];
+    if (!(g2 > 0.0) || !std::isfinite(g2) || !std::isfinite(jet.Value))
+    {
+      break;
+    }
+    const double gNorm = std::sqrt(g2);
+    if (std::abs(jet.Value) / gNorm < tolerance)
+    {
+      result.Converged = true;
+      break;
+    }
+    if (it == maxIterations)
+    {
+      break;
+    }
+    double scale = jet.Value / g2;
+    const double step = std::abs(scale) * gNorm;
+    if (maxStep > 0.0 && step > maxStep)
+    {
+      scale *= maxStep / step;
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      x[a] -= scale * jet.Gradient[a];
+    }
+    result.Iterations = it + 1;
+  }
+  double d2 = 0.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    result.Point[a] = x[a];
+    d2 += (x[a] - start[a]) * (x[a] - start[a]);
+  }
+  result.Distance = std::sqrt(d2);
+  if (maxDistance > 0.0 && result.Distance > maxDistance)
+  {
+    result.Converged = false;
+  }
+  return result;
+}
+
+} // namespace rv

@@ -1,0 +1,35 @@
+// RidgeValley numerical core (no VTK): Newton projection of a point onto F = 0 (paper, formula (1)).
+#ifndef rvProjection_h
+#define rvProjection_h
+
+#include "rvJet.h"
+
+#include <functional>
+
+namespace rv
+{
+
+/// Evaluates F's jet up to `order` at x (thread-safe when the projection runs in parallel).
+using JetFunction = std::function<void(const double x[3], int order, Jet& jet)>;
+
+struct ProjectionResult
+{
+  double Point[3] = { 0.0, 0.0, 0.0 };
+  int Iterations = 0;
+  double Distance = 0.0; ///< |projected - start|
+  bool Converged = false;
+};
+
+/**
+ * v_{k+1} = v_k - F(v_k) grad F(v_k) / |grad F(v_k)|^2 until |F| / |grad F| < tolerance (a distance in
+ * x's units), at most maxIterations steps. Each step is clamped to maxStep (a distance; <= 0: no clamp)
+ * so that a start far from the surface, where the gradient is small, cannot jump away. Not converged:
+ * a vanishing or non-finite gradient, the cap reached, or a total displacement above maxDistance
+ * (<= 0: no bound).
+ */
+ProjectionResult ProjectOntoSurface(const JetFunction& f, const double start[3], double tolerance,
+  int maxIterations, double maxStep = 0.0, double maxDistance = 0.0);
+
+} // namespace rv
+
+#endif

@@ -1,0 +1,53 @@
+// RidgeValley numerical core (no VTK): sparse symmetric positive definite matrices and Jacobi-PCG.
+#ifndef rvSparseSolver_h
+#define rvSparseSolver_h
+
+#include "rvExecution.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace rv
+{
+
+/**
+ * A symmetric matrix stored as full CSR rows (both triangles), so rows are independent for threaded
+ * products. Values are single precision: an RBF matrix with ~85 non-zeros per row at 2e6 rows takes
+ * 1.4 GB this way instead of 2 GB, and the relative rounding (6e-8) is far below the regularisation's
+ * effect; products accumulate in double.
+ */
+struct SparseSymmetricMatrix
+{
+  std::vector<std::uint64_t> RowStart; ///< size rows + 1
+  std::vector<std::uint32_t> Columns;
+  std::vector<float> Values;
+  std::vector<double> Diagonal; ///< A_jj, for the Jacobi preconditioner
+
+  std::size_t GetNumberOfRows() const { return this->Diagonal.size(); }
+  std::size_t GetNumberOfNonZeros() const { return this->Values.size(); }
+  std::size_t GetMemorySize() const;
+
+  /// y = A x.
+  void Multiply(const ExecutionContext& ctx, const double* x, double* y) const;
+};
+
+struct ConjugateGradientReport
+{
+  int Iterations = 0;
+  double RelativeResidual = 0.0; ///< |b - A x| / |b| at exit (0 when b = 0)
+  bool Converged = false;
+  bool Aborted = false;
+};
+
+/**
+ * Solves A x = b by conjugate gradients with the Jacobi (diagonal) preconditioner, starting from x = 0,
+ * until |b - A x| <= tolerance |b| or maxIterations. Reductions are deterministic (DeterministicSum).
+ * ctx.AbortRequested is polled once per iteration.
+ */
+ConjugateGradientReport SolveJacobiPCG(const ExecutionContext& ctx, const SparseSymmetricMatrix& A,
+  const std::vector<double>& b, std::vector<double>& x, double tolerance, int maxIterations);
+
+} // namespace rv
+
+#endif

@@ -1,0 +1,126 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkCSRBFImplicitFitter
+ * @brief   fits a multi-level compactly supported RBF implicit surface to a mesh or oriented points
+ *
+ * Stage 1 of RidgeValley (Ohtake, Belyaev & Seidel, "Ridge-Valley Lines on Meshes via Implicit Surface
+ * Fitting", SIGGRAPH 2004, Section 2). The input is a triangle mesh, or a point set with a 3-component
+ * point array "Normals" (oriented points).
+ *
+ * Normals: when UseInputNormals is on (default) and the input has point normals (the active normals,
+ * else an array named "Normals"), they are used after normalisation. Otherwise each vertex normal is
+ * the normalised sum of its incident triangles' normals weighted by triangle area. Quads and polygons
+ * are fan-triangulated and triangle strips decomposed for this. The fit requires consistently oriented
+ * outward normals: normals pointing inward give the mirrored surface (F > 0 inside), which swaps
+ * ridges and valleys downstream; inconsistent orientation makes neighbouring terms cancel and the
+ * surface bumpy or broken. A warning is issued when the normals point inward on average.
+ *
+ * The fit: the points' bounding cube (edge a) is subdivided as an octree. Level k = 1..n-1 are the
+ * non-empty cells at depth k (cells of edge h_k = a / 2^k), each represented by the centroid of its
+ * points and the normalised sum of their normals; level n is the input points themselves. n is the
+ * smallest depth at which at least half as many cells as points are occupied (the depth whose cells
+ * match the point spacing), capped by MaximumLevel; when the cap applies, level n = MaximumLevel is a
+ * clustering too. Levels are fitted bottom-up, F_k = F_{k-1} + sum_i (g_i(x) + lambda_i) phi_k with
+ * local linear approximations g_i(x) = s n_i . (x - c_i), Wendland's C^4 kernel of support radius
+ * sigma_k = SupportFactor sqrt(3) h_k, and the regularised system (Phi_k + Regularization I) lambda =
+ * -F_{k-1}(c) - G_k(c) solved by Jacobi-preconditioned conjugate gradients to SolverTolerance.
+ * Internally all scales follow the paper's normalisation (bounding-cube diagonal d = 20 sqrt 3, via
+ * the gradient scale s = 20 / a); the function evaluates in the input's own coordinates.
+ *
+ * Output: a polydata holding the centres of all levels (see vtkCSRBFImplicitFunction for the arrays
+ * that define F) plus field data reporting each level: FitLevelNumberOfCenters, FitLevelNumberOfNonZeros,
+ * FitLevelIterations, FitLevelRelativeResidual, FitLevelConverged, FitLevelSeconds,
+ * FitLevelSupportRadius (one tuple per level), and FitBoundingCube (origin, edge).
+ * GetImplicitFunction() returns the fitted function, rebuilt from this output after every update.
+ *
+ * Errors (empty output): no points; no normals and no triangles to estimate them; fewer than 4 usable
+ * points; all points coincident. Points with non-finite coordinates or without a usable normal are left
+ * out of the fit with one summary warning; a level whose solver does not converge gives one warning.
+ *
+ * @warning Threaded with vtkSMPTools (neighbour search, assembly, the solver's products, evaluation);
+ * results are identical for any number of threads. This VTK's default SMP backend is Sequential.
+ * @sa vtkCSRBFImplicitFunction vtkImplicitCurvature
+ */
+#ifndef vtkCSRBFImplicitFitter_h
+#define vtkCSRBFImplicitFitter_h
+
+#include "RidgeValleyFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class vtkCSRBFImplicitFunction;
+
+class RIDGEVALLEYFILTERS_EXPORT vtkCSRBFImplicitFitter : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkCSRBFImplicitFitter* New();
+  vtkTypeMacro(vtkCSRBFImplicitFitter, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Use the input's point normals when present (default on); otherwise estimate them from triangles.
+  vtkSetMacro(UseInputNormals, bool);
+  vtkGetMacro(UseInputNormals, bool);
+  vtkBooleanMacro(UseInputNormals, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Upper bound on the number of levels n (default 16, range 1..20). The automatic depth rule decides
+   * below it; a lower cap makes the finest level a clustering (a smoother fit that never interpolates the
+   * raw points).
+   */
+  vtkSetClampMacro(MaximumLevel, int, 1, 20);
+  vtkGetMacro(MaximumLevel, int);
+  ///@}
+
+  ///@{
+  /**
+   * Support radius of every level in cell diagonals: sigma_k = SupportFactor * sqrt(3) * h_k
+   * (default 3, range 0.75..8). Measured on a 10^5-vertex ellipsoid (Testing/Cxx, see README): 1.5 gives
+   * a bumpy surface with large curvature errors, 3 gives sub-percent curvature error; larger costs
+   * quadratically more neighbours per centre.
+   */
+  vtkSetClampMacro(SupportFactor, double, 0.75, 8.0);
+  vtkGetMacro(SupportFactor, double);
+  ///@}
+
+  ///@{
+  /// rho of the regularised systems (Phi + rho I), relative to phi(0) = 1 (default 0.1, the paper's).
+  vtkSetClampMacro(Regularization, double, 0.0, 100.0);
+  vtkGetMacro(Regularization, double);
+  ///@}
+
+  ///@{
+  /// Relative residual at which each level's CG stops (default 1e-7) and its iteration cap (2000).
+  vtkSetClampMacro(SolverTolerance, double, 1e-14, 1e-1);
+  vtkGetMacro(SolverTolerance, double);
+  vtkSetClampMacro(MaximumIterations, int, 1, 100000);
+  vtkGetMacro(MaximumIterations, int);
+  ///@}
+
+  /// The fitted function (built from the output); empty before the first update or after an error.
+  vtkCSRBFImplicitFunction* GetImplicitFunction();
+
+  /// Number of levels fitted by the last update (0 if none).
+  int GetNumberOfLevels();
+
+protected:
+  vtkCSRBFImplicitFitter();
+  ~vtkCSRBFImplicitFitter() override;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  bool UseInputNormals = true;
+  int MaximumLevel = 16;
+  double SupportFactor = 3.0;
+  double Regularization = 0.1;
+  double SolverTolerance = 1e-7;
+  int MaximumIterations = 2000;
+  vtkCSRBFImplicitFunction* ImplicitFunction;
+
+private:
+  vtkCSRBFImplicitFitter(const vtkCSRBFImplicitFitter&) = delete;
+  void operator=(const vtkCSRBFImplicitFitter&) = delete;
+};
+
+#endif

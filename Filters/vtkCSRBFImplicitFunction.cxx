@@ -1,0 +1,268 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkCSRBFImplicitFunction.h"
+
+#include "rvCSRBFModel.h"
+#include "vtkRidgeValleyArrayNames.h"
+
+#include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIntArray.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+
+#include <cmath>
+#include <map>
+#include <string>
+
+vtkStandardNewMacro(vtkCSRBFImplicitFunction);
+
+namespace names = vtkRidgeValleyArrayNames;
+
+namespace
+{
+bool ReadScalar(vtkFieldData* fd, const char* name, double& value)
+{
+  vtkDataArray* a = fd ? vtkDataArray::SafeDownCast(fd->GetAbstractArray(name)) : nullptr;
+  if (!a || a->GetNumberOfTuples() < 1)
+  {
+    return false;
+  }
+  value = a->GetComponent(0, 0);
+  return true;
+}
+
+void AddScalar(vtkFieldData* fd, const char* name, double value)
+{
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->InsertNextValue(value);
+  fd->AddArray(a);
+}
+} // namespace
+
+vtkCSRBFImplicitFunction::vtkCSRBFImplicitFunction() = default;
+vtkCSRBFImplicitFunction::~vtkCSRBFImplicitFunction() = default;
+
+vtkSmartPointer<vtkPolyData> vtkCSRBFImplicitFunction::CreateFitData(const rv::CSRBFModel& model)
+{
+  const vtkIdType n = static_cast<vtkIdType>(model.GetNumberOfCenters());
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  vtkNew<vtkDoubleArray> normals;
+  normals->SetName(names::Normals);
+  normals->SetNumberOfComponents(3);
+  normals->SetNumberOfTuples(n);
+  vtkNew<vtkDoubleArray> coefficients;
+  coefficients->SetName(names::Coefficient);
+  coefficients->SetNumberOfTuples(n);
+  vtkNew<vtkDoubleArray> radii;
+  radii->SetName(names::SupportRadius);
+  radii->SetNumberOfTuples(n);
+  vtkNew<vtkIntArray> levels;
+  levels->SetName(names::Level);
+  levels->SetNumberOfTuples(n);
+
+  vtkIdType id = 0;
+  for (int k = 0; k < model.GetNumberOfLevels(); ++k)
+  {
+    const rv::CSRBFLevel& level = model.Levels[k];
+    for (std::size_t i = 0; i < level.GetNumberOfCenters(); ++i, ++id)
+    {
+      points->SetPoint(id, &level.Centers[3 * i]);
+      normals->SetTypedTuple(id, &level.Normals[3 * i]);
+      coefficients->SetValue(id, level.Coefficients[i]);
+      radii->SetValue(id, level.SupportRadius);
+      levels->SetValue(id, k + 1);
+    }
+  }
+
+  auto fit = vtkSmartPointer<vtkPolyData>::New();
+  fit->SetPoints(points);
+  // One vertex cell per centre so that the centres render as points.
+  vtkNew<vtkCellArray> verts;
+  verts->AllocateExact(n, n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    verts->InsertNextCell(1, &i);
+  }
+  fit->SetVerts(verts);
+  vtkPointData* pd = fit->GetPointData();
+  pd->AddArray(normals);
+  pd->AddArray(coefficients);
+  pd->AddArray(radii);
+  pd->AddArray(levels);
+
+  vtkFieldData* fd = fit->GetFieldData();
+  AddScalar(fd, names::BaseValue, model.BaseValue);
+  AddScalar(fd, names::GradientScale, model.GradientScale);
+  AddScalar(fd, names::FormatVersion, names::CurrentFormatVersion);
+  vtkNew<vtkStringArray> kernel;
+  kernel->SetName(names::Kernel);
+  kernel->InsertNextValue(names::KernelName);
+  fd->AddArray(kernel);
+  return fit;
+}
+
+bool vtkCSRBFImplicitFunction::SetFitData(vtkPolyData* fit)
+{
+  this->Model.reset();
+  this->Modified();
+  if (!fit)
+  {
+    return true;
+  }
+  auto fail = [this](const std::string& why)
+  {
+    vtkErrorMacro("Not a CS-RBF fit: " << why);
+    this->Model.reset();
+    return false;
+  };
+  vtkFieldData* fd = fit->GetFieldData();
+  double baseValue = 0.0, gradientScale = 0.0, version = 0.0;
+  if (!ReadScalar(fd, names::BaseValue, baseValue) ||
+    !ReadScalar(fd, names::GradientScale, gradientScale) ||
+    !ReadScalar(fd, names::FormatVersion, version))
+  {
+    return fail(std::string("missing field data ") + names::BaseValue + ", " + names::GradientScale +
+      " or " + names::FormatVersion);
+  }
+  if (static_cast<int>(version) != names::CurrentFormatVersion)
+  {
+    return fail("unsupported format version " + std::to_string(version));
+  }
+  auto* kernel = vtkStringArray::SafeDownCast(fd->GetAbstractArray(names::Kernel));
+  if (!kernel || kernel->GetNumberOfValues() < 1 || kernel->GetValue(0) != names::KernelName)
+  {
+    return fail(std::string("kernel is not ") + names::KernelName);
+  }
+  if (!(gradientScale > 0.0) || !std::isfinite(gradientScale) || !std::isfinite(baseValue))
+  {
+    return fail("invalid gradient scale or base value");
+  }
+  vtkPointData* pd = fit->GetPointData();
+  vtkDataArray* normals = pd->GetArray(names::Normals);
+  vtkDataArray* coefficients = pd->GetArray(names::Coefficient);
+  vtkDataArray* radii = pd->GetArray(names::SupportRadius);
+  vtkDataArray* levels = pd->GetArray(names::Level);
+  const vtkIdType n = fit->GetNumberOfPoints();
+  if (!normals || !coefficients || !radii || !levels || normals->GetNumberOfComponents() != 3 ||
+    normals->GetNumberOfTuples() != n || coefficients->GetNumberOfTuples() != n ||
+    radii->GetNumberOfTuples() != n || levels->GetNumberOfTuples() != n)
+  {
+    return fail("missing or mis-sized point arrays Normals, Coefficient, SupportRadius, Level");
+  }
+
+  struct LevelData
+  {
+    double Radius = 0.0;
+    std::vector<double> Centers, Normals, Coefficients;
+  };
+  std::map<int, LevelData> byLevel;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const int level = static_cast<int>(levels->GetComponent(i, 0));
+    const double radius = radii->GetComponent(i, 0);
+    LevelData& data = byLevel[level];
+    if (data.Coefficients.empty())
+    {
+      data.Radius = radius;
+    }
+    else if (radius != data.Radius)
+    {
+      return fail("support radius differs within level " + std::to_string(level));
+    }
+    double p[3], nrm[3];
+    fit->GetPoint(i, p);
+    normals->GetTuple(i, nrm);
+    const double lambda = coefficients->GetComponent(i, 0);
+    if (!std::isfinite(p[0] + p[1] + p[2] + nrm[0] + nrm[1] + nrm[2] + lambda))
+    {
+      return fail("non-finite centre, normal or coefficient");
+    }
+    data.Centers.insert(data.Centers.end(), p, p + 3);
+    data.Normals.insert(data.Normals.end(), nrm, nrm + 3);
+    data.Coefficients.push_back(lambda);
+  }
+  int expected = 1;
+  for (const auto& entry : byLevel)
+  {
+    if (entry.first != expected++)
+    {
+      return fail("levels must be numbered 1..n without gaps");
+    }
+    if (!(entry.second.Radius > 0.0) || !std::isfinite(entry.second.Radius))
+    {
+      return fail("invalid support radius in level " + std::to_string(entry.first));
+    }
+  }
+
+  auto model = std::make_shared<rv::CSRBFModel>();
+  model->BaseValue = baseValue;
+  model->GradientScale = gradientScale;
+  for (auto& entry : byLevel)
+  {
+    LevelData& data = entry.second;
+    const std::vector<std::size_t> order = model->AddLevel(data.Radius, data.Centers, data.Normals);
+    std::vector<double>& lambda = model->Levels.back().Coefficients;
+    for (std::size_t j = 0; j < order.size(); ++j)
+    {
+      lambda[j] = data.Coefficients[order[j]];
+    }
+  }
+  this->Model = model;
+  return true;
+}
+
+int vtkCSRBFImplicitFunction::GetNumberOfLevels() const
+{
+  return this->Model ? this->Model->GetNumberOfLevels() : 0;
+}
+
+vtkIdType vtkCSRBFImplicitFunction::GetNumberOfCenters() const
+{
+  return this->Model ? static_cast<vtkIdType>(this->Model->GetNumberOfCenters()) : 0;
+}
+
+int vtkCSRBFImplicitFunction::GetEffectiveEvaluationLevel() const
+{
+  return this->Model ? this->Model->ClampLevels(this->EvaluationLevel) : 0;
+}
+
+double vtkCSRBFImplicitFunction::GetLevelSupportRadius(int level) const
+{
+  if (!this->Model || level < 1 || level > this->Model->GetNumberOfLevels())
+  {
+    return 0.0;
+  }
+  return this->Model->Levels[level - 1].SupportRadius;
+}
+
+double vtkCSRBFImplicitFunction::EvaluateFunction(double x[3])
+{
+  return this->Model ? this->Model->EvaluateValue(x, this->EvaluationLevel) : 1.0;
+}
+
+void vtkCSRBFImplicitFunction::EvaluateJet(const double x[3], int order, rv::Jet& jet) const
+{
+  if (!this->Model)
+  {
+    jet.Clear();
+    jet.Value = 1.0;
+    return;
+  }
+  this->Model->EvaluateJet(x, order, jet, this->EvaluationLevel);
+}
+
+void vtkCSRBFImplicitFunction::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "EvaluationLevel: " << this->EvaluationLevel << "\n";
+  os << indent << "NumberOfLevels: " << this->GetNumberOfLevels() << "\n";
+  os << indent << "NumberOfCenters: " << this->GetNumberOfCenters() << "\n";
+}

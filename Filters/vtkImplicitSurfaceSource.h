@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkImplicitSurfaceSource
+ * @brief   triangle mesh of the zero set of an implicit function, outward oriented
+ *
+ * Samples the implicit function on a regular grid of SampleDimensions over ModelBounds and extracts the
+ * zero level set with flying edges. Every triangle is then oriented so that its normal agrees with the
+ * function's gradient (outwards for VTK's F < 0 inside convention), points are merged, and optionally
+ * each vertex is displaced by Gaussian noise of standard deviation NoiseLevel (relative to the bounding
+ * box diagonal of the result) per coordinate, with a fixed Seed for reproducibility.
+ *
+ * Used for the analytic test surfaces, the built-in demo (the paper's Fig. 5 surface) and the
+ * benchmark's scale series.
+ */
+#ifndef vtkImplicitSurfaceSource_h
+#define vtkImplicitSurfaceSource_h
+
+#include "RidgeValleyFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class vtkImplicitFunction;
+
+class RIDGEVALLEYFILTERS_EXPORT vtkImplicitSurfaceSource : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkImplicitSurfaceSource* New();
+  vtkTypeMacro(vtkImplicitSurfaceSource, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The function whose zero set is meshed (required).
+  void SetImplicitFunction(vtkImplicitFunction* f);
+  vtkGetObjectMacro(ImplicitFunction, vtkImplicitFunction);
+  ///@}
+
+  ///@{
+  /// Sampling box (default -1.2..1.2 on each axis) and grid dimensions (default 64^3).
+  vtkSetVector6Macro(ModelBounds, double);
+  vtkGetVector6Macro(ModelBounds, double);
+  vtkSetVector3Macro(SampleDimensions, int);
+  vtkGetVector3Macro(SampleDimensions, int);
+  ///@}
+
+  ///@{
+  /// Gaussian vertex noise, relative to the bounding diagonal (default 0), and its seed (default 1).
+  vtkSetClampMacro(NoiseLevel, double, 0.0, 1.0);
+  vtkGetMacro(NoiseLevel, double);
+  vtkSetMacro(Seed, int);
+  vtkGetMacro(Seed, int);
+  ///@}
+
+  vtkMTimeType GetMTime() override;
+
+protected:
+  vtkImplicitSurfaceSource();
+  ~vtkImplicitSurfaceSource() override;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  vtkImplicitFunction* ImplicitFunction = nullptr;
+  double ModelBounds[6] = { -1.2, 1.2, -1.2, 1.2, -1.2, 1.2 };
+  int SampleDimensions[3] = { 64, 64, 64 };
+  double NoiseLevel = 0.0;
+  int Seed = 1;
+
+private:
+  vtkImplicitSurfaceSource(const vtkImplicitSurfaceSource&) = delete;
+  void operator=(const vtkImplicitSurfaceSource&) = delete;
+};
+
+#endif

@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file vtkRidgeValleyArrayNames.h
+ * @brief the names of every array RidgeValley's filters read and write, written once.
+ *
+ * Fit output (vtkCSRBFImplicitFitter; the format vtkCSRBFImplicitFunction reads):
+ * - point arrays Normals (3 doubles, unit), Coefficient (lambda_i), SupportRadius (sigma of the centre's
+ *   level, input units), Level (1-based, coarse to fine);
+ * - field data CSRBFBaseValue, CSRBFGradientScale, CSRBFKernel, CSRBFFormatVersion, and the per-level
+ *   report arrays FitLevel*.
+ */
+#ifndef vtkRidgeValleyArrayNames_h
+#define vtkRidgeValleyArrayNames_h
+
+namespace vtkRidgeValleyArrayNames
+{
+// Fit (centres of the CS-RBF levels)
+constexpr const char* Normals = "Normals";
+constexpr const char* Coefficient = "Coefficient";
+constexpr const char* SupportRadius = "SupportRadius";
+constexpr const char* Level = "Level";
+constexpr const char* BaseValue = "CSRBFBaseValue";
+constexpr const char* GradientScale = "CSRBFGradientScale";
+constexpr const char* Kernel = "CSRBFKernel";
+constexpr const char* FormatVersion = "CSRBFFormatVersion";
+constexpr const char* KernelName = "WendlandC4";
+constexpr int CurrentFormatVersion = 1;
+// Fit report (field data, one tuple per level)
+constexpr const char* FitLevelCenters = "FitLevelNumberOfCenters";
+constexpr const char* FitLevelNonZeros = "FitLevelNumberOfNonZeros";
+constexpr const char* FitLevelIterations = "FitLevelIterations";
+constexpr const char* FitLevelResidual = "FitLevelRelativeResidual";
+constexpr const char* FitLevelSeconds = "FitLevelSeconds";
+constexpr const char* FitLevelSupportRadius = "FitLevelSupportRadius";
+constexpr const char* FitLevelConverged = "FitLevelConverged";
+constexpr const char* FitBoundingCube = "FitBoundingCube"; ///< origin x, y, z and edge
+} // namespace vtkRidgeValleyArrayNames
+
+#endif

@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file vtkRidgeValleyMesh.h
+ * @brief (private) triangle lists and point coordinates from a vtkPolyData, shared by the filters.
+ */
+#ifndef vtkRidgeValleyMesh_h
+#define vtkRidgeValleyMesh_h
+
+#include "vtkType.h"
+
+#include <cstdint>
+#include <vector>
+
+class vtkPolyData;
+
+namespace vtkRidgeValleyMesh
+{
+/// What ExtractTriangles found besides triangles.
+struct TriangleStatistics
+{
+  vtkIdType Triangles = 0;      ///< from polys
+  vtkIdType Triangulated = 0;   ///< triangles made from quads and polygons (fan triangulation)
+  vtkIdType FromStrips = 0;     ///< triangles made from triangle strips
+  vtkIdType Degenerate = 0;     ///< dropped: a repeated vertex id
+  vtkIdType IgnoredCells = 0;   ///< vertices and lines (no surface)
+};
+
+/**
+ * The triangles of a polydata, three point ids each: triangles as they are, quads and polygons
+ * fan-triangulated from their first vertex, triangle strips decomposed with alternating winding so
+ * that all triangles keep the strip's orientation. Triangles with a repeated vertex id are dropped.
+ */
+std::vector<std::int64_t> ExtractTriangles(vtkPolyData* mesh, TriangleStatistics* stats = nullptr);
+
+/// The points as doubles, xyz interleaved.
+std::vector<double> GetPoints(vtkPolyData* mesh);
+} // namespace vtkRidgeValleyMesh
+
+#endif

@@ -1,0 +1,28 @@
+find_package(GTest REQUIRED)
+find_package(VTK REQUIRED COMPONENTS
+  CommonCore CommonDataModel FiltersCore FiltersSources FiltersModeling ImagingHybrid IOGeometry IOPLY
+  IOXML)
+include(GoogleTest)
+
+add_executable(RidgeValleyTests
+  rvTestMain.cxx
+  rvTestUtilities.cxx
+  TestCellGrid.cxx
+  TestCSRBFFitter.cxx
+  TestCSRBFFunction.cxx
+  TestJet.cxx
+  TestPointHierarchy.cxx
+  TestSparseSolver.cxx
+  TestWendland.cxx)
+target_link_libraries(RidgeValleyTests PRIVATE
+  RidgeValley::Filters
+  VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources VTK::FiltersModeling
+  VTK::ImagingHybrid VTK::IOGeometry VTK::IOPLY VTK::IOXML
+  GTest::gtest)
+if(RIDGEVALLEY_DATA_DIR)
+  target_compile_definitions(RidgeValleyTests PRIVATE
+    RIDGEVALLEY_TEST_DATA_DIR="${RIDGEVALLEY_DATA_DIR}")
+endif()
+target_compile_definitions(RidgeValleyTests PRIVATE
+  RIDGEVALLEY_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+gtest_discover_tests(RidgeValleyTests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -1,0 +1,63 @@
+#include "rvCellGrid.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <set>
+
+TEST(CellGridTest, FindsExactlyThePointsWithinTheCellSize)
+{
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  const std::size_t n = 3000;
+  std::vector<double> pts(3 * n);
+  for (double& x : pts)
+    x = u(rng);
+  rv::CellGrid grid;
+  const double h = 0.4;
+  const std::vector<std::size_t> order = grid.Build(pts.data(), n, h);
+  ASSERT_EQ(order.size(), n);
+  std::vector<double> sorted(3 * n);
+  for (std::size_t j = 0; j < n; ++j)
+    for (int a = 0; a < 3; ++a)
+      sorted[3 * j + a] = pts[3 * order[j] + a];
+  // The permutation is a permutation.
+  std::vector<std::size_t> check(order);
+  std::sort(check.begin(), check.end());
+  for (std::size_t j = 0; j < n; ++j)
+    ASSERT_EQ(check[j], j);
+  for (int q = 0; q < 200; ++q)
+  {
+    const double x[3] = { u(rng) * 1.2, u(rng) * 1.2, u(rng) * 1.2 };
+    std::set<std::size_t> found, brute;
+    grid.ForEachNearbyRange(x,
+      [&](std::size_t b, std::size_t e)
+      {
+        for (std::size_t i = b; i < e; ++i)
+        {
+          double d2 = 0;
+          for (int a = 0; a < 3; ++a)
+            d2 += (x[a] - sorted[3 * i + a]) * (x[a] - sorted[3 * i + a]);
+          if (d2 < h * h)
+            found.insert(i);
+        }
+      });
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      double d2 = 0;
+      for (int a = 0; a < 3; ++a)
+        d2 += (x[a] - sorted[3 * i + a]) * (x[a] - sorted[3 * i + a]);
+      if (d2 < h * h)
+        brute.insert(i);
+    }
+    EXPECT_EQ(found, brute);
+  }
+  // Queries far away or NaN find nothing and do not crash.
+  const double far[3] = { 100, 0, 0 };
+  const double nan[3] = { std::nan(""), 0, 0 };
+  int visits = 0;
+  grid.ForEachNearbyRange(far, [&](std::size_t, std::size_t) { ++visits; });
+  grid.ForEachNearbyRange(nan, [&](std::size_t, std::size_t) { ++visits; });
+  EXPECT_EQ(visits, 0);
+}

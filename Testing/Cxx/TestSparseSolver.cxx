@@ -1,0 +1,103 @@
+#include "rvSparseSolver.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <thread>
+
+namespace
+{
+/// 1-D Laplacian-like SPD tridiagonal matrix (diag 2 + shift, off-diagonal -1).
+rv::SparseSymmetricMatrix Tridiagonal(std::size_t n, double shift)
+{
+  rv::SparseSymmetricMatrix A;
+  A.RowStart.push_back(0);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    if (i > 0)
+    {
+      A.Columns.push_back(static_cast<std::uint32_t>(i - 1));
+      A.Values.push_back(-1.0f);
+    }
+    A.Columns.push_back(static_cast<std::uint32_t>(i));
+    A.Values.push_back(static_cast<float>(2.0 + shift));
+    if (i + 1 < n)
+    {
+      A.Columns.push_back(static_cast<std::uint32_t>(i + 1));
+      A.Values.push_back(-1.0f);
+    }
+    A.RowStart.push_back(A.Columns.size());
+    A.Diagonal.push_back(2.0 + shift);
+  }
+  return A;
+}
+
+/// A thread-pool-free ParallelFor that splits ranges into chunks run on std::threads.
+rv::ExecutionContext Threaded(int threads)
+{
+  rv::ExecutionContext ctx;
+  ctx.ParallelFor = [threads](std::size_t b, std::size_t e, std::size_t,
+                      const rv::ExecutionContext::RangeBody& body)
+  {
+    std::vector<std::thread> pool;
+    const std::size_t chunk = (e - b + threads - 1) / threads;
+    for (int t = 0; t < threads; ++t)
+    {
+      const std::size_t lo = b + t * chunk, hi = std::min(e, lo + chunk);
+      if (lo < hi)
+        pool.emplace_back([&body, lo, hi] { body(lo, hi); });
+    }
+    for (auto& th : pool)
+      th.join();
+  };
+  return ctx;
+}
+} // namespace
+
+TEST(SparseSolverTest, SolvesSPDSystemToTolerance)
+{
+  const std::size_t n = 500;
+  const rv::SparseSymmetricMatrix A = Tridiagonal(n, 0.1);
+  std::vector<double> xTrue(n), b(n), x;
+  for (std::size_t i = 0; i < n; ++i)
+    xTrue[i] = std::sin(0.1 * i);
+  rv::ExecutionContext seq;
+  A.Multiply(seq, xTrue.data(), b.data());
+  const auto report = rv::SolveJacobiPCG(seq, A, b, x, 1e-10, 1000);
+  EXPECT_TRUE(report.Converged);
+  EXPECT_LE(report.RelativeResidual, 1e-10);
+  EXPECT_GT(report.Iterations, 1);
+  for (std::size_t i = 0; i < n; ++i)
+    EXPECT_NEAR(x[i], xTrue[i], 1e-7);
+}
+
+TEST(SparseSolverTest, ResultIsIdenticalForAnyThreadCount)
+{
+  const std::size_t n = 20000;
+  const rv::SparseSymmetricMatrix A = Tridiagonal(n, 0.01);
+  std::vector<double> b(n);
+  for (std::size_t i = 0; i < n; ++i)
+    b[i] = std::cos(0.37 * i);
+  std::vector<double> x1, x3;
+  const auto r1 = rv::SolveJacobiPCG(rv::ExecutionContext(), A, b, x1, 1e-9, 5000);
+  const auto r3 = rv::SolveJacobiPCG(Threaded(3), A, b, x3, 1e-9, 5000);
+  EXPECT_EQ(r1.Iterations, r3.Iterations);
+  ASSERT_EQ(x1.size(), x3.size());
+  for (std::size_t i = 0; i < n; ++i)
+    ASSERT_EQ(x1[i], x3[i]) << i;
+}
+
+TEST(SparseSolverTest, ReportsNonConvergenceAndAbort)
+{
+  const rv::SparseSymmetricMatrix A = Tridiagonal(2000, 0.0);
+  std::vector<double> b(2000, 1.0), x;
+  const auto capped = rv::SolveJacobiPCG(rv::ExecutionContext(), A, b, x, 1e-12, 5);
+  EXPECT_FALSE(capped.Converged);
+  EXPECT_EQ(capped.Iterations, 5);
+  EXPECT_GT(capped.RelativeResidual, 1e-12);
+  rv::ExecutionContext abort;
+  abort.AbortRequested = [] { return true; };
+  const auto aborted = rv::SolveJacobiPCG(abort, A, b, x, 1e-12, 100);
+  EXPECT_TRUE(aborted.Aborted);
+  EXPECT_FALSE(aborted.Converged);
+}
