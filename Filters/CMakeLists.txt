@@ -3,6 +3,7 @@ set(classes
   vtkCSRBFImplicitFitter
   vtkCSRBFImplicitFunction
   vtkDifferentiableImplicitFunction
+  vtkImplicitCurvature
   vtkImplicitSurfaceSource
   vtkPolynomialImplicitFunction)
 
@@ -11,6 +12,7 @@ set(core_sources
   Core/rvCellGrid.cxx
   Core/rvCSRBFFit.cxx
   Core/rvCSRBFModel.cxx
+  Core/rvCurvature.cxx
   Core/rvJet.cxx
   Core/rvMeshNormals.cxx
   Core/rvPointHierarchy.cxx
@@ -22,6 +24,8 @@ set(core_headers
   Core/rvCellGrid.h
   Core/rvCSRBFFit.h
   Core/rvCSRBFModel.h
+  Core/rvCurvature.h
+  Core/rvDual.h
   Core/rvExecution.h
   Core/rvJet.h
   Core/rvMeshNormals.h

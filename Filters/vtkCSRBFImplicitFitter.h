@@ -76,9 +76,12 @@ public:
   ///@{
   /**
    * Support radius of every level in cell diagonals: sigma_k = SupportFactor * sqrt(3) * h_k
-   * (default 3, range 0.75..8). Measured on a 10^5-vertex ellipsoid (Testing/Cxx, see README): 1.5 gives
-   * a bumpy surface with large curvature errors, 3 gives sub-percent curvature error; larger costs
-   * quadratically more neighbours per centre.
+   * (default 4, range 0.75..8). Measured with the fitted function's curvatures against the analytic
+   * ellipsoid (1, 0.75, 0.5), Regularization 0.1 (TestImplicitCurvature, FittedEllipsoid...):
+   *   163,842 vertices, SupportFactor 3 / 4 / 5: mean relative k error 0.18 % / 0.10 % / 0.06 %,
+   *   mean e_max error 21 % / 10 % / 5.5 % of mean |e_max|, run time 7.3 s / 11.7 s / 17 s;
+   *   40,962 vertices, SupportFactor 2 / 3 / 4: k 0.31 % / 0.17 % / 0.10 %, e_max 22 % / 10 % / 4.9 %.
+   * Cost grows with the square of the factor (neighbours per centre). 4 balances derivative accuracy and cost.
    */
   vtkSetClampMacro(SupportFactor, double, 0.75, 8.0);
   vtkGetMacro(SupportFactor, double);
@@ -112,7 +115,7 @@ protected:
 
   bool UseInputNormals = true;
   int MaximumLevel = 16;
-  double SupportFactor = 3.0;
+  double SupportFactor = 4.0;
   double Regularization = 0.1;
   double SolverTolerance = 1e-7;
   int MaximumIterations = 2000;

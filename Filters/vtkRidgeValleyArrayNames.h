@@ -8,6 +8,10 @@
  *   level, input units), Level (1-based, coarse to fine);
  * - field data CSRBFBaseValue, CSRBFGradientScale, CSRBFKernel, CSRBFFormatVersion, and the per-level
  *   report arrays FitLevel*.
+ *
+ * Curvature output (vtkImplicitCurvature point arrays): Normals, MaxCurvature, MinCurvature,
+ * MaxDirection, MinDirection, MaxCurvatureDerivative, MinCurvatureDerivative, ProjectionDistance, IsValid,
+ * and optionally MaxCurvatureSecondDerivative, MinCurvatureSecondDerivative.
  */
 #ifndef vtkRidgeValleyArrayNames_h
 #define vtkRidgeValleyArrayNames_h
@@ -25,6 +29,17 @@ constexpr const char* Kernel = "CSRBFKernel";
 constexpr const char* FormatVersion = "CSRBFFormatVersion";
 constexpr const char* KernelName = "WendlandC4";
 constexpr int CurrentFormatVersion = 1;
+// Curvature (vtkImplicitCurvature point arrays)
+constexpr const char* MaxCurvature = "MaxCurvature";
+constexpr const char* MinCurvature = "MinCurvature";
+constexpr const char* MaxDirection = "MaxDirection";
+constexpr const char* MinDirection = "MinDirection";
+constexpr const char* MaxCurvatureDerivative = "MaxCurvatureDerivative";
+constexpr const char* MinCurvatureDerivative = "MinCurvatureDerivative";
+constexpr const char* MaxCurvatureSecondDerivative = "MaxCurvatureSecondDerivative";
+constexpr const char* MinCurvatureSecondDerivative = "MinCurvatureSecondDerivative";
+constexpr const char* ProjectionDistance = "ProjectionDistance";
+constexpr const char* IsValid = "IsValid";
 // Fit report (field data, one tuple per level)
 constexpr const char* FitLevelCenters = "FitLevelNumberOfCenters";
 constexpr const char* FitLevelNonZeros = "FitLevelNumberOfNonZeros";

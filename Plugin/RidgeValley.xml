@@ -36,9 +36,9 @@
         <Documentation>Cap on the number of octree levels (default 16). The finest level is chosen automatically to match the point spacing; a lower cap makes the finest level a clustering, i.e. a smoother fit.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="SupportFactor" command="SetSupportFactor"
-                            number_of_elements="1" default_values="3.0" panel_visibility="advanced">
+                            number_of_elements="1" default_values="4.0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.75" max="8.0"/>
-        <Documentation>Support radius of each level in octree-cell diagonals (default 3). Smaller is faster but bumpier; cost grows with its square.</Documentation>
+        <Documentation>Support radius of each level in octree-cell diagonals (default 4). Smaller is faster but bumpier; cost grows with its square.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="Regularization" command="SetRegularization"
                             number_of_elements="1" default_values="0.1" panel_visibility="advanced">

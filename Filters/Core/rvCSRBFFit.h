@@ -25,7 +25,7 @@ namespace rv
  */
 struct CSRBFFitParameters
 {
-  double SupportFactor = 3.0;
+  double SupportFactor = 4.0;
   double Regularization = 0.1;
   int MaximumLevel = 16;
   double FinestLevelOccupancy = 0.5;

@@ -10,6 +10,8 @@ add_executable(RidgeValleyTests
   TestCellGrid.cxx
   TestCSRBFFitter.cxx
   TestCSRBFFunction.cxx
+  TestCurvature.cxx
+  TestImplicitCurvature.cxx
   TestJet.cxx
   TestPointHierarchy.cxx
   TestSparseSolver.cxx

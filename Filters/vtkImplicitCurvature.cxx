@@ -1,0 +1,307 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkImplicitCurvature.h"
+
+#include "rvCSRBFModel.h"
+#include "rvCurvature.h"
+#include "rvPointHierarchy.h"
+#include "vtkCSRBFImplicitFunction.h"
+#include "vtkDifferentiableImplicitFunction.h"
+#include "vtkRidgeValleyArrayNames.h"
+#include "vtkRidgeValleyExecution.h"
+#include "vtkRidgeValleyMesh.h"
+
+#include "vtkDoubleArray.h"
+#include "vtkImplicitFunction.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <cmath>
+#include <limits>
+
+vtkStandardNewMacro(vtkImplicitCurvature);
+vtkCxxSetObjectMacro(vtkImplicitCurvature, ImplicitFunction, vtkImplicitFunction);
+
+namespace names = vtkRidgeValleyArrayNames;
+
+vtkImplicitCurvature::vtkImplicitCurvature()
+  : FitFunction(vtkCSRBFImplicitFunction::New())
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+vtkImplicitCurvature::~vtkImplicitCurvature()
+{
+  this->SetImplicitFunction(nullptr);
+  this->FitFunction->Delete();
+}
+
+vtkMTimeType vtkImplicitCurvature::GetMTime()
+{
+  vtkMTimeType t = this->Superclass::GetMTime();
+  if (this->ImplicitFunction)
+  {
+    t = std::max(t, this->ImplicitFunction->GetMTime());
+  }
+  return t;
+}
+
+int vtkImplicitCurvature::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+namespace
+{
+vtkSmartPointer<vtkDoubleArray> MakeArray(const char* name, int components, vtkIdType n)
+{
+  auto a = vtkSmartPointer<vtkDoubleArray>::New();
+  a->SetName(name);
+  a->SetNumberOfComponents(components);
+  a->SetNumberOfTuples(n);
+  return a;
+}
+} // namespace
+
+int vtkImplicitCurvature::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* fitData = vtkPolyData::GetData(inputVector[1]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  this->NumberOfInvalidPoints = 0;
+  if (!input || input->GetNumberOfPoints() == 0)
+  {
+    vtkErrorMacro("Input mesh has no points.");
+    return 1;
+  }
+
+  // The implicit function: the fit on port 1, else the one set by SetImplicitFunction.
+  vtkImplicitFunction* function = this->ImplicitFunction;
+  if (fitData)
+  {
+    if (this->FitFunctionBuildTime < fitData->GetMTime() || this->FitFunction->GetModel() == nullptr)
+    {
+      if (!this->FitFunction->SetFitData(fitData))
+      {
+        vtkErrorMacro("Input port 1 is not a usable CS-RBF fit (see the error above).");
+        return 1;
+      }
+      this->FitFunctionBuildTime = fitData->GetMTime();
+    }
+    function = this->FitFunction;
+  }
+  if (!function)
+  {
+    vtkErrorMacro("No implicit surface: connect a fit (vtkCSRBFImplicitFitter) to input port 1 or "
+                  "call SetImplicitFunction().");
+    return 1;
+  }
+
+  const vtkIdType n = input->GetNumberOfPoints();
+  const std::vector<double> points = vtkRidgeValleyMesh::GetPoints(input);
+  // Bounding cube of the finite points: its diagonal D scales the tolerances.
+  std::vector<double> finite;
+  finite.reserve(points.size());
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double* p = &points[3 * i];
+    if (std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]))
+    {
+      finite.insert(finite.end(), p, p + 3);
+    }
+  }
+  const rv::BoundingCube cube = rv::ComputeBoundingCube(finite.data(), finite.size() / 3);
+  finite.clear();
+  finite.shrink_to_fit();
+  const double D = cube.Diagonal() > 0.0 ? cube.Diagonal() : 1.0;
+  const double dNormalised = 20.0 * std::sqrt(3.0);
+
+  // How F is differentiated.
+  rv::JetFunction jets;
+  auto* differentiable = vtkDifferentiableImplicitFunction::SafeDownCast(function);
+  auto* csrbf = vtkCSRBFImplicitFunction::SafeDownCast(function);
+  if (csrbf && csrbf->GetModel())
+  {
+    std::shared_ptr<const rv::CSRBFModel> model = csrbf->GetModel();
+    const int level = this->EvaluationLevel > 0 ? this->EvaluationLevel : csrbf->GetEvaluationLevel();
+    jets = [model, level](const double* x, int order, rv::Jet& jet)
+    { model->EvaluateJet(x, order, jet, level); };
+  }
+  else if (differentiable)
+  {
+    jets = [differentiable](const double* x, int order, rv::Jet& jet)
+    { differentiable->EvaluateJet(x, order, jet); };
+  }
+  else
+  {
+    const double h = this->FiniteDifferenceStep * D;
+    jets = [function, h](const double* x, int order, rv::Jet& jet)
+    {
+      auto value = [function](const double* y)
+      {
+        double p[3] = { y[0], y[1], y[2] };
+        return function->FunctionValue(p);
+      };
+      auto gradient = [function](const double* y, double* g)
+      {
+        double p[3] = { y[0], y[1], y[2] };
+        function->FunctionGradient(p, g);
+      };
+      if (order <= 1)
+      {
+        double p[3] = { x[0], x[1], x[2] };
+        jet.Clear();
+        jet.Value = function->FunctionValue(p);
+        function->FunctionGradient(p, jet.Gradient.data());
+        return;
+      }
+      rv::FiniteDifferenceJet(value, gradient, x, h, order, jet);
+    };
+  }
+
+  rv::SurfacePointParameters params;
+  params.Tolerance = this->Precision * D / (dNormalised * dNormalised);
+  params.MaximumIterations = this->MaximumIterations;
+  params.MaximumStep = 0.01 * D;
+  params.MaximumDistance = this->MaximumProjectionDistance * D;
+  params.SecondDerivatives = this->ComputeSecondDerivatives;
+  params.UmbilicTolerance = 1e-9 / D;
+
+  auto normals = MakeArray(names::Normals, 3, n);
+  auto kmax = MakeArray(names::MaxCurvature, 1, n);
+  auto kmin = MakeArray(names::MinCurvature, 1, n);
+  auto tmax = MakeArray(names::MaxDirection, 3, n);
+  auto tmin = MakeArray(names::MinDirection, 3, n);
+  auto emax = MakeArray(names::MaxCurvatureDerivative, 1, n);
+  auto emin = MakeArray(names::MinCurvatureDerivative, 1, n);
+  auto distance = MakeArray(names::ProjectionDistance, 1, n);
+  vtkSmartPointer<vtkDoubleArray> demax, demin;
+  if (this->ComputeSecondDerivatives)
+  {
+    demax = MakeArray(names::MaxCurvatureSecondDerivative, 1, n);
+    demin = MakeArray(names::MinCurvatureSecondDerivative, 1, n);
+  }
+  vtkNew<vtkUnsignedCharArray> valid;
+  valid->SetName(names::IsValid);
+  valid->SetNumberOfTuples(n);
+  vtkNew<vtkPoints> projected;
+  projected->SetDataTypeToDouble();
+  projected->SetNumberOfPoints(this->ProjectPoints ? n : 0);
+
+  // Failure classes, counted per vertex and summarised once.
+  std::vector<unsigned char> failure(n, 0); // 1 non-finite, 2 projection, 3 directions
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  auto body = [&](std::size_t begin, std::size_t end)
+  {
+    for (std::size_t i = begin; i < end; ++i)
+    {
+      const vtkIdType id = static_cast<vtkIdType>(i);
+      const double* v = &points[3 * i];
+      rv::SurfacePoint sp;
+      if (!(std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2])))
+      {
+        failure[i] = 1;
+      }
+      else
+      {
+        sp = rv::EvaluateSurfacePoint(jets, v, params);
+        failure[i] = !sp.Projection.Converged ? 2 : (!sp.Curvature.Valid ? 3 : 0);
+      }
+      const rv::SurfaceCurvature& c = sp.Curvature;
+      const bool haveCurvature = failure[i] == 0 || failure[i] == 3;
+      const bool haveDirections = failure[i] == 0;
+      const double nanVec[3] = { nan, nan, nan };
+      normals->SetTypedTuple(id, haveCurvature ? c.Normal : nanVec);
+      kmax->SetValue(id, haveCurvature ? c.KMax : nan);
+      kmin->SetValue(id, haveCurvature ? c.KMin : nan);
+      tmax->SetTypedTuple(id, haveDirections ? c.TMax : nanVec);
+      tmin->SetTypedTuple(id, haveDirections ? c.TMin : nanVec);
+      emax->SetValue(id, haveDirections ? c.EMax : nan);
+      emin->SetValue(id, haveDirections ? c.EMin : nan);
+      if (demax)
+      {
+        demax->SetValue(id, haveDirections ? c.DEMax : nan);
+        demin->SetValue(id, haveDirections ? c.DEMin : nan);
+      }
+      distance->SetValue(id, failure[i] == 1 ? nan : sp.Projection.Distance);
+      valid->SetValue(id, failure[i] == 0 ? 1 : 0);
+      if (this->ProjectPoints)
+      {
+        projected->SetPoint(id, failure[i] == 0 || failure[i] == 3 ? sp.Projection.Point : v);
+      }
+    }
+  };
+  // Blocks of vertices between progress reports and abort checks (from this thread only).
+  const rv::ExecutionContext ctx = vtkRidgeValleyExecution::Make(this);
+  const std::size_t total = static_cast<std::size_t>(n);
+  const std::size_t block = std::max<std::size_t>(4096, total / 50 + 1);
+  for (std::size_t b = 0; b < total; b += block)
+  {
+    if (ctx.Aborted())
+    {
+      return 1;
+    }
+    ctx.For(b, std::min(total, b + block), 64, body);
+    ctx.ReportProgress(static_cast<double>(std::min(total, b + block)) / total);
+  }
+
+  vtkIdType counts[4] = { 0, 0, 0, 0 };
+  for (unsigned char f : failure)
+  {
+    ++counts[f];
+  }
+  this->NumberOfInvalidPoints = counts[1] + counts[2] + counts[3];
+  if (this->NumberOfInvalidPoints > 0)
+  {
+    vtkWarningMacro(<< this->NumberOfInvalidPoints << " of " << n << " vertices are invalid (IsValid = 0): "
+                    << counts[1] << " with non-finite coordinates, " << counts[2]
+                    << " whose projection onto F = 0 did not converge, " << counts[3]
+                    << " at umbilics (principal directions undefined).");
+  }
+
+  output->ShallowCopy(input);
+  if (this->ProjectPoints)
+  {
+    output->SetPoints(projected);
+  }
+  vtkPointData* pd = output->GetPointData();
+  pd->AddArray(kmax);
+  pd->AddArray(kmin);
+  pd->AddArray(tmax);
+  pd->AddArray(tmin);
+  pd->AddArray(emax);
+  pd->AddArray(emin);
+  if (demax)
+  {
+    pd->AddArray(demax);
+    pd->AddArray(demin);
+  }
+  pd->AddArray(distance);
+  pd->AddArray(valid);
+  pd->SetNormals(normals);
+  return 1;
+}
+
+void vtkImplicitCurvature::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "ImplicitFunction: " << this->ImplicitFunction << "\n";
+  os << indent << "EvaluationLevel: " << this->EvaluationLevel << "\n";
+  os << indent << "Precision: " << this->Precision << "\n";
+  os << indent << "MaximumIterations: " << this->MaximumIterations << "\n";
+  os << indent << "MaximumProjectionDistance: " << this->MaximumProjectionDistance << "\n";
+  os << indent << "ProjectPoints: " << (this->ProjectPoints ? "On" : "Off") << "\n";
+  os << indent << "ComputeSecondDerivatives: " << (this->ComputeSecondDerivatives ? "On" : "Off")
+     << "\n";
+  os << indent << "FiniteDifferenceStep: " << this->FiniteDifferenceStep << "\n";
+}
