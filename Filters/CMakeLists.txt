@@ -5,7 +5,10 @@ set(classes
   vtkDifferentiableImplicitFunction
   vtkImplicitCurvature
   vtkImplicitSurfaceSource
-  vtkPolynomialImplicitFunction)
+  vtkPolynomialImplicitFunction
+  vtkRidgeStrengthFilter
+  vtkRidgeValleyExtractor
+  vtkRidgeValleyLines)
 
 # The VTK-free numerical core: Eigen and the standard library only, tested directly by Testing/Cxx.
 set(core_sources
@@ -14,10 +17,12 @@ set(core_sources
   Core/rvCSRBFModel.cxx
   Core/rvCurvature.cxx
   Core/rvJet.cxx
+  Core/rvLineComparison.cxx
   Core/rvMeshNormals.cxx
   Core/rvPointHierarchy.cxx
   Core/rvPolynomial.cxx
   Core/rvProjection.cxx
+  Core/rvRidgeTracing.cxx
   Core/rvSparseSolver.cxx
   Core/rvWendland.cxx)
 set(core_headers
@@ -28,10 +33,12 @@ set(core_headers
   Core/rvDual.h
   Core/rvExecution.h
   Core/rvJet.h
+  Core/rvLineComparison.h
   Core/rvMeshNormals.h
   Core/rvPointHierarchy.h
   Core/rvPolynomial.h
   Core/rvProjection.h
+  Core/rvRidgeTracing.h
   Core/rvSparseSolver.h
   Core/rvWendland.h)
 

@@ -187,6 +187,7 @@ int vtkCSRBFImplicitFitter::RequestData(
 
   rv::CSRBFFitParameters params;
   params.SupportFactor = this->SupportFactor;
+  params.FinestSupportFactor = this->FinestSupportFactor;
   params.Regularization = this->Regularization;
   params.MaximumLevel = this->MaximumLevel;
   params.SolverTolerance = this->SolverTolerance;
@@ -255,6 +256,7 @@ void vtkCSRBFImplicitFitter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "UseInputNormals: " << (this->UseInputNormals ? "On" : "Off") << "\n";
   os << indent << "MaximumLevel: " << this->MaximumLevel << "\n";
   os << indent << "SupportFactor: " << this->SupportFactor << "\n";
+  os << indent << "FinestSupportFactor: " << this->FinestSupportFactor << "\n";
   os << indent << "Regularization: " << this->Regularization << "\n";
   os << indent << "SolverTolerance: " << this->SolverTolerance << "\n";
   os << indent << "MaximumIterations: " << this->MaximumIterations << "\n";

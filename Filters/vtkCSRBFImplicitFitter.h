@@ -17,13 +17,15 @@
  *
  * The fit: the points' bounding cube (edge a) is subdivided as an octree. Level k = 1..n-1 are the
  * non-empty cells at depth k (cells of edge h_k = a / 2^k), each represented by the centroid of its
- * points and the normalised sum of their normals; level n is the input points themselves. n is the
- * smallest depth at which at least half as many cells as points are occupied (the depth whose cells
- * match the point spacing), capped by MaximumLevel; when the cap applies, level n = MaximumLevel is a
- * clustering too. Levels are fitted bottom-up, F_k = F_{k-1} + sum_i (g_i(x) + lambda_i) phi_k with
- * local linear approximations g_i(x) = s n_i . (x - c_i), Wendland's C^4 kernel of support radius
+ * points nearest to their centroid (a point on the surface) and the normalised sum of their normals;
+ * level n is the input points themselves. n is the smallest depth at which at least half as many cells
+ * as points are occupied (the depth whose cells match the point spacing), capped by MaximumLevel; when
+ * the cap applies, level n = MaximumLevel is a clustering too. Levels are fitted bottom-up, F_k = F_{k-1} + Q_k + sum_i lambda_i phi_i with Q_k the
+ * partition-of-unity blend of the local linear approximations g_i(x) = s n_i . (x - c_i) (see
+ * vtkCSRBFImplicitFunction), Wendland's C^4 kernel of support radius
  * sigma_k = SupportFactor sqrt(3) h_k, and the regularised system (Phi_k + Regularization I) lambda =
- * -F_{k-1}(c) - G_k(c) solved by Jacobi-preconditioned conjugate gradients to SolverTolerance.
+ * -F_{k-1}(c) - Q_k(c) solved by Jacobi-preconditioned conjugate gradients to SolverTolerance.
+ * The finest level's support is FinestSupportFactor times the measured point spacing instead.
  * Internally all scales follow the paper's normalisation (bounding-cube diagonal d = 20 sqrt 3, via
  * the gradient scale s = 20 / a); the function evaluates in the input's own coordinates.
  *
@@ -88,6 +90,18 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Support radius of the finest level (the input points) in units of the measured point spacing s
+   * (one point per s^2 of surface; see rvPointHierarchy.h), default 8, at most 0.9 times the next
+   * coarser level's radius. Tying it to the sampling rather than to the octree cell keeps the ratio
+   * fixed; with the octree cell it varied between 4 and 7.5 spacings from mesh to mesh on the Fig. 5
+   * surface and ridge precision fell to 0.85 at 4.
+   */
+  vtkSetClampMacro(FinestSupportFactor, double, 2.0, 32.0);
+  vtkGetMacro(FinestSupportFactor, double);
+  ///@}
+
+  ///@{
   /// rho of the regularised systems (Phi + rho I), relative to phi(0) = 1 (default 0.1, the paper's).
   vtkSetClampMacro(Regularization, double, 0.0, 100.0);
   vtkGetMacro(Regularization, double);
@@ -116,6 +130,7 @@ protected:
   bool UseInputNormals = true;
   int MaximumLevel = 16;
   double SupportFactor = 4.0;
+  double FinestSupportFactor = 8.0;
   double Regularization = 0.1;
   double SolverTolerance = 1e-7;
   int MaximumIterations = 2000;

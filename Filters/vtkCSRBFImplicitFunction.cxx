@@ -101,6 +101,7 @@ vtkSmartPointer<vtkPolyData> vtkCSRBFImplicitFunction::CreateFitData(const rv::C
   vtkFieldData* fd = fit->GetFieldData();
   AddScalar(fd, names::BaseValue, model.BaseValue);
   AddScalar(fd, names::GradientScale, model.GradientScale);
+  AddScalar(fd, names::BlendFloor, model.BlendFloor);
   AddScalar(fd, names::FormatVersion, names::CurrentFormatVersion);
   vtkNew<vtkStringArray> kernel;
   kernel->SetName(names::Kernel);
@@ -124,13 +125,14 @@ bool vtkCSRBFImplicitFunction::SetFitData(vtkPolyData* fit)
     return false;
   };
   vtkFieldData* fd = fit->GetFieldData();
-  double baseValue = 0.0, gradientScale = 0.0, version = 0.0;
+  double baseValue = 0.0, gradientScale = 0.0, blendFloor = 0.0, version = 0.0;
   if (!ReadScalar(fd, names::BaseValue, baseValue) ||
     !ReadScalar(fd, names::GradientScale, gradientScale) ||
+    !ReadScalar(fd, names::BlendFloor, blendFloor) ||
     !ReadScalar(fd, names::FormatVersion, version))
   {
     return fail(std::string("missing field data ") + names::BaseValue + ", " + names::GradientScale +
-      " or " + names::FormatVersion);
+      ", " + names::BlendFloor + " or " + names::FormatVersion);
   }
   if (static_cast<int>(version) != names::CurrentFormatVersion)
   {
@@ -141,9 +143,10 @@ bool vtkCSRBFImplicitFunction::SetFitData(vtkPolyData* fit)
   {
     return fail(std::string("kernel is not ") + names::KernelName);
   }
-  if (!(gradientScale > 0.0) || !std::isfinite(gradientScale) || !std::isfinite(baseValue))
+  if (!(gradientScale > 0.0) || !std::isfinite(gradientScale) || !std::isfinite(baseValue) ||
+    !(blendFloor > 0.0) || !std::isfinite(blendFloor))
   {
-    return fail("invalid gradient scale or base value");
+    return fail("invalid gradient scale, blend floor or base value");
   }
   vtkPointData* pd = fit->GetPointData();
   vtkDataArray* normals = pd->GetArray(names::Normals);
@@ -205,6 +208,7 @@ bool vtkCSRBFImplicitFunction::SetFitData(vtkPolyData* fit)
   auto model = std::make_shared<rv::CSRBFModel>();
   model->BaseValue = baseValue;
   model->GradientScale = gradientScale;
+  model->BlendFloor = blendFloor;
   for (auto& entry : byLevel)
   {
     LevelData& data = entry.second;

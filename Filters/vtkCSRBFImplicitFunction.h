@@ -7,11 +7,14 @@
  * via Implicit Surface Fitting", SIGGRAPH 2004, Section 2; Ohtake, Belyaev & Seidel, "A multi-scale
  * approach to 3D scattered data interpolation with compactly supported basis functions", SMI 2003):
  *
- * \f[ F(x) = 1 + \sum_{k=1}^{n} \sum_{i \in P_k} \big(s\, n_i \cdot (x - c_i) + \lambda_i\big)\,
- *       \psi\big(\|x - c_i\| / \sigma_k\big) \f]
+ * \f[ F(x) = 1 + \sum_{k=1}^{n} \Big( \frac{\sum_{i \in P_k} g_i(x)\,\phi_i(x)}{\delta + \sum_{j \in P_k}
+ *       \phi_j(x)} + \sum_{i \in P_k} \lambda_i \phi_i(x) \Big), \quad g_i(x) = s\, n_i \cdot (x - c_i),
+ *       \quad \phi_i(x) = \psi(\|x - c_i\| / \sigma_k) \f]
  *
- * with psi Wendland's C^4 function psi_{3,2} normalised to psi(0) = 1, centres c_i with unit normals n_i
- * and coefficients lambda_i per level k, support radius sigma_k, and gradient scale s = 20 / (edge of the
+ * a partition-of-unity blend of local linear approximations plus CS-RBFs per level, with psi Wendland's
+ * C^4 function psi_{3,2} normalised to psi(0) = 1, centres c_i with unit normals n_i and coefficients
+ * lambda_i per level k, support radius sigma_k, blend floor delta (0.01: keeps F C^4 where a level's
+ * support ends), and gradient scale s = 20 / (edge of the
  * input's bounding cube), which makes F equal to the paper's function in its normalised frame (bounding
  * cube diagonal 20 sqrt 3) while it is evaluated in the input's own coordinates.
  *
@@ -20,7 +23,8 @@
  *
  * The function is built from the fit polydata (SetFitData), the format vtkCSRBFImplicitFitter writes:
  * points = centres of all levels (double precision), point arrays Normals, Coefficient, SupportRadius,
- * Level, field data CSRBFBaseValue, CSRBFGradientScale, CSRBFKernel ("WendlandC4"), CSRBFFormatVersion.
+ * Level, field data CSRBFBaseValue, CSRBFGradientScale, CSRBFBlendFloor, CSRBFKernel ("WendlandC4"),
+ * CSRBFFormatVersion.
  * The fitter builds its own function through SetFitData too, so a .vtp written with double precision
  * and read back reproduces F bit for bit.
  *

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkImplicitSurfaceSource.h"
 
+#include "rvProjection.h"
+
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCleanPolyData.h"
@@ -99,6 +101,29 @@ int vtkImplicitSurfaceSource::RequestData(
   }
   mesh->SetPolys(polys);
 
+  if (this->ProjectVertices)
+  {
+    vtkImplicitFunction* f = this->ImplicitFunction;
+    rv::JetFunction jet = [f](const double* x, int, rv::Jet& j)
+    {
+      double p[3] = { x[0], x[1], x[2] };
+      j.Value = f->FunctionValue(p);
+      f->FunctionGradient(p, j.Gradient.data());
+    };
+    const double h = (this->ModelBounds[1] - this->ModelBounds[0]) / this->SampleDimensions[0];
+    vtkNew<vtkPoints> onSurface;
+    onSurface->SetDataTypeToDouble();
+    onSurface->SetNumberOfPoints(mesh->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      mesh->GetPoint(i, p);
+      const rv::ProjectionResult r = rv::ProjectOntoSurface(jet, p, 1e-12 * h, 30, h, 2 * h);
+      onSurface->SetPoint(i, r.Converged ? r.Point : p);
+    }
+    mesh->SetPoints(onSurface);
+  }
+
   if (this->NoiseLevel > 0.0 && mesh->GetNumberOfPoints() > 0)
   {
     double bounds[6];
@@ -133,6 +158,7 @@ void vtkImplicitSurfaceSource::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ImplicitFunction: " << this->ImplicitFunction << "\n";
   os << indent << "SampleDimensions: " << this->SampleDimensions[0] << " "
      << this->SampleDimensions[1] << " " << this->SampleDimensions[2] << "\n";
+  os << indent << "ProjectVertices: " << (this->ProjectVertices ? "On" : "Off") << "\n";
   os << indent << "NoiseLevel: " << this->NoiseLevel << "\n";
   os << indent << "Seed: " << this->Seed << "\n";
 }

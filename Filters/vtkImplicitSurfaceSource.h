@@ -5,7 +5,10 @@
  *
  * Samples the implicit function on a regular grid of SampleDimensions over ModelBounds and extracts the
  * zero level set with flying edges. Every triangle is then oriented so that its normal agrees with the
- * function's gradient (outwards for VTK's F < 0 inside convention), points are merged, and optionally
+ * function's gradient (outwards for VTK's F < 0 inside convention), points are merged. With
+ * ProjectVertices (default on) every vertex is then moved onto F = 0 by Newton steps: flying edges
+ * places vertices by linear interpolation along grid edges, an O(h^2) error that repeats with the grid
+ * period and shows up in third derivatives as ripples; projected vertices make a clean mesh. Optionally
  * each vertex is displaced by Gaussian noise of standard deviation NoiseLevel (relative to the bounding
  * box diagonal of the result) per coordinate, with a fixed Seed for reproducibility.
  *
@@ -42,6 +45,13 @@ public:
   ///@}
 
   ///@{
+  /// Move the vertices onto F = 0 (default on).
+  vtkSetMacro(ProjectVertices, bool);
+  vtkGetMacro(ProjectVertices, bool);
+  vtkBooleanMacro(ProjectVertices, bool);
+  ///@}
+
+  ///@{
   /// Gaussian vertex noise, relative to the bounding diagonal (default 0), and its seed (default 1).
   vtkSetClampMacro(NoiseLevel, double, 0.0, 1.0);
   vtkGetMacro(NoiseLevel, double);
@@ -60,6 +70,7 @@ protected:
   vtkImplicitFunction* ImplicitFunction = nullptr;
   double ModelBounds[6] = { -1.2, 1.2, -1.2, 1.2, -1.2, 1.2 };
   int SampleDimensions[3] = { 64, 64, 64 };
+  bool ProjectVertices = true;
   double NoiseLevel = 0.0;
   int Seed = 1;
 

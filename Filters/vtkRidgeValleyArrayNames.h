@@ -6,12 +6,15 @@
  * Fit output (vtkCSRBFImplicitFitter; the format vtkCSRBFImplicitFunction reads):
  * - point arrays Normals (3 doubles, unit), Coefficient (lambda_i), SupportRadius (sigma of the centre's
  *   level, input units), Level (1-based, coarse to fine);
- * - field data CSRBFBaseValue, CSRBFGradientScale, CSRBFKernel, CSRBFFormatVersion, and the per-level
+ * - field data CSRBFBaseValue, CSRBFGradientScale, CSRBFBlendFloor, CSRBFKernel, CSRBFFormatVersion, and the per-level
  *   report arrays FitLevel*.
  *
  * Curvature output (vtkImplicitCurvature point arrays): Normals, MaxCurvature, MinCurvature,
  * MaxDirection, MinDirection, MaxCurvatureDerivative, MinCurvatureDerivative, ProjectionDistance, IsValid,
  * and optionally MaxCurvatureSecondDerivative, MinCurvatureSecondDerivative.
+ *
+ * Lines: cell arrays FeatureType (1 ridge, 2 valley), Strength, LineId; point arrays Curvature, MeshEdge,
+ * EdgeParameter, Thickness.
  */
 #ifndef vtkRidgeValleyArrayNames_h
 #define vtkRidgeValleyArrayNames_h
@@ -25,6 +28,7 @@ constexpr const char* SupportRadius = "SupportRadius";
 constexpr const char* Level = "Level";
 constexpr const char* BaseValue = "CSRBFBaseValue";
 constexpr const char* GradientScale = "CSRBFGradientScale";
+constexpr const char* BlendFloor = "CSRBFBlendFloor";
 constexpr const char* Kernel = "CSRBFKernel";
 constexpr const char* FormatVersion = "CSRBFFormatVersion";
 constexpr const char* KernelName = "WendlandC4";
@@ -40,6 +44,16 @@ constexpr const char* MaxCurvatureSecondDerivative = "MaxCurvatureSecondDerivati
 constexpr const char* MinCurvatureSecondDerivative = "MinCurvatureSecondDerivative";
 constexpr const char* ProjectionDistance = "ProjectionDistance";
 constexpr const char* IsValid = "IsValid";
+// Lines (vtkRidgeValleyExtractor, vtkRidgeStrengthFilter)
+constexpr const char* FeatureType = "FeatureType"; ///< cell array: 1 ridge, 2 valley
+constexpr const char* Curvature = "Curvature";     ///< point array: k_max (ridges), k_min (valleys)
+constexpr const char* MeshEdge = "MeshEdge";       ///< point array: the crossed mesh edge (-1 -1: junction)
+constexpr const char* EdgeParameter = "EdgeParameter";
+constexpr const char* Strength = "Strength"; ///< cell array: integral of |k| ds over the whole line
+constexpr const char* LineId = "LineId";     ///< cell array: connected line of the polyline
+constexpr const char* Thickness = "Thickness"; ///< point array, for rendering
+constexpr int Ridge = 1;
+constexpr int Valley = 2;
 // Fit report (field data, one tuple per level)
 constexpr const char* FitLevelCenters = "FitLevelNumberOfCenters";
 constexpr const char* FitLevelNonZeros = "FitLevelNumberOfNonZeros";

@@ -40,6 +40,11 @@
         <DoubleRangeDomain name="range" min="0.75" max="8.0"/>
         <Documentation>Support radius of each level in octree-cell diagonals (default 4). Smaller is faster but bumpier; cost grows with its square.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="FinestSupportFactor" command="SetFinestSupportFactor"
+                            number_of_elements="1" default_values="8.0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="2.0" max="32.0"/>
+        <Documentation>Support radius of the finest level (the input points) in units of the measured point spacing (default 8).</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="Regularization" command="SetRegularization"
                             number_of_elements="1" default_values="0.1" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.0" max="100.0"/>

@@ -20,7 +20,8 @@ double SecondsSince(Clock::time_point t0)
 
 /**
  * Assembles Phi + rho I for one level (its centres are already in the model, sorted by bucket) and the
- * right-hand side -F_{k-1}(c_j) - sum_i g_i(c_j) phi_ij. Two passes (count, fill) keep peak memory at
+ * right-hand side -F_{k-1}(c_j) - Q_k(c_j), Q_k the level's partition-of-unity blend of the g_i
+ * (see CSRBFLevel). Two passes (count, fill) keep peak memory at
  * the matrix itself; rows are independent, so threads write disjoint ranges.
  */
 void AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, double rho,
@@ -75,7 +76,7 @@ void AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, 
       {
         const double* x = c + 3 * j;
         std::uint64_t e = A.RowStart[j];
-        double linear = 0.0;
+        double blend = 0.0, density = 0.0;
         level.Grid.ForEachNearbyRange(x,
           [&](std::size_t b, std::size_t end)
           {
@@ -89,15 +90,15 @@ void AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, 
                 A.Columns[e] = static_cast<std::uint32_t>(i);
                 A.Values[e] = static_cast<float>(i == j ? phi + rho : phi);
                 ++e;
-                // g_i(c_j) = s n_i . (c_j - c_i)
-                linear +=
-                  gs * (nrm[3 * i] * u0 + nrm[3 * i + 1] * u1 + nrm[3 * i + 2] * u2) * phi;
+                // g_i(c_j) = s n_i . (c_j - c_i), blended with partition-of-unity weights
+                blend += gs * (nrm[3 * i] * u0 + nrm[3 * i + 1] * u1 + nrm[3 * i + 2] * u2) * phi;
+                density += phi;
               }
             }
           });
         // F_{k-1}: levels 1..k-1 only (this level's coefficients are still zero, but its g_i are not).
         const double previous = k == 0 ? model.BaseValue : model.EvaluateValue(x, k);
-        rhs[j] = -previous - linear;
+        rhs[j] = -previous - blend / (density + model.BlendFloor);
       }
     });
 }
@@ -142,6 +143,7 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
   const int autoDepth = ChooseFinestDepth(tree, n, params.FinestLevelOccupancy);
   const int maxLevel = params.MaximumLevel < 1 ? 1 : params.MaximumLevel;
   const bool capped = autoDepth > maxLevel;
+  result.PointSpacing = EstimatePointSpacing(points, n, 4.0 * cube.CellSize(autoDepth));
   const int numLevels = capped ? maxLevel : autoDepth;
 
   // Progress: each level's share is proportional to its number of centres (its cost).
@@ -172,6 +174,13 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
     report.InputPoints = (k == numLevels - 1) && !capped;
     report.DroppedCenters = dropped[k];
     report.SupportRadius = params.SupportFactor * std::sqrt(3.0) * cube.CellSize(k + 1);
+    if (report.InputPoints && result.PointSpacing > 0.0)
+    {
+      // The finest level follows the measured sampling density, not its octree cell (which can be up
+      // to twice the spacing or half of it); it stays below the next coarser level's support.
+      const double coarser = k > 0 ? result.Levels[k - 1].SupportRadius : report.SupportRadius;
+      report.SupportRadius = std::min(params.FinestSupportFactor * result.PointSpacing, 0.9 * coarser);
+    }
     model.AddLevel(report.SupportRadius, levels[k].Points, levels[k].Normals);
     levels[k] = OrientedPoints(); // the model holds the (sorted) copy now
     report.NumberOfCenters = model.Levels[k].GetNumberOfCenters();

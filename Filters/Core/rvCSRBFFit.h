@@ -18,7 +18,9 @@ namespace rv
  *
  * Levels k = 1..n use the octree of the points' bounding cube (edge a) at depth k, cells of edge
  * h_k = a / 2^k. Level k's support radius is sigma_k = SupportFactor * sqrt(3) * h_k, i.e. SupportFactor
- * cell diagonals. The finest level n is the input points themselves, and n is the smallest depth at
+ * cell diagonals. The finest level n is the input points themselves, with support radius
+ * FinestSupportFactor * s, s the measured point spacing (EstimatePointSpacing), at most 0.9 sigma_{n-1};
+ * n is the smallest depth at
  * which at least FinestLevelOccupancy * N cells are occupied (the depth whose cells match the point
  * spacing), capped at MaximumLevel; when the cap applies, every level including the last is a
  * clustering and the input is never interpolated directly.
@@ -26,6 +28,7 @@ namespace rv
 struct CSRBFFitParameters
 {
   double SupportFactor = 4.0;
+  double FinestSupportFactor = 8.0;
   double Regularization = 0.1;
   int MaximumLevel = 16;
   double FinestLevelOccupancy = 0.5;
@@ -56,6 +59,7 @@ struct CSRBFFitResult
   std::string Error;
   CSRBFModel Model;
   BoundingCube Cube;
+  double PointSpacing = 0.0; ///< median nearest-neighbour distance of the input points
   std::vector<CSRBFLevelReport> Levels;
   double Seconds = 0.0;
 };
@@ -64,9 +68,10 @@ struct CSRBFFitResult
  * Fits F = 1 + sum_k O_k to n points with unit normals (xyz interleaved), bottom-up: level k's
  * coefficients solve
  *
- *   (Phi_k + rho I) lambda = -F_{k-1}(c_j) - sum_i g_i(c_j) phi_ij,   (Phi_k)_ji = psi(|c_j - c_i| / sigma_k)
+ *   (Phi_k + rho I) lambda = -F_{k-1}(c_j) - Q_k(c_j),   (Phi_k)_ji = psi(|c_j - c_i| / sigma_k)
  *
- * by Jacobi-preconditioned CG, so that F_k(c_j) = -rho lambda_j ~ 0 at the level's centres. Points and
+ * with Q_k the partition-of-unity blend of the level's local linear approximations (CSRBFLevel), by
+ * Jacobi-preconditioned CG, so that F_k(c_j) = -rho lambda_j ~ 0 at the level's centres. Points and
  * normals must be finite and the normals unit length and consistently oriented (outwards); the caller
  * validates input (the VTK filter does). Work runs through ctx (threads, progress, abort).
  */

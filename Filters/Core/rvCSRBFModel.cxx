@@ -51,6 +51,7 @@ double CSRBFModel::EvaluateValue(const double x[3], int numLevels) const
     const double* c = level.Centers.data();
     const double* nrm = level.Normals.data();
     const double* lambda = level.Coefficients.data();
+    double blend = 0.0, density = 0.0, rbf = 0.0;
     level.Grid.ForEachNearbyRange(x,
       [&](std::size_t begin, std::size_t end)
       {
@@ -60,12 +61,16 @@ double CSRBFModel::EvaluateValue(const double x[3], int numLevels) const
           const double r2 = u0 * u0 + u1 * u1 + u2 * u2;
           if (r2 < sigma2)
           {
-            const double w = (gs * nrm[3 * i]) * u0 + (gs * nrm[3 * i + 1]) * u1 +
-              (gs * nrm[3 * i + 2]) * u2 + lambda[i];
-            value += w * WendlandC4::Value(std::sqrt(r2) * invSigma);
+            const double phi = WendlandC4::Value(std::sqrt(r2) * invSigma);
+            const double g = (gs * nrm[3 * i]) * u0 + (gs * nrm[3 * i + 1]) * u1 +
+              (gs * nrm[3 * i + 2]) * u2;
+            blend += g * phi;
+            density += 1.0 * phi;
+            rbf += lambda[i] * phi;
           }
         }
       });
+    value += blend * (1.0 / (density + this->BlendFloor)) + rbf;
   }
   return value + this->BaseValue;
 }
@@ -79,6 +84,7 @@ void CSRBFModel::AccumulateLevel(int k, const double x[3], int order, Jet& acc) 
   const double* c = level.Centers.data();
   const double* nrm = level.Normals.data();
   const double* lambda = level.Coefficients.data();
+  Jet blend, density, rbf, phi;
   level.Grid.ForEachNearbyRange(x,
     [&](std::size_t begin, std::size_t end)
     {
@@ -88,11 +94,24 @@ void CSRBFModel::AccumulateLevel(int k, const double x[3], int order, Jet& acc) 
         const double r2 = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
         if (r2 < sigma2)
         {
+          KernelJetInRange(u, r2, invSigma, order, phi);
           const double m[3] = { gs * nrm[3 * i], gs * nrm[3 * i + 1], gs * nrm[3 * i + 2] };
-          AccumulateLinearTerm(u, r2, invSigma, m, lambda[i], order, acc);
+          AccumulateLinearTimesKernel(u, m, phi, order, blend);
+          AccumulateScaled(1.0, phi, order, density);
+          AccumulateScaled(lambda[i], phi, order, rbf);
         }
       }
     });
+  density.Value += this->BlendFloor;
+  Jet q;
+  QuotientJet(blend, density, order, q);
+  // acc += q + rbf, value summed as (q + rbf) to match EvaluateValue.
+  const double value = q.Value + rbf.Value;
+  q.Value = 0.0;
+  rbf.Value = 0.0;
+  AccumulateScaled(1.0, q, order, acc);
+  AccumulateScaled(1.0, rbf, order, acc);
+  acc.Value += value;
 }
 
 void CSRBFModel::EvaluateJet(const double x[3], int order, Jet& jet, int numLevels) const

@@ -13,12 +13,19 @@ namespace rv
 
 /**
  * One level k of the fit: centres c_i with unit normals n_i, coefficients lambda_i and a common support
- * radius sigma_k. Its contribution is
+ * radius sigma_k. Its contribution is a partition-of-unity blend of the local linear approximations
+ * g_i(x) = s n_i . (x - c_i) plus a sum of CS-RBFs (the paper's Section 2):
  *
- *   O_k(x) = sum_i (s n_i . (x - c_i) + lambda_i) psi(|x - c_i| / sigma_k)
+ *   O_k(x) = sum_i g_i(x) phi_i(x) / (delta + sum_j phi_j(x))  +  sum_i lambda_i phi_i(x),
+ *   phi_i(x) = psi(|x - c_i| / sigma_k),
  *
- * with psi the normalised Wendland C^4 kernel (rvWendland.h) and s the model's GradientScale. Centres
- * are kept sorted by grid bucket (see CellGrid), which is the order in which they are stored and written.
+ * with psi the normalised Wendland C^4 kernel (rvWendland.h), s the model's GradientScale and delta the
+ * model's BlendFloor. The normalised blend reproduces a plane exactly whatever the sampling, which an
+ * unnormalised sum (g_i + lambda_i) phi_i does not: its weight follows the local point density, and
+ * irregular sampling then shows up as ripples in the third derivatives. delta (small against the
+ * dozens of overlapping kernels near the data) keeps O_k C^4 where the level's support ends, instead of
+ * jumping from ~g to 0. Centres are kept sorted by grid bucket (see CellGrid), the order in which they
+ * are stored and written.
  */
 struct CSRBFLevel
 {
@@ -47,6 +54,7 @@ class CSRBFModel
 public:
   double BaseValue = 1.0;
   double GradientScale = 1.0;
+  double BlendFloor = 0.01;
   std::vector<CSRBFLevel> Levels;
 
   /**

@@ -1,5 +1,7 @@
 #include "rvPointHierarchy.h"
 
+#include "rvCellGrid.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -50,6 +52,53 @@ BoundingCube ComputeBoundingCube(const double* points, std::size_t n)
     cube.Origin[a] = 0.5 * (lo[a] + hi[a]) - 0.5 * edge;
   }
   return cube;
+}
+
+double EstimatePointSpacing(const double* points, std::size_t n, double radius, std::size_t maxSamples)
+{
+  if (n < 2 || !(radius > 0.0))
+  {
+    return 0.0;
+  }
+  CellGrid grid;
+  const std::vector<std::size_t> order = grid.Build(points, n, radius);
+  std::vector<double> sorted(3 * n);
+  for (std::size_t j = 0; j < n; ++j)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      sorted[3 * j + a] = points[3 * order[j] + a];
+    }
+  }
+  const std::size_t stride = std::max<std::size_t>(1, n / std::max<std::size_t>(1, maxSamples));
+  const double r2 = radius * radius;
+  std::vector<double> spacing;
+  for (std::size_t p = 0; p < n; p += stride)
+  {
+    const double* x = points + 3 * p;
+    std::size_t count = 0;
+    grid.ForEachNearbyRange(x,
+      [&](std::size_t b, std::size_t e)
+      {
+        for (std::size_t j = b; j < e; ++j)
+        {
+          const double* y = &sorted[3 * j];
+          const double d2 =
+            (x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) + (x[2] - y[2]) * (x[2] - y[2]);
+          count += d2 < r2 ? 1 : 0;
+        }
+      });
+    if (count >= 4) // the point itself and at least three neighbours: a surface patch
+    {
+      spacing.push_back(radius * std::sqrt(3.14159265358979323846 / static_cast<double>(count)));
+    }
+  }
+  if (spacing.empty())
+  {
+    return 0.0;
+  }
+  std::nth_element(spacing.begin(), spacing.begin() + spacing.size() / 2, spacing.end());
+  return spacing[spacing.size() / 2];
 }
 
 namespace
@@ -143,9 +192,28 @@ OrientedPoints PointOctree::Cluster(
     }
     else
     {
+      // Representative: the cell's input point nearest to the centroid (on the surface, unlike the
+      // centroid, which a curved surface puts inside by ~h^2 kappa).
+      std::size_t best = this->Order[begin];
+      double bestD2 = std::numeric_limits<double>::max();
+      for (std::size_t j = begin; j < end; ++j)
+      {
+        const std::size_t p = this->Order[j];
+        double d2 = 0.0;
+        for (int a = 0; a < 3; ++a)
+        {
+          const double d = points[3 * p + a] - c[a] / count;
+          d2 += d * d;
+        }
+        if (d2 < bestD2)
+        {
+          bestD2 = d2;
+          best = p;
+        }
+      }
       for (int a = 0; a < 3; ++a)
       {
-        out.Points.push_back(c[a] / count);
+        out.Points.push_back(points[3 * best + a]);
         out.Normals.push_back(s[a] / len);
       }
     }

@@ -45,8 +45,10 @@ public:
   std::size_t CountOccupiedCells(int depth) const;
 
   /**
-   * One representative per non-empty cell of depth d: the centroid of the cell's points and the
-   * normalised sum of their normals. A cell whose normals nearly cancel (|sum| < 0.1 count, e.g. the
+   * One representative per non-empty cell of depth d: the cell's input point nearest to the centroid of
+   * its points (a point on the surface: the centroid of a curved patch lies inside it by ~h^2 kappa / 8,
+   * a pseudo-random offset from cell to cell that every finer level would have to undo, which shows up
+   * as noise in third derivatives), with the normalised sum of the cell's normals. A cell whose normals nearly cancel (|sum| < 0.1 count, e.g. the
    * two sheets of a thin plate) has no reliable orientation and is left out; `dropped` counts them.
    */
   OrientedPoints Cluster(const double* points, const double* normals, int depth,
@@ -59,6 +61,17 @@ private:
 
 /// The cube for a point set; Edge == 0 when all points coincide (or n == 0).
 BoundingCube ComputeBoundingCube(const double* points, std::size_t n);
+
+/**
+ * Sampling spacing of a point set sampled from a surface: s such that the surface carries one point per
+ * s^2 of area, estimated at a deterministic subsample of at most `maxSamples` points (every
+ * (n / maxSamples)-th) from the number c of points within `radius` (a disc of area pi r^2 on the
+ * surface): s = r sqrt(pi / c); the median over the samples. Counting neighbours in a disc, unlike
+ * nearest-neighbour distances, is insensitive to the very short edges of marching-cubes meshes.
+ * Samples with fewer than three neighbours are ignored; returns 0 when none has enough.
+ */
+double EstimatePointSpacing(
+  const double* points, std::size_t n, double radius, std::size_t maxSamples = 20000);
 
 } // namespace rv
 

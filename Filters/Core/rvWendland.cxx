@@ -80,72 +80,135 @@ void KernelJet(const double u[3], double sigma, int order, Jet& phi)
   FillKernelTensors(k, u, uhat, r, order, phi);
 }
 
-void AccumulateLinearTerm(
-  const double u[3], double r2, double invSigma, const double m[3], double lambda, int order, Jet& acc)
+void KernelJetInRange(const double u[3], double r2, double invSigma, int order, Jet& phi)
 {
   const double r = std::sqrt(r2);
-  const double s = r * invSigma;
   RadialCoefficients k;
-  k.Compute(s, invSigma, order);
-  const double w = m[0] * u[0] + m[1] * u[1] + m[2] * u[2] + lambda;
-  acc.Value += w * k.Phi;
+  k.Compute(r * invSigma, invSigma, order);
+  double uhat[3] = { 0.0, 0.0, 0.0 };
+  if (order >= 3 && r > 0.0)
+  {
+    const double inv = 1.0 / r;
+    for (int a = 0; a < 3; ++a)
+    {
+      uhat[a] = u[a] * inv;
+    }
+  }
+  FillKernelTensors(k, u, uhat, r, order, phi);
+}
+
+void AccumulateLinearTimesKernel(const double u[3], const double m[3], const Jet& phi, int order, Jet& acc)
+{
+  const double g = m[0] * u[0] + m[1] * u[1] + m[2] * u[2];
+  acc.Value += g * phi.Value;
   if (order < 1)
   {
     return;
   }
-  // phi_a = A u_a
-  double pa[3];
   for (int a = 0; a < 3; ++a)
   {
-    pa[a] = k.A * u[a];
-    acc.Gradient[a] += m[a] * k.Phi + w * pa[a];
+    acc.Gradient[a] += m[a] * phi.Value + g * phi.Gradient[a];
   }
   if (order < 2)
   {
     return;
   }
-  double pab[6];
   for (int i = 0; i < 6; ++i)
   {
     const int a = Sym2Indices[i][0], b = Sym2Indices[i][1];
-    pab[i] = (a == b ? k.A : 0.0) + k.B * u[a] * u[b];
-    acc.Hessian[i] += w * pab[i] + m[a] * pa[b] + m[b] * pa[a];
+    acc.Hessian[i] += g * phi.Hessian[i] + m[a] * phi.Gradient[b] + m[b] * phi.Gradient[a];
   }
   if (order < 3)
   {
     return;
   }
-  // C u_a u_b u_c = (C r) u_a u_b u_c / r; it vanishes at r = 0.
-  const double c3 = r > 0.0 ? k.Cr / r : 0.0;
-  double pabc[10];
   for (int i = 0; i < 10; ++i)
   {
     const int a = Sym3Indices[i][0], b = Sym3Indices[i][1], c = Sym3Indices[i][2];
-    const double iso = (a == b ? u[c] : 0.0) + (a == c ? u[b] : 0.0) + (b == c ? u[a] : 0.0);
-    pabc[i] = k.B * iso + c3 * u[a] * u[b] * u[c];
-    acc.Third[i] += w * pabc[i] + m[a] * pab[Sym2(b, c)] + m[b] * pab[Sym2(a, c)] +
-      m[c] * pab[Sym2(a, b)];
+    acc.Third[i] += g * phi.Third[i] + m[a] * phi.Hessian[Sym2(b, c)] +
+      m[b] * phi.Hessian[Sym2(a, c)] + m[c] * phi.Hessian[Sym2(a, b)];
   }
   if (order < 4)
   {
     return;
   }
-  Jet phi;
-  double uhat[3] = { 0.0, 0.0, 0.0 };
-  if (r > 0.0)
-  {
-    for (int a = 0; a < 3; ++a)
-    {
-      uhat[a] = u[a] / r;
-    }
-  }
-  FillKernelTensors(k, u, uhat, r, 4, phi);
   for (int i = 0; i < 15; ++i)
   {
     const int a = Sym4Indices[i][0], b = Sym4Indices[i][1], c = Sym4Indices[i][2],
               d = Sym4Indices[i][3];
-    acc.Fourth[i] += w * phi.Fourth[i] + m[a] * pabc[Sym3(b, c, d)] + m[b] * pabc[Sym3(a, c, d)] +
-      m[c] * pabc[Sym3(a, b, d)] + m[d] * pabc[Sym3(a, b, c)];
+    acc.Fourth[i] += g * phi.Fourth[i] + m[a] * phi.Third[Sym3(b, c, d)] +
+      m[b] * phi.Third[Sym3(a, c, d)] + m[c] * phi.Third[Sym3(a, b, d)] +
+      m[d] * phi.Third[Sym3(a, b, c)];
+  }
+}
+
+void AccumulateScaled(double w, const Jet& jet, int order, Jet& acc)
+{
+  acc.Value += w * jet.Value;
+  if (order >= 1)
+    for (int i = 0; i < 3; ++i)
+      acc.Gradient[i] += w * jet.Gradient[i];
+  if (order >= 2)
+    for (int i = 0; i < 6; ++i)
+      acc.Hessian[i] += w * jet.Hessian[i];
+  if (order >= 3)
+    for (int i = 0; i < 10; ++i)
+      acc.Third[i] += w * jet.Third[i];
+  if (order >= 4)
+    for (int i = 0; i < 15; ++i)
+      acc.Fourth[i] += w * jet.Fourth[i];
+}
+
+void QuotientJet(const Jet& N, const Jet& S, int order, Jet& Q)
+{
+  Q.Clear();
+  const double inv = 1.0 / S.Value;
+  Q.Value = N.Value * inv;
+  if (order < 1)
+  {
+    return;
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    Q.Gradient[a] = (N.Gradient[a] - Q.Value * S.Gradient[a]) * inv;
+  }
+  if (order < 2)
+  {
+    return;
+  }
+  for (int i = 0; i < 6; ++i)
+  {
+    const int a = Sym2Indices[i][0], b = Sym2Indices[i][1];
+    Q.Hessian[i] = (N.Hessian[i] - Q.Gradient[a] * S.Gradient[b] - Q.Gradient[b] * S.Gradient[a] -
+                     Q.Value * S.Hessian[i]) *
+      inv;
+  }
+  if (order < 3)
+  {
+    return;
+  }
+  for (int i = 0; i < 10; ++i)
+  {
+    const int a = Sym3Indices[i][0], b = Sym3Indices[i][1], c = Sym3Indices[i][2];
+    const double t2 = Q.H(a, b) * S.Gradient[c] + Q.H(a, c) * S.Gradient[b] + Q.H(b, c) * S.Gradient[a];
+    const double t1 = Q.Gradient[a] * S.H(b, c) + Q.Gradient[b] * S.H(a, c) + Q.Gradient[c] * S.H(a, b);
+    Q.Third[i] = (N.Third[i] - t2 - t1 - Q.Value * S.Third[i]) * inv;
+  }
+  if (order < 4)
+  {
+    return;
+  }
+  for (int i = 0; i < 15; ++i)
+  {
+    const int a = Sym4Indices[i][0], b = Sym4Indices[i][1], c = Sym4Indices[i][2],
+              d = Sym4Indices[i][3];
+    const double t3 = Q.T(a, b, c) * S.Gradient[d] + Q.T(a, b, d) * S.Gradient[c] +
+      Q.T(a, c, d) * S.Gradient[b] + Q.T(b, c, d) * S.Gradient[a];
+    const double t2 = Q.H(a, b) * S.H(c, d) + Q.H(a, c) * S.H(b, d) + Q.H(a, d) * S.H(b, c) +
+      Q.H(b, c) * S.H(a, d) + Q.H(b, d) * S.H(a, c) + Q.H(c, d) * S.H(a, b);
+    const double t1 = Q.Gradient[a] * S.T(b, c, d) + Q.Gradient[b] * S.T(a, c, d) +
+      Q.Gradient[c] * S.T(a, b, d) + Q.Gradient[d] * S.T(a, b, c);
+    Q.Fourth[i] = (N.Fourth[i] - t3 - t2 - t1 - Q.Value * S.Fourth[i]) * inv;
   }
 }
 

@@ -113,29 +113,41 @@ struct RadialCoefficients
 
 /**
  * Derivatives of phi_sigma(|u|) with respect to x (u = x - c) up to `order` (0..4), written to `phi`.
- * Zero outside the support. Reference implementation used by tests and by AccumulateLinearTerm.
+ * Zero outside the support.
  */
 void KernelJet(const double u[3], double sigma, int order, Jet& phi);
 
 /**
- * Adds the derivatives (up to `order`) of one CS-RBF term of a level,
- *
- *   (g(x) + lambda) phi_sigma(|x - c|),   g(x) = m . (x - c),
- *
- * to `acc`, where u = x - c and m is the gradient of the local linear approximation (the centre's unit
- * normal times the fit's gradient scale). With w = g + lambda and grad g = m, Leibniz gives
- *
- *   value  w phi
- *   a      m_a phi + w phi_a
- *   ab     w phi_ab + m_a phi_b + m_b phi_a
- *   abc    w phi_abc + m_a phi_bc + m_b phi_ac + m_c phi_ab
- *   abcd   w phi_abcd + m_a phi_bcd + m_b phi_acd + m_c phi_abd + m_d phi_abc.
- *
- * `r2` is |u|^2 (already computed by the caller's range test) and `invSigma` is 1/sigma; the caller
- * guarantees r2 < sigma^2.
+ * Derivatives of phi_sigma(|u|) (u = x - c) up to `order`, for the hot loop: r2 = |u|^2 < sigma^2 is
+ * guaranteed by the caller, invSigma = 1 / sigma. Same values as KernelJet.
  */
-void AccumulateLinearTerm(
-  const double u[3], double r2, double invSigma, const double m[3], double lambda, int order, Jet& acc);
+void KernelJetInRange(const double u[3], double r2, double invSigma, int order, Jet& phi);
+
+/**
+ * Adds g(x) phi(x) with g(x) = m . u (a local linear approximation, u = x - c, grad g = m) to `acc`,
+ * given phi's jet, by Leibniz' rule (grad^2 g = 0):
+ *
+ *   value  g phi
+ *   a      m_a phi + g phi_a
+ *   ab     g phi_ab + m_a phi_b + m_b phi_a
+ *   abc    g phi_abc + m_a phi_bc + m_b phi_ac + m_c phi_ab
+ *   abcd   g phi_abcd + m_a phi_bcd + m_b phi_acd + m_c phi_abd + m_d phi_abc.
+ */
+void AccumulateLinearTimesKernel(const double u[3], const double m[3], const Jet& phi, int order, Jet& acc);
+
+/// acc += w * jet (orders up to `order`).
+void AccumulateScaled(double w, const Jet& jet, int order, Jet& acc);
+
+/**
+ * The jet of the quotient Q = N / S up to `order`, from the jets of N and S (S > 0), by solving
+ * N = Q S order by order with Leibniz' rule:
+ *   Q_a    = (N_a - Q S_a) / S
+ *   Q_ab   = (N_ab - Q_a S_b - Q_b S_a - Q S_ab) / S
+ *   Q_abc  = (N_abc - [Q_ab S_c]_3 - [Q_a S_bc]_3 - Q S_abc) / S
+ *   Q_abcd = (N_abcd - [Q_abc S_d]_4 - [Q_ab S_cd]_6 - [Q_a S_bcd]_4 - Q S_abcd) / S
+ * where [.]_k sums the k distinct index assignments.
+ */
+void QuotientJet(const Jet& N, const Jet& S, int order, Jet& Q);
 
 } // namespace rv
 

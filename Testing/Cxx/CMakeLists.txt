@@ -7,6 +7,8 @@ include(GoogleTest)
 add_executable(RidgeValleyTests
   rvTestMain.cxx
   rvTestUtilities.cxx
+  rvRidgeAccuracy.cxx
+  TestRidgeAccuracy.cxx
   TestCellGrid.cxx
   TestCSRBFFitter.cxx
   TestCSRBFFunction.cxx

@@ -92,9 +92,11 @@ TEST_F(CSRBFFunctionTest, AnalyticDerivativesMatchFiniteDifferences)
         for (int c = 0; c < 3; ++c)
         {
           EXPECT_NEAR((jp.H(b, c) - jm.H(b, c)) / (2 * h), j.T(a, b, c), 1e-4 * (1 + std::abs(j.T(a, b, c))));
+          // Some points are kernel centres, where the 5th derivative of the C^4 kernel jumps: the
+          // central difference of the 3rd derivatives is then only O(h) accurate.
           for (int d = 0; d < 3; ++d)
             EXPECT_NEAR((jp.T(b, c, d) - jm.T(b, c, d)) / (2 * h), j.Q(a, b, c, d),
-              1e-3 * (1 + std::abs(j.Q(a, b, c, d))));
+              1e-2 * (1 + std::abs(j.Q(a, b, c, d))));
         }
       }
     }

@@ -193,11 +193,10 @@ TEST_F(ImplicitCurvatureTest, FittedEllipsoidReproducesAnalyticCurvaturesAndDeri
             << fitter->GetImplicitFunction()->GetNumberOfLevels() << " levels): k relative error mean "
             << meanRelK << " max " << maxRelK << "; e_max error mean " << sumAbsE / count << " max "
             << maxAbsE << " (mean |e_max| " << sumE / count << ", relative " << relE << ")\n";
-  // Measured with the defaults (SupportFactor 4, Regularization 0.1): k mean 1.0e-3, max 9.3e-3;
-  // e_max 10.4 % of mean |e_max|.
-  EXPECT_LT(meanRelK, 2e-3);
-  EXPECT_LT(maxRelK, 2e-2);
-  EXPECT_LT(relE, 0.15);
+  // Measured with the defaults: k mean 2.0e-4, max 1.8e-3; e_max 1.4 % of mean |e_max|.
+  EXPECT_LT(meanRelK, 5e-4);
+  EXPECT_LT(maxRelK, 5e-3);
+  EXPECT_LT(relE, 0.03);
 }
 
 TEST_F(ImplicitCurvatureTest, FlippedOrientationSwapsMaxAndMin)

@@ -110,30 +110,59 @@ TEST(WendlandTest, KernelJetAtCentreIsIsotropic)
   CheckAgainstFiniteDifferences(eval, zero, 1e-5, 1e-4);
 }
 
-TEST(WendlandTest, LinearTermMatchesFiniteDifferences)
+TEST(WendlandTest, LinearTimesKernelMatchesFiniteDifferences)
 {
-  const double sigma = 2.3, lambda = -0.37;
+  const double sigma = 2.3;
   const double m[3] = { 0.2, -0.5, 0.9 };
   auto eval = [&](const double* x, rv::Jet& j)
   {
     j.Clear();
     const double r2 = x[0] * x[0] + x[1] * x[1] + x[2] * x[2];
     if (r2 < sigma * sigma)
-      rv::AccumulateLinearTerm(x, r2, 1.0 / sigma, m, lambda, 4, j);
+    {
+      rv::Jet phi;
+      rv::KernelJetInRange(x, r2, 1.0 / sigma, 4, phi);
+      rv::AccumulateLinearTimesKernel(x, m, phi, 4, j);
+    }
   };
   const double points[][3] = { { 0.4, -0.3, 1.1 }, { -1.0, 0.7, 0.2 }, { 1e-3, 2e-3, -1e-3 } };
   for (const auto& p : points)
   {
     CheckAgainstFiniteDifferences(eval, p, 1e-5, 5e-5);
   }
-  // The accumulated term equals the product rule over KernelJet.
+  // The fast in-range kernel equals the reference KernelJet.
   const double x[3] = { 0.4, -0.3, 1.1 };
-  rv::Jet term, phi;
-  eval(x, term);
-  rv::KernelJet(x, sigma, 4, phi);
-  const double w = m[0] * x[0] + m[1] * x[1] + m[2] * x[2] + lambda;
-  EXPECT_NEAR(term.Value, w * phi.Value, 1e-14);
-  EXPECT_NEAR(term.Gradient[1], m[1] * phi.Value + w * phi.Gradient[1], 1e-13);
+  rv::Jet a, b;
+  rv::KernelJet(x, sigma, 4, a);
+  rv::KernelJetInRange(x, x[0] * x[0] + x[1] * x[1] + x[2] * x[2], 1.0 / sigma, 4, b);
+  for (int i = 0; i < 15; ++i)
+    EXPECT_NEAR(a.Fourth[i], b.Fourth[i], 1e-12 * (1 + std::abs(a.Fourth[i])));
+  EXPECT_EQ(a.Value, b.Value);
+}
+
+TEST(WendlandTest, QuotientJetMatchesFiniteDifferences)
+{
+  // Q = N / S for two polynomials with S > 0 near the test point.
+  rv::Polynomial N, S;
+  N.AddTerm(1.0, 3, 1, 0);
+  N.AddTerm(-2.0, 0, 2, 2);
+  N.AddTerm(0.5, 1, 0, 0);
+  S.AddTerm(2.0, 0, 0, 0);
+  S.AddTerm(0.3, 2, 0, 0);
+  S.AddTerm(0.2, 1, 1, 1);
+  S.AddTerm(0.4, 0, 0, 4);
+  auto eval = [&](const double* x, rv::Jet& q)
+  {
+    rv::Jet n, s;
+    N.EvaluateJet(x, 4, n);
+    S.EvaluateJet(x, 4, s);
+    rv::QuotientJet(n, s, 4, q);
+  };
+  const double x[3] = { 0.3, -0.7, 0.5 };
+  CheckAgainstFiniteDifferences(eval, x, 1e-5, 1e-5);
+  rv::Jet q;
+  eval(x, q);
+  EXPECT_NEAR(q.Value, N.Evaluate(x) / S.Evaluate(x), 1e-15);
 }
 
 TEST(PolynomialTest, JetMatchesFiniteDifferences)

@@ -1,0 +1,398 @@
+#include "rvRidgeTracing.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace rv
+{
+
+namespace
+{
+/// Unique undirected edges of a triangle list, and for each triangle its three edge ids
+/// (edge q of triangle t joins corners q and (q + 1) % 3).
+struct EdgeTable
+{
+  std::vector<std::int64_t> A, B;       ///< end points, A < B
+  std::vector<std::int64_t> TriangleEdges; ///< 3 per triangle
+  std::vector<std::uint32_t> TriangleCount; ///< number of triangles per edge
+};
+
+EdgeTable BuildEdges(const std::int64_t* tris, std::size_t numTriangles)
+{
+  EdgeTable t;
+  const std::size_t m = 3 * numTriangles;
+  std::vector<std::pair<std::int64_t, std::int64_t>> keys(m);
+  for (std::size_t i = 0; i < numTriangles; ++i)
+  {
+    for (int q = 0; q < 3; ++q)
+    {
+      std::int64_t a = tris[3 * i + q], b = tris[3 * i + (q + 1) % 3];
+      if (a > b)
+      {
+        std::swap(a, b);
+      }
+      keys[3 * i + q] = { a, b };
+    }
+  }
+  std::vector<std::size_t> order(m);
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  std::sort(order.begin(), order.end(),
+    [&keys](std::size_t x, std::size_t y) { return keys[x] < keys[y]; });
+  t.TriangleEdges.assign(m, -1);
+  for (std::size_t j = 0; j < m; ++j)
+  {
+    if (j == 0 || keys[order[j]] != keys[order[j - 1]])
+    {
+      t.A.push_back(keys[order[j]].first);
+      t.B.push_back(keys[order[j]].second);
+      t.TriangleCount.push_back(0);
+    }
+    t.TriangleEdges[order[j]] = static_cast<std::int64_t>(t.A.size() - 1);
+    ++t.TriangleCount.back();
+  }
+  return t;
+}
+
+double Dot3(const double* a, const double* b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+/// A crossing candidate on one edge for one class.
+struct Crossing
+{
+  bool Found = false;
+  double S = 0.0; ///< parameter from A to B
+  double K = 0.0;
+};
+
+Crossing TestEdge(const RidgeInput& in, const RidgeParameters& p, const std::vector<unsigned char>& usable,
+  std::int64_t v1, std::int64_t v2, bool ridge)
+{
+  Crossing c;
+  if (!usable[v1] || !usable[v2])
+  {
+    return c;
+  }
+  const double* K = ridge ? in.KMax : in.KMin;
+  const double* Kother = ridge ? in.KMin : in.KMax;
+  const double* T = ridge ? in.TMax : in.TMin;
+  const double* E = ridge ? in.EMax : in.EMin;
+  const double* DE = ridge ? in.DEMax : in.DEMin;
+  // Condition (3), dominance part.
+  for (std::int64_t v : { v1, v2 })
+  {
+    if (ridge ? !(K[v] > std::abs(Kother[v])) : !(K[v] < -std::abs(Kother[v])))
+    {
+      return c;
+    }
+  }
+  const double* t1 = T + 3 * v1;
+  double t2[3] = { T[3 * v2], T[3 * v2 + 1], T[3 * v2 + 2] };
+  const double e1 = E[v1];
+  double e2 = E[v2];
+  if (Dot3(t1, t2) < 0.0)
+  {
+    t2[0] = -t2[0];
+    t2[1] = -t2[1];
+    t2[2] = -t2[2];
+    e2 = -e2;
+  }
+  if (!(e1 * e2 < 0.0))
+  {
+    return c;
+  }
+  const double s = std::abs(e1) / (std::abs(e1) + std::abs(e2));
+  if (p.Test == DerivativeTest::Analytic && DE)
+  {
+    const double de = (1.0 - s) * DE[v1] + s * DE[v2];
+    if (ridge ? !(de < 0.0) : !(de > 0.0))
+    {
+      return c;
+    }
+  }
+  else
+  {
+    const double* x1 = in.Points + 3 * v1;
+    const double* x2 = in.Points + 3 * v2;
+    const double d12[3] = { x2[0] - x1[0], x2[1] - x1[1], x2[2] - x1[2] };
+    const double m1 = e1 * Dot3(d12, t1);   // e(v1) [(v2 - v1) . t(v1)]
+    const double m2 = -e2 * Dot3(d12, t2);  // e(v2) [(v1 - v2) . t(v2)]
+    const bool extremum = ridge ? (m1 > 0.0 || m2 > 0.0) : (m1 < 0.0 || m2 < 0.0);
+    if (!extremum)
+    {
+      return c;
+    }
+  }
+  c.Found = true;
+  c.S = s;
+  c.K = (1.0 - s) * K[v1] + s * K[v2];
+  return c;
+}
+} // namespace
+
+std::vector<unsigned char> MarkBoundaryNeighbourhood(
+  std::size_t numPoints, const std::int64_t* triangles, std::size_t numTriangles, int rings)
+{
+  std::vector<unsigned char> near(numPoints, 0);
+  if (rings <= 0 || numTriangles == 0)
+  {
+    return near;
+  }
+  const EdgeTable edges = BuildEdges(triangles, numTriangles);
+  for (std::size_t e = 0; e < edges.A.size(); ++e)
+  {
+    if (edges.TriangleCount[e] != 2)
+    {
+      near[edges.A[e]] = 1;
+      near[edges.B[e]] = 1;
+    }
+  }
+  // Grow by rings - 1 more edge rings.
+  for (int r = 1; r < rings; ++r)
+  {
+    std::vector<unsigned char> next(near);
+    for (std::size_t e = 0; e < edges.A.size(); ++e)
+    {
+      if (near[edges.A[e]] || near[edges.B[e]])
+      {
+        next[edges.A[e]] = 1;
+        next[edges.B[e]] = 1;
+      }
+    }
+    near.swap(next);
+  }
+  return near;
+}
+
+RidgeLines TraceRidges(const RidgeInput& in, const RidgeParameters& params, const ExecutionContext& ctx)
+{
+  RidgeLines out;
+  const std::size_t n = in.NumberOfPoints;
+  const EdgeTable edges = BuildEdges(in.Triangles, in.NumberOfTriangles);
+  const std::size_t numEdges = edges.A.size();
+
+  // Vertices usable for crossings: valid, away from umbilics and from boundaries.
+  const std::vector<unsigned char> nearBoundary =
+    MarkBoundaryNeighbourhood(n, in.Triangles, in.NumberOfTriangles, params.BoundaryRings);
+  std::vector<unsigned char> usable(n, 0);
+  ctx.For(0, n, 4096,
+    [&](std::size_t b, std::size_t e)
+    {
+      for (std::size_t v = b; v < e; ++v)
+      {
+        const bool valid = !in.Valid || in.Valid[v];
+        const double k1 = in.KMax[v], k2 = in.KMin[v];
+        const bool finite = std::isfinite(k1) && std::isfinite(k2) && std::isfinite(in.EMax[v]) &&
+          std::isfinite(in.EMin[v]);
+        const bool umbilic = !(k1 - k2 > params.UmbilicTolerance * (std::abs(k1) + std::abs(k2)));
+        usable[v] = (valid && finite && !umbilic && !nearBoundary[v]) ? 1 : 0;
+      }
+    });
+
+  for (int cls = 1; cls <= 2; ++cls)
+  {
+    const bool ridge = cls == 1;
+    if ((ridge && !params.Ridges) || (!ridge && !params.Valleys))
+    {
+      continue;
+    }
+    // Edge tests in parallel, then number the crossings in edge order (deterministic).
+    std::vector<Crossing> crossings(numEdges);
+    ctx.For(0, numEdges, 4096,
+      [&](std::size_t b, std::size_t e)
+      {
+        for (std::size_t i = b; i < e; ++i)
+        {
+          crossings[i] = TestEdge(in, params, usable, edges.A[i], edges.B[i], ridge);
+        }
+      });
+    std::vector<std::int64_t> pointOfEdge(numEdges, -1);
+    for (std::size_t i = 0; i < numEdges; ++i)
+    {
+      if (!crossings[i].Found)
+      {
+        continue;
+      }
+      pointOfEdge[i] = static_cast<std::int64_t>(out.NumberOfPoints());
+      const double s = crossings[i].S;
+      const double* a = in.Points + 3 * edges.A[i];
+      const double* b = in.Points + 3 * edges.B[i];
+      for (int q = 0; q < 3; ++q)
+      {
+        out.Points.push_back((1.0 - s) * a[q] + s * b[q]);
+      }
+      out.Curvature.push_back(crossings[i].K);
+      out.EdgeA.push_back(edges.A[i]);
+      out.EdgeB.push_back(edges.B[i]);
+      out.EdgeParameter.push_back(s);
+      out.PointType.push_back(cls);
+    }
+
+    // Segments per triangle (graph over the class's points).
+    std::vector<std::pair<std::int64_t, std::int64_t>> segments;
+    for (std::size_t t = 0; t < in.NumberOfTriangles; ++t)
+    {
+      std::int64_t pts[3];
+      int count = 0;
+      for (int q = 0; q < 3; ++q)
+      {
+        const std::int64_t p = pointOfEdge[edges.TriangleEdges[3 * t + q]];
+        if (p >= 0)
+        {
+          pts[count++] = p;
+        }
+      }
+      if (count == 2)
+      {
+        segments.emplace_back(pts[0], pts[1]);
+      }
+      else if (count == 3)
+      {
+        const std::int64_t centre = static_cast<std::int64_t>(out.NumberOfPoints());
+        double k = 0.0;
+        for (int q = 0; q < 3; ++q)
+        {
+          double c = 0.0;
+          for (int r = 0; r < 3; ++r)
+          {
+            c += out.Points[3 * pts[r] + q];
+          }
+          out.Points.push_back(c / 3.0);
+          k += out.Curvature[pts[q]] / 3.0;
+        }
+        out.Curvature.push_back(k);
+        out.EdgeA.push_back(-1);
+        out.EdgeB.push_back(-1);
+        out.EdgeParameter.push_back(-1.0);
+        out.PointType.push_back(cls);
+        for (int q = 0; q < 3; ++q)
+        {
+          segments.emplace_back(pts[q], centre);
+        }
+      }
+    }
+
+    // Chain segments into polylines between nodes of degree != 2, then the remaining closed loops.
+    const std::size_t numPts = out.NumberOfPoints();
+    std::vector<std::vector<std::size_t>> incident(numPts);
+    for (std::size_t s = 0; s < segments.size(); ++s)
+    {
+      incident[segments[s].first].push_back(s);
+      incident[segments[s].second].push_back(s);
+    }
+    std::vector<unsigned char> used(segments.size(), 0);
+    auto other = [&](std::size_t s, std::int64_t p)
+    { return segments[s].first == p ? segments[s].second : segments[s].first; };
+    auto walk = [&](std::int64_t start, std::size_t firstSegment)
+    {
+      std::vector<std::int64_t> line{ start };
+      std::size_t s = firstSegment;
+      std::int64_t p = start;
+      while (true)
+      {
+        used[s] = 1;
+        p = other(s, p);
+        line.push_back(p);
+        if (incident[p].size() != 2)
+        {
+          break;
+        }
+        const std::size_t next = incident[p][0] == s ? incident[p][1] : incident[p][0];
+        if (used[next])
+        {
+          break; // closed loop
+        }
+        s = next;
+      }
+      out.Lines.push_back(std::move(line));
+      out.LineType.push_back(cls);
+    };
+    for (std::size_t p = 0; p < numPts; ++p)
+    {
+      if (incident[p].size() == 2)
+      {
+        continue;
+      }
+      for (std::size_t s : incident[p])
+      {
+        if (!used[s])
+        {
+          walk(static_cast<std::int64_t>(p), s);
+        }
+      }
+    }
+    for (std::size_t s = 0; s < segments.size(); ++s)
+    {
+      if (!used[s])
+      {
+        walk(segments[s].first, s);
+      }
+    }
+  }
+  return out;
+}
+
+double LineStrength(const RidgeLines& lines, const std::vector<std::int64_t>& polyline)
+{
+  double t = 0.0;
+  for (std::size_t i = 0; i + 1 < polyline.size(); ++i)
+  {
+    const std::int64_t a = polyline[i], b = polyline[i + 1];
+    const double* pa = &lines.Points[3 * a];
+    const double* pb = &lines.Points[3 * b];
+    const double len = std::sqrt((pa[0] - pb[0]) * (pa[0] - pb[0]) + (pa[1] - pb[1]) * (pa[1] - pb[1]) +
+      (pa[2] - pb[2]) * (pa[2] - pb[2]));
+    t += 0.5 * (std::abs(lines.Curvature[a]) + std::abs(lines.Curvature[b])) * len;
+  }
+  return t;
+}
+
+LineComponents ConnectLines(const RidgeLines& lines)
+{
+  // Union-find over points.
+  std::vector<std::int64_t> parent(lines.NumberOfPoints());
+  std::iota(parent.begin(), parent.end(), std::int64_t(0));
+  auto find = [&parent](std::int64_t x)
+  {
+    while (parent[x] != x)
+    {
+      parent[x] = parent[parent[x]];
+      x = parent[x];
+    }
+    return x;
+  };
+  for (const auto& line : lines.Lines)
+  {
+    for (std::size_t i = 1; i < line.size(); ++i)
+    {
+      const std::int64_t a = find(line[0]), b = find(line[i]);
+      if (a != b)
+      {
+        parent[std::max(a, b)] = std::min(a, b);
+      }
+    }
+  }
+  LineComponents out;
+  std::vector<std::int64_t> componentOfRoot(lines.NumberOfPoints(), -1);
+  for (const auto& line : lines.Lines)
+  {
+    std::int64_t c = -1;
+    if (!line.empty())
+    {
+      const std::int64_t root = find(line[0]);
+      if (componentOfRoot[root] < 0)
+      {
+        componentOfRoot[root] = static_cast<std::int64_t>(out.Strength.size());
+        out.Strength.push_back(0.0);
+      }
+      c = componentOfRoot[root];
+      out.Strength[c] += LineStrength(lines, line);
+    }
+    out.ComponentOfPolyline.push_back(c);
+  }
+  return out;
+}
+
+} // namespace rv

@@ -1,0 +1,105 @@
+// RidgeValley numerical core (no VTK): ridge and valley lines from per-vertex curvature data
+// (Ohtake, Belyaev & Seidel 2004, Section 3, "Tracing Ridges").
+#ifndef rvRidgeTracing_h
+#define rvRidgeTracing_h
+
+#include "rvExecution.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace rv
+{
+
+/// Per-vertex input (arrays of NumberOfPoints entries; directions and points 3 per vertex).
+struct RidgeInput
+{
+  std::size_t NumberOfPoints = 0;
+  const double* Points = nullptr;
+  const std::int64_t* Triangles = nullptr; ///< 3 vertex ids per triangle
+  std::size_t NumberOfTriangles = 0;
+  const double* KMax = nullptr;
+  const double* KMin = nullptr;
+  const double* TMax = nullptr;
+  const double* TMin = nullptr;
+  const double* EMax = nullptr;
+  const double* EMin = nullptr;
+  const double* DEMax = nullptr; ///< d e_max / d t_max, for the analytic test (may be null)
+  const double* DEMin = nullptr;
+  const unsigned char* Valid = nullptr; ///< may be null: all valid
+};
+
+enum class DerivativeTest
+{
+  FiniteDifference, ///< the paper's test (4) on the edge's end values
+  Analytic          ///< sign of de/dt interpolated at the crossing (the paper's Fig. 5 left)
+};
+
+struct RidgeParameters
+{
+  bool Ridges = true;
+  bool Valleys = true;
+  DerivativeTest Test = DerivativeTest::FiniteDifference;
+  /// Vertices with k_max - k_min <= UmbilicTolerance (|k_max| + |k_min|) are near umbilics, where the
+  /// principal directions are unreliable: edges touching them get no crossing.
+  double UmbilicTolerance = 0.01;
+  /// Vertices within this many edge rings of a mesh boundary get no crossing (the implicit surface
+  /// extrapolates beyond a border, so curvatures there are one-sided).
+  int BoundaryRings = 2;
+};
+
+/**
+ * The traced lines. Points are crossings (one per crossed mesh edge and class, shared by every
+ * triangle of that edge, so lines connect across triangles) and triple-junction centres. Lines are
+ * polylines between end points and junctions (or closed loops, first point repeated at the end).
+ */
+struct RidgeLines
+{
+  std::vector<double> Points;        ///< 3 per point
+  std::vector<double> Curvature;     ///< k_max (ridges) or k_min (valleys), interpolated
+  std::vector<std::int64_t> EdgeA;   ///< mesh edge of a crossing (vertex ids), -1 for junctions
+  std::vector<std::int64_t> EdgeB;
+  std::vector<double> EdgeParameter; ///< crossing = (1 - s) A + s B; -1 for junctions
+  std::vector<int> PointType;        ///< 1 ridge, 2 valley
+  std::vector<std::vector<std::int64_t>> Lines;
+  std::vector<int> LineType;         ///< 1 ridge, 2 valley
+
+  std::size_t NumberOfPoints() const { return this->Curvature.size(); }
+};
+
+/// Vertex flags: which vertices lie within `rings` edge rings of a boundary (or non-manifold) edge.
+std::vector<unsigned char> MarkBoundaryNeighbourhood(
+  std::size_t numPoints, const std::int64_t* triangles, std::size_t numTriangles, int rings);
+
+/**
+ * For each mesh edge [v1, v2] and each class (ridges; valleys mirrored):
+ *  1. flip t(v2), e(v2) when t(v1) . t(v2) < 0;
+ *  2. condition (3): k_max > |k_min| at both ends (valleys: k_min < -|k_max|) and e(v1) e(v2) < 0;
+ *  3. test (4): e(v_i) [(v_{3-i} - v_i) . t(v_i)] > 0 for i = 1 or 2 (valleys: < 0), or, with the
+ *     analytic test, de/dt at the crossing < 0 (valleys: > 0);
+ *  4. the crossing p = (|e2| v1 + |e1| v2) / (|e1| + |e2|), with k interpolated by the same weights.
+ * In each triangle, two crossings of a class are joined by a segment, three by segments to their
+ * centroid (a triple junction, whose curvature is the mean of the three).
+ */
+RidgeLines TraceRidges(const RidgeInput& in, const RidgeParameters& params, const ExecutionContext& ctx);
+
+/// Strength T = integral of |k| ds of a polyline by the trapezoid rule (paper, formula (5)).
+double LineStrength(const RidgeLines& lines, const std::vector<std::int64_t>& polyline);
+
+/**
+ * Connected lines: polylines sharing a point (end points at junctions) belong to one line, so a line
+ * is a connected component of the traced graph of one class (ridge and valley points are distinct).
+ * Returns the component of every polyline (numbered in order of first appearance) and the strength of
+ * every component, the sum of its polylines' strengths.
+ */
+struct LineComponents
+{
+  std::vector<std::int64_t> ComponentOfPolyline;
+  std::vector<double> Strength;
+};
+LineComponents ConnectLines(const RidgeLines& lines);
+
+} // namespace rv
+
+#endif

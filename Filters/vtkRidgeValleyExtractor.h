@@ -1,0 +1,112 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkRidgeValleyExtractor
+ * @brief   ridge and valley lines as zero crossings of the curvature derivatives on mesh edges
+ *
+ * Stage 3 of RidgeValley (Ohtake, Belyaev & Seidel 2004, Section 3, "Tracing Ridges"). The input is
+ * the output of vtkImplicitCurvature: a triangle mesh with the point arrays selected by
+ * SetInputArrayToProcess (defaults in brackets):
+ *   0 k_max [MaxCurvature], 1 k_min [MinCurvature], 2 t_max [MaxDirection], 3 t_min [MinDirection],
+ *   4 e_max [MaxCurvatureDerivative], 5 e_min [MinCurvatureDerivative], 6 validity [IsValid],
+ *   7 de_max/dt_max [MaxCurvatureSecondDerivative], 8 de_min/dt_min [MinCurvatureSecondDerivative]
+ * (7 and 8 only for the analytic derivative test; 6 is optional).
+ *
+ * Ridges: for every mesh edge [v1, v2], t_max(v2) and e_max(v2) are flipped when the directions make an
+ * obtuse angle; the edge holds a ridge point when k_max > |k_min| at both ends and e_max(v1) e_max(v2)
+ * < 0 (conditions (3)) and e_max attains a maximum there: with DerivativeTest FiniteDifference (default)
+ * by the paper's test (4), e_max(v_i) [(v_{3-i} - v_i) . t_max(v_i)] > 0 for i = 1 or 2; with Analytic,
+ * de_max/dt_max < 0 at the crossing (linearly interpolated; the paper's Fig. 5 left). The point is the
+ * linear zero of e_max on the edge. Valleys mirror this: k_min < -|k_max|, a minimum of k_min.
+ *
+ * A crossing is one output point shared by both triangles of its edge, so lines are connected across
+ * triangles; two crossings of a class in a triangle are joined by a segment, three are joined to their
+ * centroid (a triple junction). Segments are chained into polylines that run between end points and
+ * junctions (junction points are shared by the polylines meeting there) or form closed loops.
+ *
+ * Handled deliberately:
+ * - invalid vertices (IsValid = 0, NaN values) never take part in a crossing;
+ * - umbilic neighbourhoods: vertices with k_max - k_min <= UmbilicTolerance (|k_max| + |k_min|)
+ *   (default 0.01) are skipped, since their principal directions are unreliable (ridges do not pass
+ *   through generic umbilics, paper Section 3);
+ * - mesh boundaries: vertices within BoundaryRings (default 2) edge rings of a boundary or non-manifold
+ *   edge are skipped, because the implicit surface only extrapolates past a border; no lines are
+ *   traced along borders.
+ *
+ * Output polylines with cell array FeatureType (1 ridge, 2 valley) and point arrays Curvature (k_max
+ * interpolated as in the paper for ridge points, k_min for valley points; the mean of the three at a
+ * junction), MeshEdge (2 ids of the crossed edge, -1 -1 at junctions) and EdgeParameter (s with
+ * p = (1 - s) v1 + s v2, -1 at junctions). Points are interpolated on the input's points.
+ *
+ * Errors (empty output): no triangles; a required array missing or of the wrong size; the analytic test
+ * without second-derivative arrays.
+ *
+ * @sa vtkImplicitCurvature vtkRidgeStrengthFilter
+ */
+#ifndef vtkRidgeValleyExtractor_h
+#define vtkRidgeValleyExtractor_h
+
+#include "RidgeValleyFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class RIDGEVALLEYFILTERS_EXPORT vtkRidgeValleyExtractor : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkRidgeValleyExtractor* New();
+  vtkTypeMacro(vtkRidgeValleyExtractor, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum DerivativeTestType
+  {
+    FINITE_DIFFERENCE = 0,
+    ANALYTIC = 1
+  };
+
+  ///@{
+  /// How a maximum (ridge) or minimum (valley) is told from the other extremum (default
+  /// FINITE_DIFFERENCE, the paper's test (4)).
+  vtkSetClampMacro(DerivativeTest, int, FINITE_DIFFERENCE, ANALYTIC);
+  vtkGetMacro(DerivativeTest, int);
+  void SetDerivativeTestToFiniteDifference() { this->SetDerivativeTest(FINITE_DIFFERENCE); }
+  void SetDerivativeTestToAnalytic() { this->SetDerivativeTest(ANALYTIC); }
+  ///@}
+
+  ///@{
+  /// Extract ridges / valleys (both on by default).
+  vtkSetMacro(ExtractRidges, bool);
+  vtkGetMacro(ExtractRidges, bool);
+  vtkBooleanMacro(ExtractRidges, bool);
+  vtkSetMacro(ExtractValleys, bool);
+  vtkGetMacro(ExtractValleys, bool);
+  vtkBooleanMacro(ExtractValleys, bool);
+  ///@}
+
+  ///@{
+  /// Relative curvature gap below which a vertex counts as near an umbilic (default 0.01).
+  vtkSetClampMacro(UmbilicTolerance, double, 0.0, 1.0);
+  vtkGetMacro(UmbilicTolerance, double);
+  ///@}
+
+  ///@{
+  /// Edge rings around mesh boundaries without crossings (default 2; 0 traces up to the border).
+  vtkSetClampMacro(BoundaryRings, int, 0, 100);
+  vtkGetMacro(BoundaryRings, int);
+  ///@}
+
+protected:
+  vtkRidgeValleyExtractor();
+  ~vtkRidgeValleyExtractor() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int DerivativeTest = FINITE_DIFFERENCE;
+  bool ExtractRidges = true;
+  bool ExtractValleys = true;
+  double UmbilicTolerance = 0.01;
+  int BoundaryRings = 2;
+
+private:
+  vtkRidgeValleyExtractor(const vtkRidgeValleyExtractor&) = delete;
+  void operator=(const vtkRidgeValleyExtractor&) = delete;
+};
+
+#endif

@@ -1,0 +1,138 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkRidgeValleyLines
+ * @brief   ridge and valley lines of a triangle mesh in one step (fit, curvature, tracing, strength)
+ *
+ * Runs the four RidgeValley stages internally: vtkCSRBFImplicitFitter -> vtkImplicitCurvature ->
+ * vtkRidgeValleyExtractor -> vtkRidgeStrengthFilter (Ohtake, Belyaev & Seidel, SIGGRAPH 2004), and
+ * exposes the properties a user tunes. Each stage re-runs only when its own inputs or properties
+ * changed: moving Threshold or ThicknessScale re-runs only the strength stage, switching ridges/valleys
+ * only tracing and strength, SmoothingLevels or Precision the curvature stage onwards; only the fit
+ * properties or a new input refit (the expensive part).
+ *
+ * Smoothing (the paper's Section 4): SmoothingLevels = s evaluates the fitted F_{n-s}, i.e. drops the s
+ * finest levels of the n fitted ones without refitting; MaximumLevel caps the fit itself.
+ *
+ * Output: the lines of vtkRidgeStrengthFilter (cell arrays FeatureType, Strength, LineId; point arrays
+ * Curvature, MeshEdge, EdgeParameter, Thickness). The intermediate results are available through
+ * GetFitter(), GetCurvature(), GetExtractor() and GetStrengthFilter() after an update.
+ *
+ * Progress of the stages is reported as one range (fit 0-0.5, curvature 0.5-0.9, tracing and strength
+ * 0.9-1); AbortExecute is forwarded to the running stage.
+ *
+ * @sa vtkCSRBFImplicitFitter vtkImplicitCurvature vtkRidgeValleyExtractor vtkRidgeStrengthFilter
+ */
+#ifndef vtkRidgeValleyLines_h
+#define vtkRidgeValleyLines_h
+
+#include "RidgeValleyFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+#include "vtkSmartPointer.h" // for members
+
+class vtkCSRBFImplicitFitter;
+class vtkImplicitCurvature;
+class vtkRidgeValleyExtractor;
+class vtkRidgeStrengthFilter;
+class vtkCallbackCommand;
+
+class RIDGEVALLEYFILTERS_EXPORT vtkRidgeValleyLines : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkRidgeValleyLines* New();
+  vtkTypeMacro(vtkRidgeValleyLines, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Fit: level cap (default 16), support factor (4), regularisation (0.1); see vtkCSRBFImplicitFitter.
+  vtkSetClampMacro(MaximumLevel, int, 1, 20);
+  vtkGetMacro(MaximumLevel, int);
+  vtkSetClampMacro(SupportFactor, double, 0.75, 8.0);
+  vtkGetMacro(SupportFactor, double);
+  vtkSetClampMacro(Regularization, double, 0.0, 100.0);
+  vtkGetMacro(Regularization, double);
+  ///@}
+
+  ///@{
+  /// Drop this many of the finest fitted levels when evaluating curvature (default 0).
+  vtkSetClampMacro(SmoothingLevels, int, 0, 19);
+  vtkGetMacro(SmoothingLevels, int);
+  ///@}
+
+  ///@{
+  /// Projection precision epsilon (default 1e-4); see vtkImplicitCurvature.
+  vtkSetClampMacro(Precision, double, 1e-12, 1.0);
+  vtkGetMacro(Precision, double);
+  ///@}
+
+  ///@{
+  /// Extract ridges / valleys (both on by default).
+  vtkSetMacro(ExtractRidges, bool);
+  vtkGetMacro(ExtractRidges, bool);
+  vtkBooleanMacro(ExtractRidges, bool);
+  vtkSetMacro(ExtractValleys, bool);
+  vtkGetMacro(ExtractValleys, bool);
+  vtkBooleanMacro(ExtractValleys, bool);
+  ///@}
+
+  ///@{
+  /// Tracing options (see vtkRidgeValleyExtractor): derivative test (0 finite difference, default;
+  /// 1 analytic), umbilic tolerance (0.01), boundary rings (2).
+  vtkSetClampMacro(DerivativeTest, int, 0, 1);
+  vtkGetMacro(DerivativeTest, int);
+  vtkSetClampMacro(UmbilicTolerance, double, 0.0, 1.0);
+  vtkGetMacro(UmbilicTolerance, double);
+  vtkSetClampMacro(BoundaryRings, int, 0, 100);
+  vtkGetMacro(BoundaryRings, int);
+  ///@}
+
+  ///@{
+  /// Strength threshold T (default 0) and thickness scale (0.5); see vtkRidgeStrengthFilter.
+  vtkSetClampMacro(Threshold, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(Threshold, double);
+  vtkSetClampMacro(ThicknessScale, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(ThicknessScale, double);
+  ///@}
+
+  ///@{
+  /// The internal stages (their outputs are the intermediate results of the last update).
+  vtkCSRBFImplicitFitter* GetFitter();
+  vtkImplicitCurvature* GetCurvature();
+  vtkRidgeValleyExtractor* GetExtractor();
+  vtkRidgeStrengthFilter* GetStrengthFilter();
+  ///@}
+
+protected:
+  vtkRidgeValleyLines();
+  ~vtkRidgeValleyLines() override;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int MaximumLevel = 16;
+  double SupportFactor = 4.0;
+  double Regularization = 0.1;
+  int SmoothingLevels = 0;
+  double Precision = 1e-4;
+  bool ExtractRidges = true;
+  bool ExtractValleys = true;
+  int DerivativeTest = 0;
+  double UmbilicTolerance = 0.01;
+  int BoundaryRings = 2;
+  double Threshold = 0.0;
+  double ThicknessScale = 0.5;
+
+private:
+  vtkRidgeValleyLines(const vtkRidgeValleyLines&) = delete;
+  void operator=(const vtkRidgeValleyLines&) = delete;
+
+  static void OnStageProgress(vtkObject* caller, unsigned long, void* clientData, void* callData);
+
+  vtkSmartPointer<vtkPolyData> Input; ///< the stages' input, replaced only when the real input changes
+  vtkMTimeType InputTime = 0;
+  vtkSmartPointer<vtkCSRBFImplicitFitter> Fitter;
+  vtkSmartPointer<vtkImplicitCurvature> CurvatureStage;
+  vtkSmartPointer<vtkRidgeValleyExtractor> Extractor;
+  vtkSmartPointer<vtkRidgeStrengthFilter> Strength;
+  vtkSmartPointer<vtkCallbackCommand> ProgressObserver;
+};
+
+#endif

@@ -1,0 +1,90 @@
+// Accuracy of the ridge/valley lines against reference lines computed with exact derivatives
+// (the project's accuracy check, rvRidgeAccuracy.h), on the paper's Fig. 5 surface.
+#include "rvRidgeAccuracy.h"
+#include "rvTestUtilities.h"
+
+#include "vtkImplicitCurvature.h"
+#include "vtkPolynomialImplicitFunction.h"
+#include "vtkRidgeStrengthFilter.h"
+#include "vtkRidgeValleyExtractor.h"
+#include "vtkRidgeValleyLines.h"
+
+#include "vtkPolyData.h"
+
+using RidgeAccuracyTest = rvtest::Test;
+
+namespace
+{
+const double Bounds[6] = { -1.15, 1.15, -1.15, 1.15, -1.15, 1.15 };
+
+vtkSmartPointer<vtkPolyData> Figure5Reference(vtkPolynomialImplicitFunction* f)
+{
+  static vtkSmartPointer<vtkPolyData> reference; // shared by the tests of this file
+  if (!reference)
+  {
+    reference = rvtest::ReferenceLines(f, Bounds, 200);
+  }
+  return reference;
+}
+
+void ExpectAccurate(vtkPolyData* detected, vtkPolyData* reference, double diagonal, const char* label,
+  double minPrecision, double minRecall)
+{
+  const double tol = 0.005 * diagonal; // 0.5 % of the bounding diagonal
+  for (int type = 1; type <= 2; ++type)
+  {
+    const rv::LineComparison c = rvtest::CompareClass(detected, reference, type, tol, 0.0, label);
+    EXPECT_GE(c.Precision, minPrecision) << label << " type " << type;
+    EXPECT_GE(c.Recall, minRecall) << label << " type " << type;
+    EXPECT_LT(c.MeanDistance, 0.25 * tol) << label << " type " << type;
+    EXPECT_GT(c.ReferenceLength, 1.0);
+  }
+}
+} // namespace
+
+TEST_F(RidgeAccuracyTest, TracingWithExactDerivativesOnACoarseMeshMatchesTheReference)
+{
+  // Separates tracing from fitting: exact derivatives at the vertices of a 2e4-vertex mesh.
+  vtkNew<vtkPolynomialImplicitFunction> f;
+  f->SetToDodecahedronLike();
+  vtkSmartPointer<vtkPolyData> mesh = rvtest::MeshImplicit(f, Bounds, 80);
+  vtkNew<vtkImplicitCurvature> curv;
+  curv->SetInputData(mesh);
+  curv->SetImplicitFunction(f);
+  vtkNew<vtkRidgeValleyExtractor> extract;
+  extract->SetInputConnection(curv->GetOutputPort());
+  vtkNew<vtkRidgeStrengthFilter> strength;
+  strength->SetInputConnection(extract->GetOutputPort());
+  strength->Update();
+  ExpectAccurate(strength->GetOutput(), Figure5Reference(f), rvtest::Diagonal(mesh), "exact-fd-test",
+    0.98, 0.98);
+}
+
+TEST_F(RidgeAccuracyTest, Figure5At2e4VerticesWithDefaults)
+{
+  vtkNew<vtkPolynomialImplicitFunction> f;
+  f->SetToDodecahedronLike();
+  vtkSmartPointer<vtkPolyData> mesh = rvtest::MeshImplicit(f, Bounds, 80);
+  ASSERT_GT(mesh->GetNumberOfPoints(), 15000);
+  ASSERT_LT(mesh->GetNumberOfPoints(), 25000);
+  vtkNew<vtkRidgeValleyLines> lines;
+  lines->SetInputData(mesh);
+  lines->Update();
+  // Measured: ridges precision 1.000 recall 0.988; valleys 1.000 / 1.000.
+  ExpectAccurate(lines->GetOutput(), Figure5Reference(f), rvtest::Diagonal(mesh), "fig5-2e4", 0.98,
+    0.98);
+}
+
+TEST_F(RidgeAccuracyTest, Figure5At1e5VerticesWithDefaults)
+{
+  vtkNew<vtkPolynomialImplicitFunction> f;
+  f->SetToDodecahedronLike();
+  vtkSmartPointer<vtkPolyData> mesh = rvtest::MeshImplicit(f, Bounds, 170);
+  ASSERT_GT(mesh->GetNumberOfPoints(), 80000);
+  vtkNew<vtkRidgeValleyLines> lines;
+  lines->SetInputData(mesh);
+  lines->Update();
+  // Measured: ridges precision 0.987 recall 0.997; valleys 0.998 / 0.998.
+  ExpectAccurate(lines->GetOutput(), Figure5Reference(f), rvtest::Diagonal(mesh), "fig5-1e5", 0.98,
+    0.98);
+}

@@ -1,0 +1,88 @@
+#include "rvRidgeAccuracy.h"
+
+#include "rvTestUtilities.h"
+#include "vtkImplicitCurvature.h"
+#include "vtkRidgeStrengthFilter.h"
+#include "vtkRidgeValleyArrayNames.h"
+#include "vtkRidgeValleyExtractor.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkImplicitFunction.h"
+#include "vtkPolyData.h"
+
+#include <cmath>
+#include <iostream>
+
+namespace rvtest
+{
+rv::SegmentSet Segments(vtkPolyData* lines, int type, double minStrength)
+{
+  rv::SegmentSet s;
+  s.Points.resize(3 * lines->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < lines->GetNumberOfPoints(); ++i)
+    lines->GetPoint(i, &s.Points[3 * i]);
+  vtkDataArray* types = lines->GetCellData()->GetArray(vtkRidgeValleyArrayNames::FeatureType);
+  vtkDataArray* strength = lines->GetCellData()->GetArray(vtkRidgeValleyArrayNames::Strength);
+  auto it = vtk::TakeSmartPointer(lines->GetLines()->NewIterator());
+  const vtkIdType offset = lines->GetNumberOfVerts();
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    const vtkIdType cell = offset + it->GetCurrentCellId();
+    if (types && static_cast<int>(types->GetComponent(cell, 0)) != type)
+      continue;
+    if (strength && strength->GetComponent(cell, 0) < minStrength)
+      continue;
+    vtkIdType npts;
+    const vtkIdType* pts;
+    it->GetCurrentCell(npts, pts);
+    for (vtkIdType q = 0; q + 1 < npts; ++q)
+    {
+      s.Segments.push_back(pts[q]);
+      s.Segments.push_back(pts[q + 1]);
+    }
+  }
+  return s;
+}
+
+vtkSmartPointer<vtkPolyData> ReferenceLines(vtkImplicitFunction* f, const double bounds[6], int n)
+{
+  vtkSmartPointer<vtkPolyData> mesh = MeshImplicit(f, bounds, n);
+  vtkNew<vtkImplicitCurvature> curv;
+  curv->SetInputData(mesh);
+  curv->SetImplicitFunction(f);
+  curv->ProjectPointsOn();
+  curv->ComputeSecondDerivativesOn();
+  vtkNew<vtkRidgeValleyExtractor> extract;
+  extract->SetInputConnection(curv->GetOutputPort());
+  extract->SetDerivativeTestToAnalytic();
+  vtkNew<vtkRidgeStrengthFilter> strength;
+  strength->SetInputConnection(extract->GetOutputPort());
+  strength->Update();
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->DeepCopy(strength->GetOutput());
+  return out;
+}
+
+double Diagonal(vtkPolyData* mesh)
+{
+  double b[6];
+  mesh->GetBounds(b);
+  return std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+    (b[5] - b[4]) * (b[5] - b[4]));
+}
+
+rv::LineComparison CompareClass(vtkPolyData* detected, vtkPolyData* reference, int type,
+  double tolerance, double minStrength, const char* label)
+{
+  const rv::LineComparison c =
+    rv::CompareLines(Segments(detected, type, minStrength), Segments(reference, type, minStrength), tolerance);
+  std::cout << label << (type == 1 ? " ridges" : " valleys") << " (T >= " << minStrength
+            << "): precision " << c.Precision << " recall " << c.Recall << " mean distance "
+            << c.MeanDistance << " (tolerance " << tolerance << ", detected length "
+            << c.DetectedLength << ", reference length " << c.ReferenceLength << ")\n";
+  return c;
+}
+} // namespace rvtest
