@@ -24,6 +24,12 @@ endif()
 
 find_package(ParaView 5.11 REQUIRED COMPONENTS
   RemotingCore RemotingServerManager RemotingClientServerStream WrapClientServer ProcessXML)
+# Every VTK component used anywhere is found here: the dependencies they import (X11, GLEW, ...) are
+# directory-scoped and must be visible where ParaView's config imported the VTK targets.
+find_package(VTK REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonExecutionModel CommonMisc FiltersCore FiltersGeneral FiltersGeometry
+  FiltersModeling FiltersSources ImagingHybrid IOGeometry IOImage IOLegacy IOPLY IOXML vtksys
+  RenderingCore RenderingOpenGL2 InteractionStyle)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 include(GNUInstallDirs)

@@ -1,1 +1,9 @@
 # Applications: thin mains over the VTK classes.
+
+add_executable(ridgevalley ridgevalley.cxx rvRender.cxx)
+target_link_libraries(ridgevalley PRIVATE
+  RidgeValley::Filters
+  VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeometry VTK::IOImage VTK::IOXML
+  VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle)
+vtk_module_autoinit(TARGETS ridgevalley MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+install(TARGETS ridgevalley RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -7,8 +7,10 @@ set(classes
   vtkImplicitSurfaceSource
   vtkPolynomialImplicitFunction
   vtkRidgeStrengthFilter
+  vtkRidgeValleyAccuracy
   vtkRidgeValleyExtractor
-  vtkRidgeValleyLines)
+  vtkRidgeValleyLines
+  vtkTriangleMeshReader)
 
 # The VTK-free numerical core: Eigen and the standard library only, tested directly by Testing/Cxx.
 set(core_sources

@@ -1,13 +1,9 @@
 find_package(GTest REQUIRED)
-find_package(VTK REQUIRED COMPONENTS
-  CommonCore CommonDataModel FiltersCore FiltersSources FiltersModeling ImagingHybrid IOGeometry IOPLY
-  IOXML)
 include(GoogleTest)
 
 add_executable(RidgeValleyTests
   rvTestMain.cxx
   rvTestUtilities.cxx
-  rvRidgeAccuracy.cxx
   TestRidgeAccuracy.cxx
   TestCellGrid.cxx
   TestCSRBFFitter.cxx

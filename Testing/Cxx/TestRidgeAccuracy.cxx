@@ -1,7 +1,8 @@
 // Accuracy of the ridge/valley lines against reference lines computed with exact derivatives
 // (the project's accuracy check, rvRidgeAccuracy.h), on the paper's Fig. 5 surface.
-#include "rvRidgeAccuracy.h"
 #include "rvTestUtilities.h"
+
+#include "vtkRidgeValleyAccuracy.h"
 
 #include "vtkImplicitCurvature.h"
 #include "vtkPolynomialImplicitFunction.h"
@@ -22,7 +23,7 @@ vtkSmartPointer<vtkPolyData> Figure5Reference(vtkPolynomialImplicitFunction* f)
   static vtkSmartPointer<vtkPolyData> reference; // shared by the tests of this file
   if (!reference)
   {
-    reference = rvtest::ReferenceLines(f, Bounds, 200);
+    reference = vtkRidgeValleyAccuracy::ComputeReferenceLines(f, rvtest::MeshImplicit(f, Bounds, 200));
   }
   return reference;
 }
@@ -33,11 +34,15 @@ void ExpectAccurate(vtkPolyData* detected, vtkPolyData* reference, double diagon
   const double tol = 0.005 * diagonal; // 0.5 % of the bounding diagonal
   for (int type = 1; type <= 2; ++type)
   {
-    const rv::LineComparison c = rvtest::CompareClass(detected, reference, type, tol, 0.0, label);
-    EXPECT_GE(c.Precision, minPrecision) << label << " type " << type;
-    EXPECT_GE(c.Recall, minRecall) << label << " type " << type;
-    EXPECT_LT(c.MeanDistance, 0.25 * tol) << label << " type " << type;
-    EXPECT_GT(c.ReferenceLength, 1.0);
+    double c[5];
+    vtkRidgeValleyAccuracy::Compare(detected, reference, type, tol, 0.0, c);
+    std::cout << label << (type == 1 ? " ridges" : " valleys") << ": precision " << c[0] << " recall "
+              << c[1] << " mean distance " << c[2] << " (tolerance " << tol << ", lengths " << c[3]
+              << " detected, " << c[4] << " reference)\n";
+    EXPECT_GE(c[0], minPrecision) << label << " type " << type;
+    EXPECT_GE(c[1], minRecall) << label << " type " << type;
+    EXPECT_LT(c[2], 0.25 * tol) << label << " type " << type;
+    EXPECT_GT(c[4], 1.0);
   }
 }
 } // namespace
@@ -56,7 +61,7 @@ TEST_F(RidgeAccuracyTest, TracingWithExactDerivativesOnACoarseMeshMatchesTheRefe
   vtkNew<vtkRidgeStrengthFilter> strength;
   strength->SetInputConnection(extract->GetOutputPort());
   strength->Update();
-  ExpectAccurate(strength->GetOutput(), Figure5Reference(f), rvtest::Diagonal(mesh), "exact-fd-test",
+  ExpectAccurate(strength->GetOutput(), Figure5Reference(f), vtkRidgeValleyAccuracy::Diagonal(mesh), "exact-fd-test",
     0.98, 0.98);
 }
 
@@ -71,7 +76,7 @@ TEST_F(RidgeAccuracyTest, Figure5At2e4VerticesWithDefaults)
   lines->SetInputData(mesh);
   lines->Update();
   // Measured: ridges precision 1.000 recall 0.988; valleys 1.000 / 1.000.
-  ExpectAccurate(lines->GetOutput(), Figure5Reference(f), rvtest::Diagonal(mesh), "fig5-2e4", 0.98,
+  ExpectAccurate(lines->GetOutput(), Figure5Reference(f), vtkRidgeValleyAccuracy::Diagonal(mesh), "fig5-2e4", 0.98,
     0.98);
 }
 
@@ -85,6 +90,6 @@ TEST_F(RidgeAccuracyTest, Figure5At1e5VerticesWithDefaults)
   lines->SetInputData(mesh);
   lines->Update();
   // Measured: ridges precision 0.987 recall 0.997; valleys 0.998 / 0.998.
-  ExpectAccurate(lines->GetOutput(), Figure5Reference(f), rvtest::Diagonal(mesh), "fig5-1e5", 0.98,
+  ExpectAccurate(lines->GetOutput(), Figure5Reference(f), vtkRidgeValleyAccuracy::Diagonal(mesh), "fig5-1e5", 0.98,
     0.98);
 }

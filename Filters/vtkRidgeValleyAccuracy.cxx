@@ -1,6 +1,8 @@
-#include "rvRidgeAccuracy.h"
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkRidgeValleyAccuracy.h"
 
-#include "rvTestUtilities.h"
+#include "rvLineComparison.h"
+#include "vtkDifferentiableImplicitFunction.h"
 #include "vtkImplicitCurvature.h"
 #include "vtkRidgeStrengthFilter.h"
 #include "vtkRidgeValleyArrayNames.h"
@@ -10,31 +12,42 @@
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
-#include "vtkImplicitFunction.h"
+#include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
 
 #include <cmath>
-#include <iostream>
 
-namespace rvtest
+vtkStandardNewMacro(vtkRidgeValleyAccuracy);
+
+namespace
 {
 rv::SegmentSet Segments(vtkPolyData* lines, int type, double minStrength)
 {
   rv::SegmentSet s;
   s.Points.resize(3 * lines->GetNumberOfPoints());
   for (vtkIdType i = 0; i < lines->GetNumberOfPoints(); ++i)
+  {
     lines->GetPoint(i, &s.Points[3 * i]);
+  }
   vtkDataArray* types = lines->GetCellData()->GetArray(vtkRidgeValleyArrayNames::FeatureType);
   vtkDataArray* strength = lines->GetCellData()->GetArray(vtkRidgeValleyArrayNames::Strength);
+  if (!lines->GetLines())
+  {
+    return s;
+  }
   auto it = vtk::TakeSmartPointer(lines->GetLines()->NewIterator());
   const vtkIdType offset = lines->GetNumberOfVerts();
   for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
   {
     const vtkIdType cell = offset + it->GetCurrentCellId();
     if (types && static_cast<int>(types->GetComponent(cell, 0)) != type)
+    {
       continue;
+    }
     if (strength && strength->GetComponent(cell, 0) < minStrength)
+    {
       continue;
+    }
     vtkIdType npts;
     const vtkIdType* pts;
     it->GetCurrentCell(npts, pts);
@@ -46,10 +59,11 @@ rv::SegmentSet Segments(vtkPolyData* lines, int type, double minStrength)
   }
   return s;
 }
+} // namespace
 
-vtkSmartPointer<vtkPolyData> ReferenceLines(vtkImplicitFunction* f, const double bounds[6], int n)
+vtkSmartPointer<vtkPolyData> vtkRidgeValleyAccuracy::ComputeReferenceLines(
+  vtkDifferentiableImplicitFunction* f, vtkPolyData* mesh)
 {
-  vtkSmartPointer<vtkPolyData> mesh = MeshImplicit(f, bounds, n);
   vtkNew<vtkImplicitCurvature> curv;
   curv->SetInputData(mesh);
   curv->SetImplicitFunction(f);
@@ -66,23 +80,22 @@ vtkSmartPointer<vtkPolyData> ReferenceLines(vtkImplicitFunction* f, const double
   return out;
 }
 
-double Diagonal(vtkPolyData* mesh)
+void vtkRidgeValleyAccuracy::Compare(vtkPolyData* detected, vtkPolyData* reference, int type,
+  double tolerance, double minStrength, double result[5])
+{
+  const rv::LineComparison c = rv::CompareLines(
+    Segments(detected, type, minStrength), Segments(reference, type, minStrength), tolerance);
+  result[0] = c.Precision;
+  result[1] = c.Recall;
+  result[2] = c.MeanDistance;
+  result[3] = c.DetectedLength;
+  result[4] = c.ReferenceLength;
+}
+
+double vtkRidgeValleyAccuracy::Diagonal(vtkPolyData* data)
 {
   double b[6];
-  mesh->GetBounds(b);
+  data->GetBounds(b);
   return std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
     (b[5] - b[4]) * (b[5] - b[4]));
 }
-
-rv::LineComparison CompareClass(vtkPolyData* detected, vtkPolyData* reference, int type,
-  double tolerance, double minStrength, const char* label)
-{
-  const rv::LineComparison c =
-    rv::CompareLines(Segments(detected, type, minStrength), Segments(reference, type, minStrength), tolerance);
-  std::cout << label << (type == 1 ? " ridges" : " valleys") << " (T >= " << minStrength
-            << "): precision " << c.Precision << " recall " << c.Recall << " mean distance "
-            << c.MeanDistance << " (tolerance " << tolerance << ", detected length "
-            << c.DetectedLength << ", reference length " << c.ReferenceLength << ")\n";
-  return c;
-}
-} // namespace rvtest

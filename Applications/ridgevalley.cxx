@@ -1,0 +1,437 @@
+// ridgevalley: ridge and valley lines of a triangle mesh from the command line.
+//
+// A thin main over vtkTriangleMeshReader -> vtkRidgeValleyLines -> vtkXMLPolyDataWriter (+ rendering).
+#include "rvRender.h"
+
+#include "vtkCSRBFImplicitFitter.h"
+#include "vtkCSRBFImplicitFunction.h"
+#include "vtkImplicitCurvature.h"
+#include "vtkImplicitSurfaceSource.h"
+#include "vtkPolynomialImplicitFunction.h"
+#include "vtkRidgeStrengthFilter.h"
+#include "vtkRidgeValleyAccuracy.h"
+#include "vtkRidgeValleyArrayNames.h"
+#include "vtkRidgeValleyLines.h"
+#include "vtkTriangleMeshReader.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCellData.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkObjectFactory.h"
+#include "vtkOutputWindow.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkXMLPolyDataWriter.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+#include <thread>
+#include <unistd.h>
+
+namespace
+{
+const char* Usage = R"(Usage: ridgevalley INPUT -o OUTPUT.vtp [options]
+       ridgevalley --demo [-o OUTPUT.vtp] [--png FILE] [options]
+
+Ridge (blue) and valley (red) lines of a triangle mesh by implicit surface fitting (Ohtake, Belyaev
+and Seidel, SIGGRAPH 2004). INPUT: .ply (faces or triangle strips), .obj, .stl, .vtp, .vtk, .off.
+OUTPUT: polylines with cell arrays FeatureType (1 ridge, 2 valley), Strength, LineId and point arrays
+Curvature, Thickness, MeshEdge, EdgeParameter.
+
+Options:
+  -o, --output FILE     write the lines (.vtp)
+  --threshold T         drop lines whose strength (integral of |k| ds) is below T (default 0)
+  --smoothing N         evaluate curvature on the fit without its N finest levels (default 0)
+  --max-level N         cap the number of fitted levels (default 16)
+  --ridges-only         only ridges
+  --valleys-only        only valleys
+  --analytic            analytic second-derivative test instead of the paper's test (4)
+  --threads N           threads (default: all cores)
+  --png FILE            render mesh and lines to a PNG (needs an X display: xvfb-run -a ...)
+  --view AZ,EL          camera azimuth and elevation for --png in degrees (default 30,20)
+  --fit FILE            also write the fitted implicit surface (.vtp, see vtkCSRBFImplicitFunction)
+  --curvature FILE      also write the mesh with its curvature arrays (.vtp)
+  --demo                run on the built-in example (the paper's Fig. 5 surface) and report accuracy
+  -q, --quiet           no progress or summary
+  -h, --help            this text
+Exit status: 0 success, 1 bad usage, 2 unreadable or unusable input, 3 processing failed.
+)";
+
+/// Routes VTK errors and warnings to stderr as one line each, and counts errors.
+class CommandLineOutputWindow : public vtkOutputWindow
+{
+public:
+  static CommandLineOutputWindow* New();
+  vtkTypeMacro(CommandLineOutputWindow, vtkOutputWindow);
+  int Errors = 0;
+  void DisplayErrorText(const char* text) override
+  {
+    ++this->Errors;
+    std::cerr << "ridgevalley: error: " << LastLine(text) << "\n";
+  }
+  void DisplayWarningText(const char* text) override
+  {
+    std::cerr << "ridgevalley: warning: " << LastLine(text) << "\n";
+  }
+  void DisplayGenericWarningText(const char* text) override { this->DisplayWarningText(text); }
+  void DisplayText(const char* text) override { std::cerr << text; }
+
+private:
+  /// VTK messages read "ERROR: In file, line N\nvtkClass (0x...): message": keep the message.
+  static std::string LastLine(const char* text)
+  {
+    std::string s(text ? text : "");
+    while (!s.empty() && (s.back() == '\n' || s.back() == ' '))
+    {
+      s.pop_back();
+    }
+    const std::size_t nl = s.rfind('\n');
+    std::string line = nl == std::string::npos ? s : s.substr(nl + 1);
+    const std::size_t colon = line.find("): ");
+    return colon == std::string::npos ? line : line.substr(colon + 3);
+  }
+};
+vtkStandardNewMacro(CommandLineOutputWindow);
+
+struct Options
+{
+  std::string Input, Output, Png, Fit, Curvature;
+  double Threshold = 0.0;
+  int Smoothing = 0;
+  int MaxLevel = 16;
+  bool Ridges = true, Valleys = true, Analytic = false, Demo = false, Quiet = false;
+  int Threads = 0;
+  double Azimuth = 30.0, Elevation = 20.0;
+};
+
+bool Parse(int argc, char** argv, Options& o, std::string& error)
+{
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    auto value = [&](const char* what) -> const char*
+    {
+      if (i + 1 >= argc)
+      {
+        error = a + " needs " + what;
+        return nullptr;
+      }
+      return argv[++i];
+    };
+    auto number = [&](const char* v, double& out)
+    {
+      char* end = nullptr;
+      out = v ? std::strtod(v, &end) : 0.0;
+      if (!v || end == v || *end)
+      {
+        error = a + ": not a number: " + (v ? v : "");
+        return false;
+      }
+      return true;
+    };
+    double x;
+    if (a == "-h" || a == "--help")
+    {
+      std::cout << Usage;
+      std::exit(0);
+    }
+    else if (a == "-o" || a == "--output")
+    {
+      const char* v = value("a file name");
+      if (!v)
+        return false;
+      o.Output = v;
+    }
+    else if (a == "--png" || a == "--fit" || a == "--curvature")
+    {
+      const char* v = value("a file name");
+      if (!v)
+        return false;
+      (a == "--png" ? o.Png : a == "--fit" ? o.Fit : o.Curvature) = v;
+    }
+    else if (a == "--threshold")
+    {
+      if (!number(value("a number"), x) || x < 0)
+        return error.empty() ? (error = "--threshold must be >= 0", false) : false;
+      o.Threshold = x;
+    }
+    else if (a == "--smoothing" || a == "--max-level" || a == "--threads")
+    {
+      if (!number(value("a whole number"), x) || x < 0 || x != static_cast<int>(x))
+        return error.empty() ? (error = a + " needs a whole number >= 0", false) : false;
+      (a == "--smoothing" ? o.Smoothing : a == "--max-level" ? o.MaxLevel : o.Threads) =
+        static_cast<int>(x);
+    }
+    else if (a == "--view")
+    {
+      const char* v = value("AZ,EL");
+      if (!v || std::sscanf(v, "%lf,%lf", &o.Azimuth, &o.Elevation) != 2)
+        return error.empty() ? (error = "--view needs AZ,EL", false) : false;
+    }
+    else if (a == "--ridges-only")
+      o.Valleys = false;
+    else if (a == "--valleys-only")
+      o.Ridges = false;
+    else if (a == "--analytic")
+      o.Analytic = true;
+    else if (a == "--demo")
+      o.Demo = true;
+    else if (a == "-q" || a == "--quiet")
+      o.Quiet = true;
+    else if (!a.empty() && a[0] == '-')
+    {
+      error = "unknown option " + a;
+      return false;
+    }
+    else if (o.Input.empty())
+      o.Input = a;
+    else
+    {
+      error = "more than one input file: " + o.Input + ", " + a;
+      return false;
+    }
+  }
+  if (!o.Ridges && !o.Valleys)
+  {
+    error = "--ridges-only and --valleys-only exclude each other";
+    return false;
+  }
+  if (o.Demo && !o.Input.empty())
+  {
+    error = "--demo takes no input file";
+    return false;
+  }
+  if (!o.Demo && o.Input.empty())
+  {
+    error = "no input file (or use --demo)";
+    return false;
+  }
+  if (!o.Demo && o.Output.empty() && o.Png.empty())
+  {
+    error = "nothing to write: give -o OUTPUT.vtp and/or --png FILE";
+    return false;
+  }
+  if (o.MaxLevel < 1 || o.MaxLevel > 20)
+  {
+    error = "--max-level must be 1..20";
+    return false;
+  }
+  return true;
+}
+
+/// A one-line progress display on a terminal.
+struct Progress
+{
+  bool Enabled = false;
+  std::chrono::steady_clock::time_point Start = std::chrono::steady_clock::now();
+  static void Callback(vtkObject*, unsigned long, void* client, void* call)
+  {
+    auto* self = static_cast<Progress*>(client);
+    const double p = *static_cast<double*>(call);
+    const char* stage = p < 0.5 ? "fitting" : p < 0.9 ? "curvature" : "tracing";
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - self->Start).count();
+    std::fprintf(stderr, "\r%-10s %5.1f %%  %6.1f s", stage, 100.0 * p, s);
+    std::fflush(stderr);
+  }
+};
+
+bool WritePolyData(vtkPolyData* data, const std::string& file)
+{
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetInputData(data);
+  writer->SetFileName(file.c_str());
+  writer->SetDataModeToAppended();
+  writer->SetCompressorTypeToZLib();
+  return writer->Write() == 1;
+}
+
+int CountLines(vtkPolyData* lines, int type, double& length)
+{
+  vtkDataArray* types = lines->GetCellData()->GetArray(vtkRidgeValleyArrayNames::FeatureType);
+  vtkDataArray* ids = lines->GetCellData()->GetArray(vtkRidgeValleyArrayNames::LineId);
+  length = 0.0;
+  if (!types || !ids)
+    return 0;
+  int maxId = -1, count = 0;
+  std::vector<char> seen;
+  for (vtkIdType c = 0; c < lines->GetNumberOfCells(); ++c)
+  {
+    if (static_cast<int>(types->GetComponent(c, 0)) != type)
+      continue;
+    const int id = static_cast<int>(ids->GetComponent(c, 0));
+    if (id >= static_cast<int>(seen.size()))
+      seen.resize(id + 1, 0);
+    if (!seen[id])
+    {
+      seen[id] = 1;
+      ++count;
+    }
+    maxId = std::max(maxId, id);
+    vtkIdType npts;
+    const vtkIdType* pts;
+    lines->GetCellPoints(c, npts, pts);
+    for (vtkIdType q = 0; q + 1 < npts; ++q)
+    {
+      double a[3], b[3];
+      lines->GetPoint(pts[q], a);
+      lines->GetPoint(pts[q + 1], b);
+      length += std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+        (a[2] - b[2]) * (a[2] - b[2]));
+    }
+  }
+  return count;
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+  Options o;
+  std::string error;
+  if (!Parse(argc, argv, o, error))
+  {
+    std::cerr << "ridgevalley: " << error << "\n(see ridgevalley --help)\n";
+    return 1;
+  }
+  vtkNew<CommandLineOutputWindow> messages;
+  vtkOutputWindow::SetInstance(messages);
+  vtkSMPTools::SetBackend("STDThread");
+  vtkSMPTools::Initialize(o.Threads > 0 ? o.Threads : static_cast<int>(std::thread::hardware_concurrency()));
+
+  const auto t0 = std::chrono::steady_clock::now();
+  vtkSmartPointer<vtkPolyData> mesh;
+  vtkNew<vtkPolynomialImplicitFunction> demoSurface;
+  if (o.Demo)
+  {
+    // The paper's Fig. 5 surface, polygonised (about 3.4e4 vertices).
+    demoSurface->SetToDodecahedronLike();
+    vtkNew<vtkImplicitSurfaceSource> source;
+    source->SetImplicitFunction(demoSurface);
+    source->SetSampleDimensions(110, 110, 110);
+    source->SetModelBounds(-1.15, 1.15, -1.15, 1.15, -1.15, 1.15);
+    source->Update();
+    mesh = source->GetOutput();
+    if (o.Output.empty())
+      o.Output = "fig5-lines.vtp";
+  }
+  else
+  {
+    vtkNew<vtkTriangleMeshReader> reader;
+    reader->SetFileName(o.Input.c_str());
+    reader->Update();
+    mesh = reader->GetOutput();
+    if (messages->Errors > 0 || mesh->GetNumberOfPoints() == 0)
+    {
+      if (messages->Errors == 0)
+        std::cerr << "ridgevalley: error: " << o.Input << " holds no points\n";
+      return 2;
+    }
+    if (mesh->GetNumberOfPolys() + mesh->GetNumberOfStrips() == 0)
+    {
+      std::cerr << "ridgevalley: error: " << o.Input << " has no triangles (polygons or strips)\n";
+      return 2;
+    }
+  }
+  const double readSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  vtkNew<vtkRidgeValleyLines> lines;
+  lines->SetInputData(mesh);
+  lines->SetThreshold(o.Threshold);
+  lines->SetSmoothingLevels(o.Smoothing);
+  lines->SetMaximumLevel(o.MaxLevel);
+  lines->SetExtractRidges(o.Ridges);
+  lines->SetExtractValleys(o.Valleys);
+  lines->SetDerivativeTest(o.Analytic ? 1 : 0);
+  Progress progress;
+  progress.Enabled = !o.Quiet && isatty(STDERR_FILENO);
+  vtkNew<vtkCallbackCommand> progressCommand;
+  progressCommand->SetCallback(&Progress::Callback);
+  progressCommand->SetClientData(&progress);
+  if (progress.Enabled)
+    lines->AddObserver(vtkCommand::ProgressEvent, progressCommand);
+  lines->Update();
+  if (progress.Enabled)
+    std::fprintf(stderr, "\r%40s\r", "");
+  if (messages->Errors > 0)
+  {
+    std::cerr << "ridgevalley: no lines: the input cannot be processed (see the error above)\n";
+    return 2;
+  }
+  const double totalSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  vtkPolyData* result = lines->GetOutput();
+
+  if (!o.Output.empty() && !WritePolyData(result, o.Output))
+  {
+    std::cerr << "ridgevalley: error: cannot write " << o.Output << "\n";
+    return 3;
+  }
+  if (!o.Fit.empty() && !WritePolyData(lines->GetFitter()->GetOutput(), o.Fit))
+  {
+    std::cerr << "ridgevalley: error: cannot write " << o.Fit << "\n";
+    return 3;
+  }
+  if (!o.Curvature.empty() && !WritePolyData(lines->GetCurvature()->GetOutput(), o.Curvature))
+  {
+    std::cerr << "ridgevalley: error: cannot write " << o.Curvature << "\n";
+    return 3;
+  }
+  if (!o.Quiet)
+  {
+    double ridgeLength, valleyLength;
+    const int ridges = CountLines(result, vtkRidgeValleyArrayNames::Ridge, ridgeLength);
+    const int valleys = CountLines(result, vtkRidgeValleyArrayNames::Valley, valleyLength);
+    vtkCSRBFImplicitFunction* f = lines->GetFitter()->GetImplicitFunction();
+    vtkFieldData* fd = lines->GetFitter()->GetOutput()->GetFieldData();
+    vtkDataArray* seconds = fd->GetArray(vtkRidgeValleyArrayNames::FitLevelSeconds);
+    double fitSeconds = 0.0;
+    for (vtkIdType k = 0; seconds && k < seconds->GetNumberOfTuples(); ++k)
+      fitSeconds += seconds->GetComponent(k, 0);
+    std::cout << (o.Demo ? "demo (Fig. 5 surface)" : o.Input) << ": " << mesh->GetNumberOfPoints()
+              << " vertices; fit " << f->GetNumberOfLevels() << " levels, " << f->GetNumberOfCenters()
+              << " centres, " << fitSeconds << " s; "
+              << lines->GetCurvature()->GetNumberOfInvalidPoints() << " invalid vertices\n"
+              << "  " << ridges << " ridge lines (length " << ridgeLength << "), " << valleys
+              << " valley lines (length " << valleyLength << ") with strength >= " << o.Threshold
+              << "; " << totalSeconds << " s total (" << readSeconds << " s input)\n";
+    if (!o.Output.empty())
+      std::cout << "  lines written to " << o.Output << "\n";
+  }
+  if (o.Demo)
+  {
+    // Accuracy against lines traced with the surface's exact derivatives on a finer mesh.
+    vtkNew<vtkImplicitSurfaceSource> fine;
+    fine->SetImplicitFunction(demoSurface);
+    fine->SetSampleDimensions(200, 200, 200);
+    fine->SetModelBounds(-1.15, 1.15, -1.15, 1.15, -1.15, 1.15);
+    fine->Update();
+    vtkSmartPointer<vtkPolyData> reference =
+      vtkRidgeValleyAccuracy::ComputeReferenceLines(demoSurface, fine->GetOutput());
+    const double tol = 0.005 * vtkRidgeValleyAccuracy::Diagonal(mesh);
+    for (int type = 1; type <= 2; ++type)
+    {
+      if ((type == 1 && !o.Ridges) || (type == 2 && !o.Valleys))
+        continue;
+      double c[5];
+      vtkRidgeValleyAccuracy::Compare(result, reference, type, tol, o.Threshold, c);
+      std::cout << "  accuracy of " << (type == 1 ? "ridges" : "valleys")
+                << " against exact-derivative lines (tolerance 0.5 % of the diagonal): precision "
+                << c[0] << ", recall " << c[1] << ", mean distance " << c[2] / tol * 0.5
+                << " % of the diagonal\n";
+    }
+  }
+  if (!o.Png.empty())
+  {
+    if (!rvapp::RenderLines(mesh, result, o.Png, 1000, o.Azimuth, o.Elevation, error))
+    {
+      std::cerr << "ridgevalley: error: " << error << "\n";
+      return 3;
+    }
+    if (!o.Quiet)
+      std::cout << "  picture written to " << o.Png << "\n";
+  }
+  return 0;
+}

@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkRidgeValleyAccuracy
+ * @brief   RidgeValley's accuracy check: reference lines from exact derivatives, and line comparison
+ *
+ * ComputeReferenceLines() traces the ridge/valley lines of an analytic surface independently of any
+ * fit: the vertices of a (fine) mesh of the surface are projected onto it and evaluated with the exact
+ * derivatives of a vtkDifferentiableImplicitFunction up to 4th order, and the lines are traced with the
+ * analytic second-derivative test (the paper's Fig. 5 left), strengths attached.
+ *
+ * Compare() measures detected lines against reference lines of one class: precision = fraction of the
+ * detected length within `tolerance` of the reference, recall = fraction of the reference length within
+ * `tolerance` of the detection, and the mean distance of the matched detected length, considering only
+ * lines with Strength >= minStrength on both sides (see rvLineComparison.h).
+ */
+#ifndef vtkRidgeValleyAccuracy_h
+#define vtkRidgeValleyAccuracy_h
+
+#include "RidgeValleyFiltersModule.h" // for export macro
+#include "vtkObject.h"
+#include "vtkSmartPointer.h" // for return type
+
+class vtkDifferentiableImplicitFunction;
+class vtkPolyData;
+
+class RIDGEVALLEYFILTERS_EXPORT vtkRidgeValleyAccuracy : public vtkObject
+{
+public:
+  static vtkRidgeValleyAccuracy* New();
+  vtkTypeMacro(vtkRidgeValleyAccuracy, vtkObject);
+
+  /// Reference lines of the surface f = 0 traced on `mesh` (a mesh of that surface).
+  static vtkSmartPointer<vtkPolyData> ComputeReferenceLines(
+    vtkDifferentiableImplicitFunction* f, vtkPolyData* mesh);
+
+  /**
+   * Compares the lines of FeatureType `type` (1 ridge, 2 valley). result: precision, recall, mean
+   * distance, detected length, reference length.
+   */
+  static void Compare(vtkPolyData* detected, vtkPolyData* reference, int type, double tolerance,
+    double minStrength, double result[5]);
+
+  /// Length of the bounding-box diagonal of a dataset's points.
+  static double Diagonal(vtkPolyData* data);
+
+protected:
+  vtkRidgeValleyAccuracy() = default;
+  ~vtkRidgeValleyAccuracy() override = default;
+
+private:
+  vtkRidgeValleyAccuracy(const vtkRidgeValleyAccuracy&) = delete;
+  void operator=(const vtkRidgeValleyAccuracy&) = delete;
+};
+
+#endif
