@@ -3,7 +3,7 @@
 add_executable(ridgevalley ridgevalley.cxx rvRender.cxx)
 target_link_libraries(ridgevalley PRIVATE
   RidgeValley::Filters
-  VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeometry VTK::IOImage VTK::IOXML
+  VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeometry VTK::IOImage VTK::IOPLY VTK::IOXML
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle)
 vtk_module_autoinit(TARGETS ridgevalley MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 install(TARGETS ridgevalley RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -21,6 +21,7 @@
 #include "vtkFieldData.h"
 #include "vtkObjectFactory.h"
 #include "vtkOutputWindow.h"
+#include "vtkPLYWriter.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 #include "vtkXMLPolyDataWriter.h"
@@ -57,6 +58,8 @@ Options:
   --fit FILE            also write the fitted implicit surface (.vtp, see vtkCSRBFImplicitFunction)
   --curvature FILE      also write the mesh with its curvature arrays (.vtp)
   --demo                run on the built-in example (the paper's Fig. 5 surface) and report accuracy
+  --write-demo-mesh F   write the demo surface polygonised on a 60^3 grid (about 1e4 vertices) to F
+                        (.ply or .vtp) and exit
   -q, --quiet           no progress or summary
   -h, --help            this text
 Exit status: 0 success, 1 bad usage, 2 unreadable or unusable input, 3 processing failed.
@@ -100,7 +103,7 @@ vtkStandardNewMacro(CommandLineOutputWindow);
 
 struct Options
 {
-  std::string Input, Output, Png, Fit, Curvature;
+  std::string Input, Output, Png, Fit, Curvature, DemoMesh;
   double Threshold = 0.0;
   int Smoothing = 0;
   int MaxLevel = 16;
@@ -146,6 +149,13 @@ bool Parse(int argc, char** argv, Options& o, std::string& error)
       if (!v)
         return false;
       o.Output = v;
+    }
+    else if (a == "--write-demo-mesh")
+    {
+      const char* v = value("a file name");
+      if (!v)
+        return false;
+      o.DemoMesh = v;
     }
     else if (a == "--png" || a == "--fit" || a == "--curvature")
     {
@@ -195,6 +205,10 @@ bool Parse(int argc, char** argv, Options& o, std::string& error)
       error = "more than one input file: " + o.Input + ", " + a;
       return false;
     }
+  }
+  if (!o.DemoMesh.empty())
+  {
+    return true;
   }
   if (!o.Ridges && !o.Valleys)
   {
@@ -302,6 +316,37 @@ int main(int argc, char** argv)
   vtkSMPTools::SetBackend("STDThread");
   vtkSMPTools::Initialize(o.Threads > 0 ? o.Threads : static_cast<int>(std::thread::hardware_concurrency()));
 
+  if (!o.DemoMesh.empty())
+  {
+    vtkNew<vtkPolynomialImplicitFunction> surface;
+    surface->SetToDodecahedronLike();
+    vtkNew<vtkImplicitSurfaceSource> source;
+    source->SetImplicitFunction(surface);
+    source->SetSampleDimensions(60, 60, 60);
+    source->SetModelBounds(-1.15, 1.15, -1.15, 1.15, -1.15, 1.15);
+    source->Update();
+    bool ok = false;
+    if (o.DemoMesh.size() > 4 && o.DemoMesh.compare(o.DemoMesh.size() - 4, 4, ".ply") == 0)
+    {
+      vtkNew<vtkPLYWriter> writer;
+      writer->SetInputConnection(source->GetOutputPort());
+      writer->SetFileName(o.DemoMesh.c_str());
+      writer->SetFileTypeToBinary();
+      ok = writer->Write() == 1;
+    }
+    else
+    {
+      ok = WritePolyData(source->GetOutput(), o.DemoMesh);
+    }
+    if (!ok)
+    {
+      std::cerr << "ridgevalley: error: cannot write " << o.DemoMesh << "\n";
+      return 3;
+    }
+    std::cout << "demo mesh (" << source->GetOutput()->GetNumberOfPoints() << " vertices) written to "
+              << o.DemoMesh << "\n";
+    return 0;
+  }
   const auto t0 = std::chrono::steady_clock::now();
   vtkSmartPointer<vtkPolyData> mesh;
   vtkNew<vtkPolynomialImplicitFunction> demoSurface;

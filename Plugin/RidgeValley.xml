@@ -4,7 +4,7 @@
   <ProxyGroup name="filters">
 
     <SourceProxy name="CSRBFImplicitFitter" class="vtkCSRBFImplicitFitter"
-                 label="CS-RBF Implicit Fit">
+                 label="CSRBF Implicit Fitter">
       <Documentation
         short_help="Fit a multi-level compactly supported RBF implicit surface to a mesh."
         long_help="Stage 1 of ridge-valley detection: fits F(x) = 0 to the mesh vertices and normals with a multi-level CS-RBF (octree hierarchy, Wendland C4 kernel, local linear approximations, regularisation).">
@@ -65,5 +65,380 @@
       </Hints>
     </SourceProxy>
 
+
+    <SourceProxy name="ImplicitCurvature" class="vtkImplicitCurvature" label="Implicit Curvature">
+      <Documentation
+        short_help="Curvatures and curvature derivatives of the fitted surface at the mesh vertices."
+        long_help="Stage 2: projects every vertex onto F = 0 (Newton) and evaluates there, analytically, the normal, principal curvatures and directions and the curvature derivatives e_max, e_min.">
+        Projects every mesh vertex onto the implicit surface F = 0 of the fit (second input) by Newton
+        steps and evaluates there the outward normal, the principal curvatures k_max &gt;= k_min
+        (positive where convex), the principal directions, and e = dk/dt along them, from the
+        analytic derivatives of F. Output point arrays: Normals, MaxCurvature, MinCurvature,
+        MaxDirection, MinDirection, MaxCurvatureDerivative, MinCurvatureDerivative,
+        ProjectionDistance, IsValid (and MaxCurvatureSecondDerivative, MinCurvatureSecondDerivative
+        when requested). Invalid vertices hold NaN and IsValid = 0.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The triangle mesh (port 0).</Documentation>
+      </InputProperty>
+      <InputProperty name="Fit" command="SetInputConnection" port_index="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The output of CS-RBF Implicit Fit for this mesh (port 1).</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="EvaluationLevel" command="SetEvaluationLevel"
+                         number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0" max="20"/>
+        <Documentation>Evaluate the coarser fit F_k (levels 1..k only) for smoother results; 0 (default) uses all levels.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Precision" command="SetPrecision"
+                            number_of_elements="1" default_values="1e-4">
+        <DoubleRangeDomain name="range" min="1e-12" max="1"/>
+        <Documentation>Projection stops when |F|/|grad F| &lt; Precision/d in the normalised frame (default 1e-4, the paper's).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MaximumIterations" command="SetMaximumIterations"
+                         number_of_elements="1" default_values="20" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="1000"/>
+        <Documentation>Newton iteration cap per vertex (default 20).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MaximumProjectionDistance" command="SetMaximumProjectionDistance"
+                            number_of_elements="1" default_values="0.05" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1e-6" max="10"/>
+        <Documentation>Vertices moving farther than this fraction of the bounding diagonal are invalid (default 0.05).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ProjectPoints" command="SetProjectPoints"
+                         number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Move the output points onto the surface (default off).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ComputeSecondDerivatives" command="SetComputeSecondDerivatives"
+                         number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Also output the exact de/dt arrays needed by the Analytic derivative test (default off).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="FiniteDifferenceStep" command="SetFiniteDifferenceStep"
+                            number_of_elements="1" default_values="1e-3" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1e-8" max="0.1"/>
+        <Documentation>Step of the finite-difference fallback for implicit functions without analytic higher derivatives, as a fraction of the diagonal (default 1e-3).</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Ridge-Valley"/>
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="RidgeValleyExtractor" class="vtkRidgeValleyExtractor" label="Ridge Valley Extractor">
+      <Documentation
+        short_help="Trace ridge and valley lines as zero crossings of the curvature derivatives."
+        long_help="Stage 3: zero crossings of e_max (ridges) and e_min (valleys) on mesh edges with the paper's tests, joined across triangles into polylines.">
+        Finds the zero crossings of e_max on mesh edges where k_max &gt; |k_min| and k_max is a
+        maximum (ridges), and mirrored for valleys, joins them across triangles (triple junctions at
+        triangle centroids) and chains them into polylines. Output: cell array FeatureType
+        (1 ridge, 2 valley), point arrays Curvature, MeshEdge, EdgeParameter.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array1" attribute_type="point" number_of_components="1"/>
+        <InputArrayDomain name="input_array3" attribute_type="point" number_of_components="3"/>
+        <Documentation>The output of Implicit Curvature.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="MaxCurvatureArray" label="Max Curvature Array" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2"
+                            default_values="0;0;0;0;MaxCurvature" default_values_delimiter=";"
+                            panel_visibility="advanced">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array1">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Hints>
+          <!-- keep the default array name instead of the first array of the input -->
+          <NoDefault/>
+        </Hints>
+        <Documentation>Point array holding k_max (default MaxCurvature).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="MinCurvatureArray" label="Min Curvature Array" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2"
+                            default_values="1;0;0;0;MinCurvature" default_values_delimiter=";"
+                            panel_visibility="advanced">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array1">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Hints>
+          <!-- keep the default array name instead of the first array of the input -->
+          <NoDefault/>
+        </Hints>
+        <Documentation>Point array holding k_min (default MinCurvature).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="MaxDirectionArray" label="Max Direction Array" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2"
+                            default_values="2;0;0;0;MaxDirection" default_values_delimiter=";"
+                            panel_visibility="advanced">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array3">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Hints>
+          <!-- keep the default array name instead of the first array of the input -->
+          <NoDefault/>
+        </Hints>
+        <Documentation>Point array holding t_max (default MaxDirection).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="MinDirectionArray" label="Min Direction Array" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2"
+                            default_values="3;0;0;0;MinDirection" default_values_delimiter=";"
+                            panel_visibility="advanced">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array3">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Hints>
+          <!-- keep the default array name instead of the first array of the input -->
+          <NoDefault/>
+        </Hints>
+        <Documentation>Point array holding t_min (default MinDirection).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="MaxDerivativeArray" label="Max Derivative Array" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2"
+                            default_values="4;0;0;0;MaxCurvatureDerivative" default_values_delimiter=";"
+                            panel_visibility="advanced">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array1">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Hints>
+          <!-- keep the default array name instead of the first array of the input -->
+          <NoDefault/>
+        </Hints>
+        <Documentation>Point array holding e_max (default MaxCurvatureDerivative).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="MinDerivativeArray" label="Min Derivative Array" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2"
+                            default_values="5;0;0;0;MinCurvatureDerivative" default_values_delimiter=";"
+                            panel_visibility="advanced">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array1">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Hints>
+          <!-- keep the default array name instead of the first array of the input -->
+          <NoDefault/>
+        </Hints>
+        <Documentation>Point array holding e_min (default MinCurvatureDerivative).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="ValidityArray" label="Validity Array" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2"
+                            default_values="6;0;0;0;IsValid" default_values_delimiter=";"
+                            panel_visibility="advanced">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array1">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Hints>
+          <!-- keep the default array name instead of the first array of the input -->
+          <NoDefault/>
+        </Hints>
+        <Documentation>Point array marking usable vertices (default IsValid).</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="DerivativeTest" command="SetDerivativeTest"
+                         number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Finite difference (paper test 4)"/>
+          <Entry value="1" text="Analytic second derivative"/>
+        </EnumerationDomain>
+        <Documentation>How maxima (ridges) are told from minima: the paper's test (4) on the edge's end values (default), or the sign of the exact de/dt (needs second derivatives).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ExtractRidges" command="SetExtractRidges"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Trace ridges (default on).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ExtractValleys" command="SetExtractValleys"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Trace valleys (default on).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="UmbilicTolerance" command="SetUmbilicTolerance"
+                            number_of_elements="1" default_values="0.01" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Vertices with k_max - k_min below this fraction of |k_max| + |k_min| are near umbilics and take no part in crossings (default 0.01).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="BoundaryRings" command="SetBoundaryRings"
+                         number_of_elements="1" default_values="2" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Edge rings next to mesh boundaries where no lines are traced (default 2).</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Ridge-Valley"/>
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="RidgeStrengthFilter" class="vtkRidgeStrengthFilter" label="Ridge Strength Filter">
+      <Documentation
+        short_help="Per-line strength, threshold and rendering thickness of ridge/valley lines."
+        long_help="Stage 4: strength T = integral of |k| ds of every connected line (trapezoid rule), thresholding, and a Thickness array.">
+        Computes the strength T of every connected line (polylines meeting at junctions form one
+        line) by the trapezoid rule, drops lines below Threshold, and adds the cell arrays Strength
+        and LineId and the point array Thickness.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The output of Ridge Valley Extractor.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="Threshold" command="SetThreshold"
+                            number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Drop lines whose strength T (integral of |k| ds, scale independent) is below this (default 0).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ThicknessScale" command="SetThicknessScale"
+                            number_of_elements="1" default_values="0.5">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Mean rendering thickness in mean segment lengths; thickness is proportional to |k| (default 0.5).</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Ridge-Valley"/>
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="RidgeValleyLines" class="vtkRidgeValleyLines" label="Ridge Valley Lines">
+      <Documentation
+        short_help="Ridge and valley lines of a triangle mesh in one step."
+        long_help="Fits a multi-level CS-RBF implicit surface, evaluates curvatures and their derivatives, traces ridges and valleys and thresholds them by strength (Ohtake, Belyaev and Seidel, SIGGRAPH 2004).">
+        The whole RidgeValley pipeline in one filter. Changing Threshold or ThicknessScale re-runs
+        only the strength stage; only the fit properties or a new input refit. Output: polylines
+        with FeatureType (1 ridge, 2 valley), Strength, LineId, Curvature, Thickness.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>A triangle mesh with consistently outward-oriented faces.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="Threshold" command="SetThreshold"
+                            number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Drop lines whose strength T (integral of |k| ds, scale independent) is below this (default 0; the paper's figures use 0.5 to 2).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="SmoothingLevels" command="SetSmoothingLevels"
+                         number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0" max="19"/>
+        <Documentation>Evaluate curvature on the fit without its N finest levels, for smoother, less fragmented lines (default 0).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ExtractRidges" command="SetExtractRidges"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Trace ridges (default on).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ExtractValleys" command="SetExtractValleys"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Trace valleys (default on).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Precision" command="SetPrecision"
+                            number_of_elements="1" default_values="1e-4" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1e-12" max="1"/>
+        <Documentation>Projection precision epsilon (default 1e-4).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MaximumLevel" command="SetMaximumLevel"
+                         number_of_elements="1" default_values="16" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="20"/>
+        <Documentation>Cap on the number of fitted levels (default 16).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SupportFactor" command="SetSupportFactor"
+                            number_of_elements="1" default_values="4.0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.75" max="8.0"/>
+        <Documentation>Support radius of the clustered levels in octree-cell diagonals (default 4).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Regularization" command="SetRegularization"
+                            number_of_elements="1" default_values="0.1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.0" max="100.0"/>
+        <Documentation>Regularisation rho of the fit (default 0.1).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="DerivativeTest" command="SetDerivativeTest"
+                         number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Finite difference (paper test 4)"/>
+          <Entry value="1" text="Analytic second derivative"/>
+        </EnumerationDomain>
+        <Documentation>How maxima are told from minima (default: the paper's test (4)).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="UmbilicTolerance" command="SetUmbilicTolerance"
+                            number_of_elements="1" default_values="0.01" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Relative curvature gap below which vertices count as umbilic (default 0.01).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="BoundaryRings" command="SetBoundaryRings"
+                         number_of_elements="1" default_values="2" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Edge rings next to mesh boundaries without lines (default 2).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ThicknessScale" command="SetThicknessScale"
+                            number_of_elements="1" default_values="0.5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Mean rendering thickness in mean segment lengths (default 0.5).</Documentation>
+      </DoubleVectorProperty>
+      <PropertyGroup label="Lines">
+        <Property name="Threshold"/>
+        <Property name="ExtractRidges"/>
+        <Property name="ExtractValleys"/>
+        <Property name="ThicknessScale"/>
+      </PropertyGroup>
+      <PropertyGroup label="Surface fit">
+        <Property name="SmoothingLevels"/>
+        <Property name="MaximumLevel"/>
+        <Property name="SupportFactor"/>
+        <Property name="Regularization"/>
+        <Property name="Precision"/>
+      </PropertyGroup>
+      <PropertyGroup label="Tracing">
+        <Property name="DerivativeTest"/>
+        <Property name="UmbilicTolerance"/>
+        <Property name="BoundaryRings"/>
+      </PropertyGroup>
+      <Hints>
+        <ShowInMenu category="Ridge-Valley"/>
+        <WarnOnCreate title="Ridge Valley Lines">
+          <DataTypeDomain name="input_type">
+            <DataType value="vtkPolyData"/>
+          </DataTypeDomain>
+          <MemoryUsage relative="20" />
+          Fitting the implicit surface of a large mesh takes time and memory (about 20 times the mesh).
+        </WarnOnCreate>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

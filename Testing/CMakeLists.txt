@@ -1,1 +1,16 @@
 add_subdirectory(Cxx)
+
+# pvpython: the plugin's proxies by their XML names.
+find_program(RIDGEVALLEY_PVPYTHON pvpython)
+if(RIDGEVALLEY_PVPYTHON)
+  add_test(NAME Python.PluginProxies
+    COMMAND "${RIDGEVALLEY_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPluginProxies.py"
+            "$<TARGET_FILE:RidgeValley>")
+  set_tests_properties(Python.PluginProxies PROPERTIES TIMEOUT 300
+    FAIL_REGULAR_EXPRESSION "ERROR|Traceback")
+endif()
+
+# The README's main command on the built-in example, as users run it (no display: no picture).
+add_test(NAME CommandLine.Demo COMMAND ridgevalley --demo -o "${CMAKE_CURRENT_BINARY_DIR}/demo-lines.vtp")
+set_tests_properties(CommandLine.Demo PROPERTIES TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "accuracy of ridges" FAIL_REGULAR_EXPRESSION "error")

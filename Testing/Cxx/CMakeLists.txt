@@ -6,6 +6,7 @@ add_executable(RidgeValleyTests
   rvTestUtilities.cxx
   TestRidgeAccuracy.cxx
   TestCellGrid.cxx
+  TestCommandLine.cxx
   TestCSRBFFitter.cxx
   TestCSRBFFunction.cxx
   TestCurvature.cxx
@@ -24,5 +25,7 @@ if(RIDGEVALLEY_DATA_DIR)
     RIDGEVALLEY_TEST_DATA_DIR="${RIDGEVALLEY_DATA_DIR}")
 endif()
 target_compile_definitions(RidgeValleyTests PRIVATE
-  RIDGEVALLEY_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+  RIDGEVALLEY_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+  RIDGEVALLEY_TOOL="$<TARGET_FILE:ridgevalley>")
+add_dependencies(RidgeValleyTests ridgevalley)
 gtest_discover_tests(RidgeValleyTests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
