@@ -7,3 +7,8 @@ target_link_libraries(ridgevalley PRIVATE
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle)
 vtk_module_autoinit(TARGETS ridgevalley MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 install(TARGETS ridgevalley RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+
+# The benchmark driver (a timed program, not a test); its --quick mode runs in ctest.
+add_executable(ridgevalley-benchmark ridgevalley-benchmark.cxx)
+target_link_libraries(ridgevalley-benchmark PRIVATE
+  RidgeValley::Filters VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersModeling)

@@ -10,6 +10,11 @@ if(RIDGEVALLEY_PVPYTHON)
     FAIL_REGULAR_EXPRESSION "ERROR|Traceback")
 endif()
 
+# The benchmark's quick mode (timings are printed, never asserted).
+add_test(NAME Benchmark.Quick COMMAND ridgevalley-benchmark --quick)
+set_tests_properties(Benchmark.Quick PROPERTIES TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "\"vertices_per_second\"" FAIL_REGULAR_EXPRESSION "failed")
+
 # The README's main command on the built-in example, as users run it (no display: no picture).
 add_test(NAME CommandLine.Demo COMMAND ridgevalley --demo -o "${CMAKE_CURRENT_BINARY_DIR}/demo-lines.vtp")
 set_tests_properties(CommandLine.Demo PROPERTIES TIMEOUT 300

@@ -1,0 +1,226 @@
+// ridgevalley-benchmark: per-stage wall time, throughput and peak memory of the RidgeValley pipeline
+// on a scale series, with 1 and 2 threads, printed as JSON (one object per line).
+//
+// Meshes: the paper's Fig. 5 surface polygonised on a 100^3 grid, then linearly subdivided and its
+// vertices projected onto the exact surface until it has at least the requested number of vertices,
+// or a mesh file (--input) subdivided the same way (without projection). Each run is a forked child,
+// so its peak resident memory is its own.
+#include "rvProjection.h"
+#include "vtkCSRBFImplicitFitter.h"
+#include "vtkCSRBFImplicitFunction.h"
+#include "vtkImplicitCurvature.h"
+#include "vtkImplicitSurfaceSource.h"
+#include "vtkPolynomialImplicitFunction.h"
+#include "vtkRidgeStrengthFilter.h"
+#include "vtkRidgeValleyArrayNames.h"
+#include "vtkRidgeValleyExtractor.h"
+#include "vtkTriangleMeshReader.h"
+
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkLinearSubdivisionFilter.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkTriangleFilter.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <vector>
+
+namespace
+{
+using Clock = std::chrono::steady_clock;
+double Since(Clock::time_point t)
+{
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+vtkSmartPointer<vtkPolyData> MakeMesh(const std::string& input, double vertices)
+{
+  vtkSmartPointer<vtkPolyData> mesh;
+  vtkNew<vtkPolynomialImplicitFunction> fig5;
+  fig5->SetToDodecahedronLike();
+  if (input.empty())
+  {
+    vtkNew<vtkImplicitSurfaceSource> source;
+    source->SetImplicitFunction(fig5);
+    source->SetSampleDimensions(100, 100, 100);
+    source->SetModelBounds(-1.15, 1.15, -1.15, 1.15, -1.15, 1.15);
+    source->Update();
+    mesh = source->GetOutput();
+  }
+  else
+  {
+    vtkNew<vtkTriangleMeshReader> reader;
+    reader->SetFileName(input.c_str());
+    vtkNew<vtkTriangleFilter> tri;
+    tri->SetInputConnection(reader->GetOutputPort());
+    tri->Update();
+    mesh = tri->GetOutput();
+  }
+  while (mesh->GetNumberOfPoints() < vertices)
+  {
+    vtkNew<vtkLinearSubdivisionFilter> sub;
+    sub->SetInputData(mesh);
+    sub->SetNumberOfSubdivisions(1);
+    sub->Update();
+    mesh = sub->GetOutput();
+    if (input.empty())
+    {
+      rv::JetFunction f = [&fig5](const double* x, int o, rv::Jet& j) { fig5->EvaluateJet(x, o, j); };
+      vtkPoints* pts = mesh->GetPoints();
+      vtkNew<vtkPoints> projected;
+      projected->SetDataTypeToDouble();
+      projected->SetNumberOfPoints(pts->GetNumberOfPoints());
+      vtkSMPTools::For(0, pts->GetNumberOfPoints(), [&](vtkIdType b, vtkIdType e) {
+        for (vtkIdType i = b; i < e; ++i)
+        {
+          double p[3];
+          pts->GetPoint(i, p);
+          const rv::ProjectionResult r = rv::ProjectOntoSurface(f, p, 1e-12, 30, 0.05, 0.1);
+          projected->SetPoint(i, r.Converged ? r.Point : p);
+        }
+      });
+      mesh->SetPoints(projected);
+    }
+  }
+  return mesh;
+}
+
+struct Result
+{
+  double Vertices = 0, Fit = 0, Curvature = 0, Extract = 0, Strength = 0, Lines = 0;
+  double Levels = 0, Centers = 0, NonZeros = 0, Iterations = 0;
+};
+
+Result RunPipeline(vtkPolyData* mesh)
+{
+  Result r;
+  r.Vertices = static_cast<double>(mesh->GetNumberOfPoints());
+  vtkNew<vtkCSRBFImplicitFitter> fitter;
+  fitter->SetInputData(mesh);
+  auto t = Clock::now();
+  fitter->Update();
+  r.Fit = Since(t);
+  vtkFieldData* fd = fitter->GetOutput()->GetFieldData();
+  r.Levels = fitter->GetNumberOfLevels();
+  r.Centers = static_cast<double>(fitter->GetOutput()->GetNumberOfPoints());
+  for (vtkIdType k = 0; k < r.Levels; ++k)
+  {
+    r.NonZeros += fd->GetArray(vtkRidgeValleyArrayNames::FitLevelNonZeros)->GetComponent(k, 0);
+    r.Iterations += fd->GetArray(vtkRidgeValleyArrayNames::FitLevelIterations)->GetComponent(k, 0);
+  }
+  vtkNew<vtkImplicitCurvature> curvature;
+  curvature->SetInputData(mesh);
+  curvature->SetFitConnection(fitter->GetOutputPort());
+  t = Clock::now();
+  curvature->Update();
+  r.Curvature = Since(t);
+  vtkNew<vtkRidgeValleyExtractor> extract;
+  extract->SetInputConnection(curvature->GetOutputPort());
+  t = Clock::now();
+  extract->Update();
+  r.Extract = Since(t);
+  vtkNew<vtkRidgeStrengthFilter> strength;
+  strength->SetInputConnection(extract->GetOutputPort());
+  t = Clock::now();
+  strength->Update();
+  r.Strength = Since(t);
+  r.Lines = static_cast<double>(strength->GetNumberOfLines());
+  return r;
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::vector<double> sizes = { 1e5, 5e5, 2e6 };
+  std::vector<int> threads = { 1, 2 };
+  std::string input;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    auto list = [&](auto& out)
+    {
+      out.clear();
+      std::stringstream ss(argv[++i]);
+      std::string item;
+      while (std::getline(ss, item, ','))
+        out.push_back(static_cast<typename std::decay_t<decltype(out)>::value_type>(std::atof(item.c_str())));
+    };
+    if (a == "--sizes" && i + 1 < argc)
+      list(sizes);
+    else if (a == "--threads" && i + 1 < argc)
+      list(threads);
+    else if (a == "--input" && i + 1 < argc)
+      input = argv[++i];
+    else if (a == "--quick")
+    {
+      sizes = { 2e4 };
+      threads = { 1, 2 };
+    }
+    else
+    {
+      std::cerr << "usage: ridgevalley-benchmark [--sizes N,N,...] [--threads T,T] [--input MESH] [--quick]\n";
+      return 1;
+    }
+  }
+  vtkSMPTools::SetBackend("STDThread");
+  for (double size : sizes)
+  {
+    for (int nt : threads)
+    {
+      int pipefd[2];
+      if (pipe(pipefd) != 0)
+        return 2;
+      const pid_t pid = fork();
+      if (pid == 0)
+      {
+        close(pipefd[0]);
+        vtkSMPTools::Initialize(2); // mesh generation always on 2 threads
+        const auto t0 = Clock::now();
+        vtkSmartPointer<vtkPolyData> mesh = MakeMesh(input, size);
+        const double make = Since(t0);
+        vtkSMPTools::Initialize(nt);
+        const Result r = RunPipeline(mesh);
+        char buffer[1024];
+        const double total = r.Fit + r.Curvature + r.Extract + r.Strength;
+        const int n = std::snprintf(buffer, sizeof(buffer),
+          "\"vertices\": %.0f, \"threads\": %d, \"mesh_seconds\": %.2f, \"fit_seconds\": %.3f, "
+          "\"curvature_seconds\": %.3f, \"extract_seconds\": %.3f, \"strength_seconds\": %.3f, "
+          "\"total_seconds\": %.3f, \"vertices_per_second\": %.0f, \"levels\": %.0f, \"centers\": %.0f, "
+          "\"nonzeros\": %.0f, \"cg_iterations\": %.0f, \"lines\": %.0f",
+          r.Vertices, nt, make, r.Fit, r.Curvature, r.Extract, r.Strength, total, r.Vertices / total,
+          r.Levels, r.Centers, r.NonZeros, r.Iterations, r.Lines);
+        if (write(pipefd[1], buffer, n) != n)
+          _exit(3);
+        _exit(0);
+      }
+      close(pipefd[1]);
+      std::string json;
+      char buf[512];
+      ssize_t got;
+      while ((got = read(pipefd[0], buf, sizeof(buf))) > 0)
+        json.append(buf, static_cast<std::size_t>(got));
+      close(pipefd[0]);
+      int status = 0;
+      struct rusage usage;
+      wait4(pid, &status, 0, &usage);
+      if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+      {
+        std::cout << "{\"requested_vertices\": " << size << ", \"threads\": " << nt
+                  << ", \"failed\": true}" << std::endl;
+        continue;
+      }
+      std::cout << "{" << json << ", \"peak_rss_mb\": " << usage.ru_maxrss / 1024.0 << "}" << std::endl;
+    }
+  }
+  return 0;
+}
