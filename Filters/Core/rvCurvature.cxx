@@ -203,11 +203,10 @@ SurfacePoint EvaluateSurfacePoint(
   const JetFunction& f, const double x[3], const SurfacePointParameters& params)
 {
   SurfacePoint p;
-  p.Projection = ProjectOntoSurface(f, x, params.Tolerance, params.MaximumIterations,
-    params.MaximumStep, params.MaximumDistance);
   const int order = params.SecondDerivatives ? 4 : 3;
   Jet jet;
-  f(p.Projection.Point, order, jet);
+  p.Projection = ProjectOntoSurface(f, x, params.Tolerance, params.MaximumIterations,
+    params.MaximumStep, params.MaximumDistance, order, jet);
   p.Curvature = ComputeCurvature(jet, params.SecondDerivatives, params.UmbilicTolerance);
   return p;
 }

@@ -41,6 +41,9 @@ public:
 
   PointOctree(const double* points, std::size_t n, const BoundingCube& cube);
 
+  /// Point indices in Morton order (spatially coherent: neighbouring entries are close in space).
+  const std::vector<std::uint32_t>& GetMortonOrder() const { return this->Order; }
+
   /// Number of non-empty cells at depth d (1..MaxDepth).
   std::size_t CountOccupiedCells(int depth) const;
 

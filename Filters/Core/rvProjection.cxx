@@ -8,12 +8,19 @@ namespace rv
 ProjectionResult ProjectOntoSurface(const JetFunction& f, const double start[3], double tolerance,
   int maxIterations, double maxStep, double maxDistance)
 {
+  Jet jet;
+  return ProjectOntoSurface(f, start, tolerance, maxIterations, maxStep, maxDistance, 1, jet);
+}
+
+ProjectionResult ProjectOntoSurface(const JetFunction& f, const double start[3], double tolerance,
+  int maxIterations, double maxStep, double maxDistance, int order, Jet& jet)
+{
   ProjectionResult result;
   double x[3] = { start[0], start[1], start[2] };
-  Jet jet;
+  int evaluatedOrder = 1;
+  f(x, 1, jet);
   for (int it = 0; it <= maxIterations; ++it)
   {
-    f(x, 1, jet);
     const double g2 = jet.Gradient[0] * jet.Gradient[0] + jet.Gradient[1] * jet.Gradient[1] +
       jet.Gradient[2] * jet.Gradient[2];
     if (!(g2 > 0.0) || !std::isfinite(g2) || !std::isfinite(jet.Value))
@@ -41,6 +48,12 @@ ProjectionResult ProjectOntoSurface(const JetFunction& f, const double start[3],
       x[a] -= scale * jet.Gradient[a];
     }
     result.Iterations = it + 1;
+    f(x, order, jet);
+    evaluatedOrder = order;
+  }
+  if (evaluatedOrder < order)
+  {
+    f(x, order, jet); // converged (or failed) at the start point
   }
   double d2 = 0.0;
   for (int a = 0; a < 3; ++a)

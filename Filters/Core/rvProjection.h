@@ -30,6 +30,14 @@ struct ProjectionResult
 ProjectionResult ProjectOntoSurface(const JetFunction& f, const double start[3], double tolerance,
   int maxIterations, double maxStep = 0.0, double maxDistance = 0.0);
 
+/**
+ * As above, and also returns in `jet` the derivatives up to `order` at the final point. The start is
+ * evaluated to first order only; every later iterate to `order`, so the jet the caller needs is the one
+ * that confirmed convergence (one evaluation fewer than projecting first and evaluating after).
+ */
+ProjectionResult ProjectOntoSurface(const JetFunction& f, const double start[3], double tolerance,
+  int maxIterations, double maxStep, double maxDistance, int order, Jet& jet);
+
 } // namespace rv
 
 #endif
