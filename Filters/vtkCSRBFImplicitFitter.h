@@ -108,7 +108,12 @@ public:
   ///@}
 
   ///@{
-  /// Relative residual at which each level's CG stops (default 1e-7) and its iteration cap (2000).
+  /**
+   * Relative residual at which each level's CG stops (default 1e-5) and its iteration cap (2000).
+   * Measured: 1e-5 and 1e-7 give the same ridge lines and curvatures to 5 digits on the Fig. 5 and
+   * ellipsoid tests, and 1e-5 needs 127 instead of 178 iterations on the finest level of a
+   * 6.8e5-vertex mesh.
+   */
   vtkSetClampMacro(SolverTolerance, double, 1e-14, 1e-1);
   vtkGetMacro(SolverTolerance, double);
   vtkSetClampMacro(MaximumIterations, int, 1, 100000);
@@ -132,7 +137,7 @@ protected:
   double SupportFactor = 4.0;
   double FinestSupportFactor = 8.0;
   double Regularization = 0.1;
-  double SolverTolerance = 1e-7;
+  double SolverTolerance = 1e-5;
   int MaximumIterations = 2000;
   vtkCSRBFImplicitFunction* ImplicitFunction;
 
