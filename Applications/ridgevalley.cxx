@@ -461,7 +461,7 @@ int main(int argc, char** argv)
       if ((type == 1 && !o.Ridges) || (type == 2 && !o.Valleys))
         continue;
       double c[5];
-      vtkRidgeValleyAccuracy::Compare(result, reference, type, tol, o.Threshold, c);
+      vtkRidgeValleyAccuracy::Compare(result, reference, type, tol, o.Threshold, o.Threshold, c);
       std::cout << "  accuracy of " << (type == 1 ? "ridges" : "valleys")
                 << " against exact-derivative lines (tolerance 0.5 % of the diagonal): precision "
                 << c[0] << ", recall " << c[1] << ", mean distance " << c[2] / tol * 0.5

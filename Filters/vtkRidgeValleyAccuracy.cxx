@@ -81,10 +81,10 @@ vtkSmartPointer<vtkPolyData> vtkRidgeValleyAccuracy::ComputeReferenceLines(
 }
 
 void vtkRidgeValleyAccuracy::Compare(vtkPolyData* detected, vtkPolyData* reference, int type,
-  double tolerance, double minStrength, double result[5])
+  double tolerance, double minDetected, double minReference, double result[5])
 {
   const rv::LineComparison c = rv::CompareLines(
-    Segments(detected, type, minStrength), Segments(reference, type, minStrength), tolerance);
+    Segments(detected, type, minDetected), Segments(reference, type, minReference), tolerance);
   result[0] = c.Precision;
   result[1] = c.Recall;
   result[2] = c.MeanDistance;

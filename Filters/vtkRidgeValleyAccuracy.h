@@ -11,7 +11,7 @@
  * Compare() measures detected lines against reference lines of one class: precision = fraction of the
  * detected length within `tolerance` of the reference, recall = fraction of the reference length within
  * `tolerance` of the detection, and the mean distance of the matched detected length, considering only
- * lines with Strength >= minStrength on both sides (see rvLineComparison.h).
+ * lines above a strength threshold on each side (see rvLineComparison.h).
  */
 #ifndef vtkRidgeValleyAccuracy_h
 #define vtkRidgeValleyAccuracy_h
@@ -34,11 +34,13 @@ public:
     vtkDifferentiableImplicitFunction* f, vtkPolyData* mesh);
 
   /**
-   * Compares the lines of FeatureType `type` (1 ridge, 2 valley). result: precision, recall, mean
-   * distance, detected length, reference length.
+   * Compares the lines of FeatureType `type` (1 ridge, 2 valley) with Strength >= minDetected
+   * (detected) and >= minReference (reference). result: precision, recall, mean distance, detected
+   * length, reference length. Different thresholds give a hysteresis when comparing salient lines:
+   * a salient line should be matched by a line that is at least somewhat strong on the other side.
    */
   static void Compare(vtkPolyData* detected, vtkPolyData* reference, int type, double tolerance,
-    double minStrength, double result[5]);
+    double minDetected, double minReference, double result[5]);
 
   /// Length of the bounding-box diagonal of a dataset's points.
   static double Diagonal(vtkPolyData* data);

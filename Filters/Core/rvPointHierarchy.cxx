@@ -205,7 +205,11 @@ OrientedPoints PointOctree::Cluster(
           const double d = points[3 * p + a] - c[a] / count;
           d2 += d * d;
         }
-        if (d2 < bestD2)
+        // Near-ties (symmetric meshes have exact ones) go to the smaller point index, so that
+        // rounding, e.g. after scaling the input, cannot change the choice.
+        const bool clearlyCloser = d2 < bestD2 * (1.0 - 1e-9);
+        const bool tie = !clearlyCloser && d2 <= bestD2 * (1.0 + 1e-9);
+        if (clearlyCloser || (tie && p < best))
         {
           bestD2 = d2;
           best = p;

@@ -5,6 +5,7 @@ add_executable(RidgeValleyTests
   rvTestMain.cxx
   rvTestUtilities.cxx
   TestRidgeAccuracy.cxx
+  TestRidgeInvariants.cxx
   TestCellGrid.cxx
   TestCommandLine.cxx
   TestCSRBFFitter.cxx

@@ -64,7 +64,7 @@ TEST_F(CommandLineTest, Figure5AccuracyThroughTheToolWithDefaults)
   for (int type = 1; type <= 2; ++type)
   {
     double c[5];
-    vtkRidgeValleyAccuracy::Compare(lines, reference, type, tol, 0.0, c);
+    vtkRidgeValleyAccuracy::Compare(lines, reference, type, tol, 0.0, 0.0, c);
     std::cout << "cli " << (type == 1 ? "ridges" : "valleys") << ": precision " << c[0] << " recall "
               << c[1] << " mean distance " << c[2] << "\n";
     EXPECT_GE(c[0], 0.98);

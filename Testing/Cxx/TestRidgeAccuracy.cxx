@@ -35,7 +35,7 @@ void ExpectAccurate(vtkPolyData* detected, vtkPolyData* reference, double diagon
   for (int type = 1; type <= 2; ++type)
   {
     double c[5];
-    vtkRidgeValleyAccuracy::Compare(detected, reference, type, tol, 0.0, c);
+    vtkRidgeValleyAccuracy::Compare(detected, reference, type, tol, 0.0, 0.0, c);
     std::cout << label << (type == 1 ? " ridges" : " valleys") << ": precision " << c[0] << " recall "
               << c[1] << " mean distance " << c[2] << " (tolerance " << tol << ", lengths " << c[3]
               << " detected, " << c[4] << " reference)\n";

@@ -1,20 +1,17 @@
 #include "rvTestUtilities.h"
 
 #include "vtkImplicitSurfaceSource.h"
+#include "vtkTriangleMeshReader.h"
 
 #include "vtkCellArray.h"
 #include "vtkObjectFactory.h"
 #include "vtkOutputWindow.h"
 #include "vtkPlatonicSolidSource.h"
 #include "vtkLoopSubdivisionFilter.h"
-#include "vtkOBJReader.h"
-#include "vtkPLYReader.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkSTLReader.h"
 #include "vtkTriangleFilter.h"
-#include "vtkXMLPolyDataReader.h"
 
 #include <gtest/gtest.h>
 
@@ -267,40 +264,10 @@ std::string DataDirectory()
 
 vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
 {
-  auto ends = [&](const char* ext)
-  {
-    const std::string e(ext);
-    return path.size() >= e.size() && path.compare(path.size() - e.size(), e.size(), e) == 0;
-  };
-  vtkSmartPointer<vtkPolyData> out;
-  if (ends(".obj"))
-  {
-    vtkNew<vtkOBJReader> r;
-    r->SetFileName(path.c_str());
-    r->Update();
-    out = r->GetOutput();
-  }
-  else if (ends(".vtp"))
-  {
-    vtkNew<vtkXMLPolyDataReader> r;
-    r->SetFileName(path.c_str());
-    r->Update();
-    out = r->GetOutput();
-  }
-  else if (ends(".stl"))
-  {
-    vtkNew<vtkSTLReader> r;
-    r->SetFileName(path.c_str());
-    r->Update();
-    out = r->GetOutput();
-  }
-  else if (ends(".ply"))
-  {
-    vtkNew<vtkPLYReader> r;
-    r->SetFileName(path.c_str());
-    r->Update();
-    out = r->GetOutput();
-  }
+  vtkNew<vtkTriangleMeshReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkSmartPointer<vtkPolyData> out = reader->GetOutput();
   return out;
 }
 } // namespace rvtest

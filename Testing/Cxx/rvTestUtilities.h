@@ -51,7 +51,7 @@ vtkSmartPointer<vtkPolyData> MakeEllipsoid(double a, double b, double c, int sub
 /// Directory of the real scans (RIDGEVALLEY_DATA_DIR at configure time or in the environment); empty if
 /// none.
 std::string DataDirectory();
-/// Reads .obj/.ply/.vtp/.stl by extension; null if unreadable.
+/// Reads a mesh with vtkTriangleMeshReader (empty if unreadable).
 vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path);
 } // namespace rvtest
 
