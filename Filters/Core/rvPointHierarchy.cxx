@@ -205,11 +205,10 @@ OrientedPoints PointOctree::Cluster(
           const double d = points[3 * p + a] - c[a] / count;
           d2 += d * d;
         }
-        // Near-ties (symmetric meshes have exact ones) go to the smaller point index, so that
-        // rounding, e.g. after scaling the input, cannot change the choice.
-        const bool clearlyCloser = d2 < bestD2 * (1.0 - 1e-9);
-        const bool tie = !clearlyCloser && d2 <= bestD2 * (1.0 + 1e-9);
-        if (clearlyCloser || (tie && p < best))
+        // Only a clearly closer point replaces the current one: near-ties (symmetric meshes have
+        // exact ones) keep the first point in Morton order, so that rounding, e.g. after scaling the
+        // input, cannot change the choice.
+        if (d2 < bestD2 * (1.0 - 1e-9))
         {
           bestD2 = d2;
           best = p;
