@@ -1,9 +1,10 @@
 // ridgevalley-benchmark: per-stage wall time, throughput and peak memory of the RidgeValley pipeline
 // on a scale series, with 1 and 2 threads, printed as JSON (one object per line).
 //
-// Meshes: the paper's Fig. 5 surface polygonised on a 100^3 grid, then linearly subdivided and its
-// vertices projected onto the exact surface until it has at least the requested number of vertices,
-// or a mesh file (--input) subdivided the same way (without projection). Each run is a forked child,
+// Meshes: the paper's Fig. 5 surface polygonised on an n^3 grid (about 2.95 n^2 vertices), n chosen
+// so that k linear subdivisions (x4 vertices each, vertices projected onto the exact surface) land
+// near the requested size with n <= 200; or a mesh file (--input) subdivided until it has at least the
+// requested size (without projection). Each run is a forked child,
 // so its peak resident memory is its own.
 #include "rvProjection.h"
 #include "vtkCSRBFImplicitFitter.h"
@@ -25,6 +26,7 @@
 #include "vtkTriangleFilter.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -48,11 +50,18 @@ vtkSmartPointer<vtkPolyData> MakeMesh(const std::string& input, double vertices)
   vtkSmartPointer<vtkPolyData> mesh;
   vtkNew<vtkPolynomialImplicitFunction> fig5;
   fig5->SetToDodecahedronLike();
+  int subdivisions = 0;
   if (input.empty())
   {
+    int n = 0;
+    while ((n = static_cast<int>(std::sqrt(vertices / 2.95 / std::pow(4.0, subdivisions)) + 0.5)) > 200)
+    {
+      ++subdivisions;
+    }
+    n = std::max(n, 10);
     vtkNew<vtkImplicitSurfaceSource> source;
     source->SetImplicitFunction(fig5);
-    source->SetSampleDimensions(100, 100, 100);
+    source->SetSampleDimensions(n, n, n);
     source->SetModelBounds(-1.15, 1.15, -1.15, 1.15, -1.15, 1.15);
     source->Update();
     mesh = source->GetOutput();
@@ -66,7 +75,7 @@ vtkSmartPointer<vtkPolyData> MakeMesh(const std::string& input, double vertices)
     tri->Update();
     mesh = tri->GetOutput();
   }
-  while (mesh->GetNumberOfPoints() < vertices)
+  while (input.empty() ? subdivisions-- > 0 : mesh->GetNumberOfPoints() < vertices)
   {
     vtkNew<vtkLinearSubdivisionFilter> sub;
     sub->SetInputData(mesh);
