@@ -13,6 +13,7 @@ endif()
 # ParaView's plugin machinery only produces loadable plugins from shared libraries.
 set(BUILD_SHARED_LIBS ON)
 option(BUILD_TESTING "Build the RidgeValley tests" ON)
+option(RIDGEVALLEY_WRAP_PYTHON "Python-wrap the VTK module (import ridgevalley in pvpython or /usr/bin/python3)" ON)
 option(RIDGEVALLEY_ENABLE_SANITIZERS "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 set(RIDGEVALLEY_DATA_DIR "" CACHE PATH
   "Directory holding the real scans (stanford-bunny.obj, igea.ply, ...); tests that need them are skipped when empty")
@@ -30,6 +31,10 @@ find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMisc FiltersCore FiltersGeneral FiltersGeometry
   FiltersModeling FiltersSources ImagingHybrid IOGeometry IOImage IOLegacy IOPLY IOXML vtksys
   RenderingCore RenderingOpenGL2 InteractionStyle)
+if(RIDGEVALLEY_WRAP_PYTHON)
+  find_package(VTK REQUIRED COMPONENTS WrappingPythonCore Python)
+  find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development)
+endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 include(GNUInstallDirs)
@@ -53,6 +58,34 @@ vtk_module_build(
   CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/RidgeValley"
   VERSION "${PROJECT_VERSION}"
   SOVERSION "1")
+
+# Package config for find_package(RidgeValley) (vtk_module_build writes the targets, not a config).
+include(CMakePackageConfigHelpers)
+configure_file(Filters/RidgeValleyConfig.cmake.in "${CMAKE_BINARY_DIR}/RidgeValleyConfig.cmake" @ONLY)
+write_basic_package_version_file("${CMAKE_BINARY_DIR}/RidgeValleyConfigVersion.cmake"
+  VERSION "${PROJECT_VERSION}" COMPATIBILITY SameMajorVersion)
+install(FILES "${CMAKE_BINARY_DIR}/RidgeValleyConfig.cmake" "${CMAKE_BINARY_DIR}/RidgeValleyConfigVersion.cmake"
+  DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/RidgeValley")
+
+# Python wrapping: the module as the package `ridgevalley` (its classes also import the VTK they need).
+if(RIDGEVALLEY_WRAP_PYTHON)
+  set(ridgevalley_python_destination "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages")
+  vtk_module_wrap_python(
+    MODULES ${ridgevalley_modules}
+    TARGET RidgeValley::RidgeValleyPython
+    PYTHON_PACKAGE "ridgevalley"
+    MODULE_DESTINATION "${ridgevalley_python_destination}"
+    CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/RidgeValley"
+    LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    INSTALL_EXPORT RidgeValleyPython
+    BUILD_STATIC OFF
+    INSTALL_HEADERS OFF)
+  set(ridgevalley_init "${CMAKE_BINARY_DIR}/${ridgevalley_python_destination}/ridgevalley/__init__.py")
+  file(WRITE "${ridgevalley_init}"
+    "\"\"\"RidgeValley: ridge and valley lines via implicit surface fitting (VTK classes).\"\"\"\n"
+    "from .RidgeValleyFilters import *  # noqa: F401,F403\n")
+  install(FILES "${ridgevalley_init}" DESTINATION "${ridgevalley_python_destination}/ridgevalley")
+endif()
 
 # The ParaView plugin (XML over the module's classes).
 paraview_plugin_scan(

@@ -10,6 +10,21 @@ if(RIDGEVALLEY_PVPYTHON)
     FAIL_REGULAR_EXPRESSION "ERROR|Traceback")
 endif()
 
+# Plain VTK Python on the wrapped module (no plugin).
+if(RIDGEVALLEY_WRAP_PYTHON)
+  add_test(NAME Python.Wrapping
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestWrapping.py")
+  set_tests_properties(Python.Wrapping PROPERTIES TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${ridgevalley_python_destination}"
+    FAIL_REGULAR_EXPRESSION "ERROR|Traceback")
+endif()
+
+# An external CMake project that find_package()s the installed module (install, configure, build, run).
+add_test(NAME Install.Consumer
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/Consumer/run-consumer.sh" "${CMAKE_BINARY_DIR}"
+          "${CMAKE_CURRENT_SOURCE_DIR}/Consumer")
+set_tests_properties(Install.Consumer PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION "consumer OK")
+
 # The benchmark's quick mode (timings are printed, never asserted).
 add_test(NAME Benchmark.Quick COMMAND ridgevalley-benchmark --quick)
 set_tests_properties(Benchmark.Quick PROPERTIES TIMEOUT 300
