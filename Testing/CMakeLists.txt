@@ -25,6 +25,18 @@ add_test(NAME Install.Consumer
           "${CMAKE_CURRENT_SOURCE_DIR}/Consumer")
 set_tests_properties(Install.Consumer PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION "consumer OK")
 
+# ParaView GUI smoke test under Xvfb (the screenshots land in the build tree for a look).
+find_program(RIDGEVALLEY_PARAVIEW paraview)
+find_program(RIDGEVALLEY_XVFB_RUN xvfb-run)
+if(RIDGEVALLEY_PARAVIEW AND RIDGEVALLEY_XVFB_RUN)
+  add_test(NAME GUI.ParaViewRidgeValleyLines
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/GUI/run-gui-test.sh"
+            "$<TARGET_FILE_DIR:RidgeValley>" "${PROJECT_SOURCE_DIR}/Data/fig5-10k.ply"
+            "${CMAKE_CURRENT_BINARY_DIR}/gui-test")
+  set_tests_properties(GUI.ParaViewRidgeValleyLines PROPERTIES TIMEOUT 300
+    PASS_REGULAR_EXPRESSION "GUI test OK")
+endif()
+
 # The benchmark's quick mode (timings are printed, never asserted).
 add_test(NAME Benchmark.Quick COMMAND ridgevalley-benchmark --quick)
 set_tests_properties(Benchmark.Quick PROPERTIES TIMEOUT 300
