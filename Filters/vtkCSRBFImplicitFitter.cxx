@@ -62,6 +62,10 @@ void AddLevelArray(vtkFieldData* fd, const char* name, const std::vector<rv::CSR
 int vtkCSRBFImplicitFitter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  if (this->CheckAbort())
+  {
+    return 1; // aborted (here or upstream): empty output, no error
+  }
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   this->ImplicitFunction->SetFitData(nullptr);

@@ -75,6 +75,10 @@ vtkSmartPointer<vtkDoubleArray> MakeArray(const char* name, int components, vtkI
 int vtkImplicitCurvature::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  if (this->CheckAbort())
+  {
+    return 1; // aborted (here or upstream): empty output, no error
+  }
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* fitData = vtkPolyData::GetData(inputVector[1]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);

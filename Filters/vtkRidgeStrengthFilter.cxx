@@ -28,6 +28,10 @@ namespace names = vtkRidgeValleyArrayNames;
 int vtkRidgeStrengthFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  if (this->CheckAbort())
+  {
+    return 1; // aborted (here or upstream): empty output, no error
+  }
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   this->NumberOfLines = this->NumberOfKeptLines = 0;

@@ -6,7 +6,7 @@
  * Threads come from vtkSMPTools, so the backend the application chose applies (in this VTK build the
  * default backend is Sequential; the command-line tool and the tests select STDThread). Progress is
  * mapped into [begin, end] of the algorithm's progress and reported from the calling thread; abort is
- * the algorithm's AbortExecute flag.
+ * the algorithm's CheckAbort() (its AbortExecute flag or its container's), polled from that thread.
  */
 #ifndef vtkRidgeValleyExecution_h
 #define vtkRidgeValleyExecution_h
@@ -32,7 +32,9 @@ inline rv::ExecutionContext Make(vtkAlgorithm* algorithm, double begin = 0.0, do
   {
     ctx.Progress = [algorithm, begin, end](double f)
     { algorithm->UpdateProgress(begin + (end - begin) * f); };
-    ctx.AbortRequested = [algorithm]() { return algorithm->GetAbortExecute() != 0; };
+    // CheckAbort() also sees an abort of a container algorithm (vtkRidgeValleyLines) and flags the
+    // output as aborted for the executive.
+    ctx.AbortRequested = [algorithm]() { return algorithm->CheckAbort(); };
   }
   return ctx;
 }

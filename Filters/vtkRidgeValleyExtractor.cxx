@@ -42,6 +42,10 @@ vtkRidgeValleyExtractor::vtkRidgeValleyExtractor()
 int vtkRidgeValleyExtractor::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  if (this->CheckAbort())
+  {
+    return 1; // aborted (here or upstream): empty output, no error
+  }
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   if (!input || input->GetNumberOfPoints() == 0)

@@ -40,11 +40,10 @@ vtkRidgeValleyLines::vtkRidgeValleyLines()
   this->Strength->SetInputConnection(this->Extractor->GetOutputPort());
   this->ProgressObserver->SetCallback(&vtkRidgeValleyLines::OnStageProgress);
   this->ProgressObserver->SetClientData(this);
-  for (vtkAlgorithm* stage : { static_cast<vtkAlgorithm*>(this->Fitter),
-         static_cast<vtkAlgorithm*>(this->CurvatureStage), static_cast<vtkAlgorithm*>(this->Extractor),
-         static_cast<vtkAlgorithm*>(this->Strength) })
+  for (vtkAlgorithm* stage : this->Stages())
   {
     stage->AddObserver(vtkCommand::ProgressEvent, this->ProgressObserver);
+    stage->SetContainerAlgorithm(this); // stage->CheckAbort() sees this filter's abort
   }
 }
 
@@ -81,10 +80,11 @@ void vtkRidgeValleyLines::OnStageProgress(vtkObject* caller, unsigned long, void
       self->UpdateProgress(r.Begin + (r.End - r.Begin) * progress);
     }
   }
-  if (self->GetAbortExecute() && stage)
-  {
-    stage->SetAbortExecute(1);
-  }
+}
+
+std::array<vtkAlgorithm*, 4> vtkRidgeValleyLines::Stages()
+{
+  return { this->Fitter, this->CurvatureStage, this->Extractor, this->Strength };
 }
 
 int vtkRidgeValleyLines::RequestData(
@@ -104,13 +104,31 @@ int vtkRidgeValleyLines::RequestData(
     this->InputTime = input->GetMTime();
   }
 
+  // Stages run one by one, so that an abort stops at the running stage; an aborted stage is marked
+  // modified so that it runs again next time, and its outputs are not passed on.
+  for (vtkAlgorithm* stage : this->Stages())
+  {
+    stage->SetAbortExecute(0);
+  }
+  auto aborted = [this](vtkAlgorithm* stage)
+  {
+    if (!this->CheckAbort() && !stage->GetAbortOutput())
+    {
+      return false;
+    }
+    for (vtkAlgorithm* s : this->Stages())
+    {
+      s->Modified();
+    }
+    return true;
+  };
+
   this->Fitter->SetMaximumLevel(this->MaximumLevel);
   this->Fitter->SetSupportFactor(this->SupportFactor);
   this->Fitter->SetRegularization(this->Regularization);
   this->Fitter->Update();
-  if (this->GetAbortExecute())
+  if (aborted(this->Fitter))
   {
-    this->Fitter->Modified(); // an aborted stage must run again next time
     return 1;
   }
   const int levels = this->Fitter->GetNumberOfLevels();
@@ -121,27 +139,27 @@ int vtkRidgeValleyLines::RequestData(
   this->CurvatureStage->SetEvaluationLevel(
     this->SmoothingLevels > 0 ? std::max(1, levels - this->SmoothingLevels) : 0);
   this->CurvatureStage->SetPrecision(this->Precision);
+  this->CurvatureStage->SetComputeSecondDerivatives(this->DerivativeTest == 1);
+  this->CurvatureStage->Update();
+  if (aborted(this->CurvatureStage))
+  {
+    return 1;
+  }
   this->Extractor->SetExtractRidges(this->ExtractRidges);
   this->Extractor->SetExtractValleys(this->ExtractValleys);
   this->Extractor->SetDerivativeTest(this->DerivativeTest);
   this->Extractor->SetUmbilicTolerance(this->UmbilicTolerance);
   this->Extractor->SetBoundaryRings(this->BoundaryRings);
-  if (this->DerivativeTest == 1)
+  this->Extractor->Update();
+  if (aborted(this->Extractor))
   {
-    this->CurvatureStage->ComputeSecondDerivativesOn();
-  }
-  else
-  {
-    this->CurvatureStage->ComputeSecondDerivativesOff();
+    return 1;
   }
   this->Strength->SetThreshold(this->Threshold);
   this->Strength->SetThicknessScale(this->ThicknessScale);
   this->Strength->Update();
-  if (this->GetAbortExecute())
+  if (aborted(this->Strength))
   {
-    this->CurvatureStage->Modified();
-    this->Extractor->Modified();
-    this->Strength->Modified();
     return 1;
   }
   output->ShallowCopy(this->Strength->GetOutput());

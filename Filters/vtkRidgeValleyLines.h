@@ -18,7 +18,8 @@
  * GetFitter(), GetCurvature(), GetExtractor() and GetStrengthFilter() after an update.
  *
  * Progress of the stages is reported as one range (fit 0-0.5, curvature 0.5-0.9, tracing and strength
- * 0.9-1); AbortExecute is forwarded to the running stage.
+ * 0.9-1). This filter is the stages' container algorithm, so setting its AbortExecute stops the running
+ * stage; the output is then empty and the next update runs the aborted stages again.
  *
  * @sa vtkCSRBFImplicitFitter vtkImplicitCurvature vtkRidgeValleyExtractor vtkRidgeStrengthFilter
  */
@@ -28,6 +29,8 @@
 #include "RidgeValleyFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 #include "vtkSmartPointer.h" // for members
+
+#include <array> // for Stages()
 
 class vtkCSRBFImplicitFitter;
 class vtkImplicitCurvature;
@@ -125,6 +128,7 @@ private:
   void operator=(const vtkRidgeValleyLines&) = delete;
 
   static void OnStageProgress(vtkObject* caller, unsigned long, void* clientData, void* callData);
+  std::array<vtkAlgorithm*, 4> Stages();
 
   vtkSmartPointer<vtkPolyData> Input; ///< the stages' input, replaced only when the real input changes
   vtkMTimeType InputTime = 0;

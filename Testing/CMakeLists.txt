@@ -8,6 +8,19 @@ if(RIDGEVALLEY_PVPYTHON)
             "$<TARGET_FILE:RidgeValley>")
   set_tests_properties(Python.PluginProxies PROPERTIES TIMEOUT 300
     FAIL_REGULAR_EXPRESSION "ERROR|Traceback")
+  # The user-facing example script, with pvpython and with pvbatch.
+  find_program(RIDGEVALLEY_PVBATCH pvbatch)
+  foreach(runner IN ITEMS RIDGEVALLEY_PVPYTHON RIDGEVALLEY_PVBATCH)
+    if(${runner})
+      get_filename_component(runner_name "${${runner}}" NAME)
+      add_test(NAME Python.Example.${runner_name}
+        COMMAND "${${runner}}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/example_lines_from_mesh.py"
+                "$<TARGET_FILE:RidgeValley>" "${PROJECT_SOURCE_DIR}/Data/fig5-10k.ply"
+                "${CMAKE_CURRENT_BINARY_DIR}/example-lines-${runner_name}.vtp" 0.3)
+      set_tests_properties(Python.Example.${runner_name} PROPERTIES TIMEOUT 300
+        PASS_REGULAR_EXPRESSION "ridge and [0-9]+ valley polylines" FAIL_REGULAR_EXPRESSION "ERROR|Traceback")
+    endif()
+  endforeach()
 endif()
 
 # Plain VTK Python on the wrapped module (no plugin).

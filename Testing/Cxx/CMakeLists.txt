@@ -6,6 +6,7 @@ add_executable(RidgeValleyTests
   rvTestUtilities.cxx
   TestRidgeAccuracy.cxx
   TestRidgeInvariants.cxx
+  TestAbort.cxx
   TestCellGrid.cxx
   TestCommandLine.cxx
   TestCSRBFFitter.cxx

@@ -1,0 +1,60 @@
+// Aborting a run (vtkAlgorithm::AbortExecute, ParaView's progress-bar button) leaves an empty output
+// and no stale state: the next run gives the normal result.
+#include "rvTestUtilities.h"
+
+#include "vtkRidgeValleyLines.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkPolyData.h"
+
+using AbortTest = rvtest::Test;
+
+namespace
+{
+struct AbortAt
+{
+  double Fraction;
+  int Calls = 0;
+  static void Callback(vtkObject* caller, unsigned long, void* client, void* call)
+  {
+    auto* self = static_cast<AbortAt*>(client);
+    ++self->Calls;
+    if (*static_cast<double*>(call) >= self->Fraction)
+    {
+      vtkAlgorithm::SafeDownCast(caller)->SetAbortExecute(1);
+    }
+  }
+};
+} // namespace
+
+TEST_F(AbortTest, AbortedRunsAreEmptyAndTheNextRunIsNormal)
+{
+  vtkSmartPointer<vtkPolyData> mesh = rvtest::MakeEllipsoid(1.0, 0.75, 0.5, 5);
+  vtkNew<vtkRidgeValleyLines> reference;
+  reference->SetInputData(mesh);
+  reference->Update();
+  const vtkIdType expected = reference->GetOutput()->GetNumberOfCells();
+  const vtkIdType expectedPoints = reference->GetOutput()->GetNumberOfPoints();
+  ASSERT_GT(expected, 0);
+
+  for (double fraction : { 0.1, 0.6, 0.95 }) // during the fit, the curvature, the tracing
+  {
+    vtkNew<vtkRidgeValleyLines> lines;
+    lines->SetInputData(mesh);
+    AbortAt abort{ fraction };
+    vtkNew<vtkCallbackCommand> observer;
+    observer->SetCallback(&AbortAt::Callback);
+    observer->SetClientData(&abort);
+    const unsigned long tag = lines->AddObserver(vtkCommand::ProgressEvent, observer);
+    lines->Update();
+    EXPECT_GT(abort.Calls, 0) << "no progress was reported";
+    EXPECT_EQ(lines->GetOutput()->GetNumberOfCells(), 0) << "aborted at " << fraction;
+    // Whoever aborted clears the flag (VTK does not; ParaView's progress handler does), then updates.
+    lines->RemoveObserver(tag);
+    lines->SetAbortExecute(0);
+    lines->Update();
+    EXPECT_EQ(lines->GetOutput()->GetNumberOfCells(), expected) << "rerun after abort at " << fraction;
+    EXPECT_EQ(lines->GetOutput()->GetNumberOfPoints(), expectedPoints) << fraction;
+  }
+}
