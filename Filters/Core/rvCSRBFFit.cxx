@@ -4,6 +4,7 @@
 #include "rvWendland.h"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 
 namespace rv
@@ -195,8 +196,13 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
       result.Aborted = true;
       return result;
     }
-    const ConjugateGradientReport cg = SolveJacobiPCG(
-      ctx, A, rhs, model.Levels[k].Coefficients, params.SolverTolerance, params.MaximumIterations);
+    // The solve reports its progress within this level's share of the whole fit.
+    ExecutionContext levelCtx = ctx;
+    const double share = static_cast<double>(report.NumberOfCenters) / totalWork;
+    levelCtx.Progress = [&ctx, doneWork, share, totalWork](double f)
+    { ctx.ReportProgress(doneWork / totalWork + share * std::min(1.0, std::max(0.0, f))); };
+    const ConjugateGradientReport cg = SolveJacobiPCG(levelCtx, A, rhs, model.Levels[k].Coefficients,
+      params.SolverTolerance, params.MaximumIterations);
     if (cg.Aborted)
     {
       result.Aborted = true;

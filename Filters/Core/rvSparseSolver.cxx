@@ -62,6 +62,7 @@ ConjugateGradientReport SolveJacobiPCG(const ExecutionContext& ctx, const Sparse
   p = z;
   double rz = DeterministicSum(ctx, n, [&](std::size_t i) { return r[i] * z[i]; });
   double rNorm = bNorm;
+  double reported = 0.0;
   for (int it = 0; it < maxIterations; ++it)
   {
     if (ctx.Aborted())
@@ -91,6 +92,16 @@ ConjugateGradientReport SolveJacobiPCG(const ExecutionContext& ctx, const Sparse
     {
       report.Converged = true;
       break;
+    }
+    // CG residuals are not monotone: report the best reduction so far, so progress never goes back.
+    if (tolerance < 1.0 && rNorm < bNorm)
+    {
+      const double fraction = std::log(rNorm / bNorm) / std::log(tolerance);
+      if (fraction > reported)
+      {
+        reported = fraction;
+        ctx.ReportProgress(fraction);
+      }
     }
     precondition();
     const double rzNew = DeterministicSum(ctx, n, [&](std::size_t i) { return r[i] * z[i]; });

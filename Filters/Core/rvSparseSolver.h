@@ -43,7 +43,8 @@ struct ConjugateGradientReport
 /**
  * Solves A x = b by conjugate gradients with the Jacobi (diagonal) preconditioner, starting from x = 0,
  * until |b - A x| <= tolerance |b| or maxIterations. Reductions are deterministic (DeterministicSum).
- * ctx.AbortRequested is polled once per iteration.
+ * ctx.AbortRequested is polled once per iteration, and ctx.Progress receives the fraction of the
+ * residual reduction achieved so far, log(|r| / |b|) / log(tolerance), once per iteration.
  */
 ConjugateGradientReport SolveJacobiPCG(const ExecutionContext& ctx, const SparseSymmetricMatrix& A,
   const std::vector<double>& b, std::vector<double>& x, double tolerance, int maxIterations);

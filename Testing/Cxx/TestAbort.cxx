@@ -8,6 +8,8 @@
 #include "vtkCommand.h"
 #include "vtkPolyData.h"
 
+#include <vector>
+
 using AbortTest = rvtest::Test;
 
 namespace
@@ -57,4 +59,31 @@ TEST_F(AbortTest, AbortedRunsAreEmptyAndTheNextRunIsNormal)
     EXPECT_EQ(lines->GetOutput()->GetNumberOfCells(), expected) << "rerun after abort at " << fraction;
     EXPECT_EQ(lines->GetOutput()->GetNumberOfPoints(), expectedPoints) << fraction;
   }
+}
+
+TEST_F(AbortTest, ProgressMovesThroughTheFitAndTheCurvatureStage)
+{
+  // ParaView's progress bar follows ProgressEvent: it must move during the long finest-level solve and
+  // the per-vertex evaluation, never backwards, and end at 1.
+  vtkSmartPointer<vtkPolyData> mesh = rvtest::MakeEllipsoid(1.0, 0.75, 0.5, 6);
+  vtkNew<vtkRidgeValleyLines> lines;
+  lines->SetInputData(mesh);
+  std::vector<double> values;
+  vtkNew<vtkCallbackCommand> observer;
+  observer->SetCallback([](vtkObject*, unsigned long, void* client, void* call)
+    { static_cast<std::vector<double>*>(client)->push_back(*static_cast<double*>(call)); });
+  observer->SetClientData(&values);
+  lines->AddObserver(vtkCommand::ProgressEvent, observer);
+  lines->Update();
+  ASSERT_GT(values.size(), 20u);
+  int duringFit = 0, duringCurvature = 0;
+  for (std::size_t i = 1; i < values.size(); ++i)
+  {
+    EXPECT_GE(values[i], values[i - 1] - 1e-12) << i;
+    duringFit += (values[i] > 0.0 && values[i] < 0.5) ? 1 : 0;
+    duringCurvature += (values[i] > 0.5 && values[i] < 0.9) ? 1 : 0;
+  }
+  EXPECT_GT(duringFit, 10);
+  EXPECT_GT(duringCurvature, 5);
+  EXPECT_NEAR(values.back(), 1.0, 1e-12);
 }
