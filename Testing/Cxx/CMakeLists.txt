@@ -12,6 +12,7 @@ add_executable(RidgeValleyTests
   TestCSRBFFitter.cxx
   TestCSRBFFunction.cxx
   TestCurvature.cxx
+  TestFuzz.cxx
   TestImplicitCurvature.cxx
   TestJet.cxx
   TestPointHierarchy.cxx
