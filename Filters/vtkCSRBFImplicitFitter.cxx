@@ -106,12 +106,20 @@ int vtkCSRBFImplicitFitter::RequestData(
   }
   else
   {
-    const std::vector<std::int64_t> triangles = vtkRidgeValleyMesh::ExtractTriangles(input);
+    std::vector<std::int64_t> triangles = vtkRidgeValleyMesh::ExtractTriangles(input);
     if (triangles.empty())
     {
       vtkErrorMacro("Input has neither triangles (polygons or strips) nor a 3-component point array "
                     "'Normals': the fit needs oriented points.");
       return 1;
+    }
+    // Inconsistently oriented faces would cancel in the normal sums: orient them first.
+    const std::size_t flipped = rv::OrientConsistently(triangles);
+    if (flipped > 0)
+    {
+      vtkWarningMacro("" << flipped << " of " << triangles.size() / 3
+                         << " triangles were inconsistently oriented; they are reoriented to agree "
+                            "with the majority of their connected component for the normals.");
     }
     rv::ComputeAreaWeightedNormals(
       points.data(), static_cast<std::size_t>(numPoints), triangles, normals, usable);

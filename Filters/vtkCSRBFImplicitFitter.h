@@ -12,8 +12,10 @@
  * the normalised sum of its incident triangles' normals weighted by triangle area. Quads and polygons
  * are fan-triangulated and triangle strips decomposed for this. The fit requires consistently oriented
  * outward normals: normals pointing inward give the mirrored surface (F > 0 inside), which swaps
- * ridges and valleys downstream; inconsistent orientation makes neighbouring terms cancel and the
- * surface bumpy or broken. A warning is issued when the normals point inward on average.
+ * ridges and valleys downstream; a warning is issued when the normals point inward on average.
+ * Inconsistently oriented triangles (which would cancel in the sums) are reoriented first to agree
+ * with the majority of their connected component, with one summary warning
+ * (rv::OrientConsistently). Input normals are used as given.
  *
  * The fit: the points' bounding cube (edge a) is subdivided as an octree. Level k = 1..n-1 are the
  * non-empty cells at depth k (cells of edge h_k = a / 2^k), each represented by the centroid of its

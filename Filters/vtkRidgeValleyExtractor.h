@@ -28,9 +28,10 @@
  * - umbilic neighbourhoods: vertices with k_max - k_min <= UmbilicTolerance (|k_max| + |k_min|)
  *   (default 0.01) are skipped, since their principal directions are unreliable (ridges do not pass
  *   through generic umbilics, paper Section 3);
- * - mesh boundaries: vertices within BoundaryRings (default 2) edge rings of a boundary or non-manifold
+ * - mesh boundaries: vertices within BoundaryRings (default 3) edge rings of a boundary or non-manifold
  *   edge are skipped, because the implicit surface only extrapolates past a border; no lines are
- *   traced along borders.
+ *   traced along borders. Measured on the Fig. 5 surface cut open at z = 0.35: with 2 rings 3.8 % of
+ *   the ridge length near the cut was not on the closed surface's ridges, with 3 (and 4, 6) none.
  *
  * Output polylines with cell array FeatureType (1 ridge, 2 valley) and point arrays Curvature (k_max
  * interpolated as in the paper for ridge points, k_min for valley points; the mean of the three at a
@@ -87,7 +88,7 @@ public:
   ///@}
 
   ///@{
-  /// Edge rings around mesh boundaries without crossings (default 2; 0 traces up to the border).
+  /// Edge rings around mesh boundaries without crossings (default 3; 0 traces up to the border).
   vtkSetClampMacro(BoundaryRings, int, 0, 100);
   vtkGetMacro(BoundaryRings, int);
   ///@}
@@ -102,7 +103,7 @@ protected:
   bool ExtractRidges = true;
   bool ExtractValleys = true;
   double UmbilicTolerance = 0.01;
-  int BoundaryRings = 2;
+  int BoundaryRings = 3;
 
 private:
   vtkRidgeValleyExtractor(const vtkRidgeValleyExtractor&) = delete;

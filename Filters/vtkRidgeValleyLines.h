@@ -79,7 +79,7 @@ public:
 
   ///@{
   /// Tracing options (see vtkRidgeValleyExtractor): derivative test (0 finite difference, default;
-  /// 1 analytic), umbilic tolerance (0.01), boundary rings (2).
+  /// 1 analytic), umbilic tolerance (0.01), boundary rings (3).
   vtkSetClampMacro(DerivativeTest, int, 0, 1);
   vtkGetMacro(DerivativeTest, int);
   vtkSetClampMacro(UmbilicTolerance, double, 0.0, 1.0);
@@ -119,7 +119,7 @@ protected:
   bool ExtractValleys = true;
   int DerivativeTest = 0;
   double UmbilicTolerance = 0.01;
-  int BoundaryRings = 2;
+  int BoundaryRings = 3;
   double Threshold = 0.0;
   double ThicknessScale = 0.5;
 

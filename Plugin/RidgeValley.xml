@@ -288,9 +288,9 @@
         <Documentation>Vertices with k_max - k_min below this fraction of |k_max| + |k_min| are near umbilics and take no part in crossings (default 0.01).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="BoundaryRings" command="SetBoundaryRings"
-                         number_of_elements="1" default_values="2" panel_visibility="advanced">
+                         number_of_elements="1" default_values="3" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="100"/>
-        <Documentation>Edge rings next to mesh boundaries where no lines are traced (default 2).</Documentation>
+        <Documentation>Edge rings next to mesh boundaries where no lines are traced (default 3).</Documentation>
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Ridge-Valley"/>
@@ -402,9 +402,9 @@
         <Documentation>Relative curvature gap below which vertices count as umbilic (default 0.01).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="BoundaryRings" command="SetBoundaryRings"
-                         number_of_elements="1" default_values="2" panel_visibility="advanced">
+                         number_of_elements="1" default_values="3" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="100"/>
-        <Documentation>Edge rings next to mesh boundaries without lines (default 2).</Documentation>
+        <Documentation>Edge rings next to mesh boundaries without lines (default 3).</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="ThicknessScale" command="SetThicknessScale"
                             number_of_elements="1" default_values="0.5" panel_visibility="advanced">

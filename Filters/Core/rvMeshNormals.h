@@ -19,6 +19,15 @@ void ComputeAreaWeightedNormals(const double* points, std::size_t numPoints,
   const std::vector<std::int64_t>& triangles, std::vector<double>& normals,
   std::vector<unsigned char>& valid);
 
+/**
+ * Makes the orientation of a triangle list consistent across its manifold edges (each interior edge
+ * traversed once in each direction), in place. Breadth-first over each edge-connected component, each
+ * triangle is flipped to agree with the one it was reached from; then each component keeps the
+ * orientation that most of its triangles had (so a deliberately reversed mesh stays reversed).
+ * Non-manifold edges (3+ triangles) do not propagate. Returns the number of triangles flipped.
+ */
+std::size_t OrientConsistently(std::vector<std::int64_t>& triangles);
+
 } // namespace rv
 
 #endif

@@ -46,7 +46,7 @@ struct RidgeParameters
   double UmbilicTolerance = 0.01;
   /// Vertices within this many edge rings of a mesh boundary get no crossing (the implicit surface
   /// extrapolates beyond a border, so curvatures there are one-sided).
-  int BoundaryRings = 2;
+  int BoundaryRings = 3;
 };
 
 /**

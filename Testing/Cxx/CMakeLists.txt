@@ -6,6 +6,7 @@ add_executable(RidgeValleyTests
   rvTestUtilities.cxx
   TestRidgeAccuracy.cxx
   TestRidgeInvariants.cxx
+  TestRobustness.cxx
   TestAbort.cxx
   TestCellGrid.cxx
   TestCommandLine.cxx

@@ -1,0 +1,160 @@
+// Awkward input that is still usable: a result, at most a summary warning, never garbage.
+#include "rvTestUtilities.h"
+
+#include "vtkPolynomialImplicitFunction.h"
+#include "vtkRidgeValleyAccuracy.h"
+#include "vtkRidgeValleyArrayNames.h"
+#include "vtkRidgeValleyLines.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkClipPolyData.h"
+#include "vtkDataArray.h"
+#include "vtkPlane.h"
+#include "vtkPolyData.h"
+
+#include <algorithm>
+#include <array>
+#include <random>
+
+using RobustnessTest = rvtest::Test;
+namespace names = vtkRidgeValleyArrayNames;
+
+namespace
+{
+const double Bounds[6] = { -1.15, 1.15, -1.15, 1.15, -1.15, 1.15 };
+
+vtkSmartPointer<vtkPolyData> Lines(vtkPolyData* mesh)
+{
+  vtkNew<vtkRidgeValleyLines> lines;
+  lines->SetInputData(mesh);
+  lines->Update();
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->DeepCopy(lines->GetOutput());
+  return out;
+}
+
+/// Fraction of `a`'s lines (both classes) within tol of `b`'s: {precision, recall}.
+std::array<double, 2> Match(vtkPolyData* a, vtkPolyData* b, double tol, int type)
+{
+  double c[5];
+  vtkRidgeValleyAccuracy::Compare(a, b, type, tol, 0.0, 0.0, c);
+  return { c[0], c[1] };
+}
+} // namespace
+
+TEST_F(RobustnessTest, InconsistentlyOrientedTrianglesAreRepaired)
+{
+  vtkNew<vtkPolynomialImplicitFunction> f;
+  f->SetToDodecahedronLike();
+  vtkSmartPointer<vtkPolyData> mesh = rvtest::MeshImplicit(f, Bounds, 80);
+  vtkSmartPointer<vtkPolyData> clean = Lines(mesh);
+  // Flip 10 % of the triangles.
+  vtkNew<vtkPolyData> messy;
+  messy->SetPoints(mesh->GetPoints());
+  vtkNew<vtkCellArray> polys;
+  std::mt19937 rng(5);
+  vtkIdType n;
+  const vtkIdType* ids;
+  mesh->GetPolys()->InitTraversal();
+  while (mesh->GetPolys()->GetNextCell(n, ids))
+  {
+    const vtkIdType flipped[3] = { ids[0], ids[2], ids[1] };
+    polys->InsertNextCell(3, rng() % 10 == 0 ? flipped : ids);
+  }
+  messy->SetPolys(polys);
+  vtkSmartPointer<vtkPolyData> repaired;
+  {
+    rvtest::ScopedExpectMessages expect;
+    repaired = Lines(messy);
+    EXPECT_EQ(expect.NumberOfWarnings(), 1) << expect.All();
+    EXPECT_TRUE(expect.HasWarning("inconsistently oriented")) << expect.All();
+  }
+  const double tol = 0.005 * vtkRidgeValleyAccuracy::Diagonal(mesh);
+  for (int type = 1; type <= 2; ++type)
+  {
+    const auto m = Match(repaired, clean, tol, type);
+    EXPECT_GE(m[0], 0.99) << type;
+    EXPECT_GE(m[1], 0.99) << type;
+  }
+}
+
+TEST_F(RobustnessTest, OpenBoundariesGiveNoFalseLinesAlongTheBorder)
+{
+  vtkNew<vtkPolynomialImplicitFunction> f;
+  f->SetToDodecahedronLike();
+  vtkSmartPointer<vtkPolyData> mesh = rvtest::MeshImplicit(f, Bounds, 80);
+  vtkNew<vtkPlane> plane;
+  plane->SetOrigin(0, 0, 0.35);
+  plane->SetNormal(0, 0, -1); // keep z < 0.35
+  vtkNew<vtkClipPolyData> clip;
+  clip->SetInputData(mesh);
+  clip->SetClipFunction(plane);
+  clip->Update();
+  vtkSmartPointer<vtkPolyData> open = Lines(clip->GetOutput());
+  vtkSmartPointer<vtkPolyData> closed = Lines(mesh);
+  const double tol = 0.005 * vtkRidgeValleyAccuracy::Diagonal(mesh);
+  // Every line of the open mesh is a line of the closed one (no false lines along the cut), and the
+  // open mesh's lines stay away from the cut.
+  for (int type = 1; type <= 2; ++type)
+  {
+    const auto m = Match(open, closed, tol, type);
+    std::cout << "open mesh type " << type << ": precision against the closed mesh " << m[0] << "\n";
+    EXPECT_GE(m[0], 0.98) << type;
+  }
+  double zmax = -1e9;
+  for (vtkIdType i = 0; i < open->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    open->GetPoint(i, p);
+    zmax = std::max(zmax, p[2]);
+  }
+  EXPECT_GT(open->GetNumberOfCells(), 10);
+  EXPECT_LT(zmax, 0.35 - 0.01);
+}
+
+TEST_F(RobustnessTest, VertexAndLineCellsMixedWithTrianglesAreIgnored)
+{
+  vtkNew<vtkPolynomialImplicitFunction> f;
+  f->SetToDodecahedronLike();
+  vtkSmartPointer<vtkPolyData> mesh = rvtest::MeshImplicit(f, Bounds, 60);
+  vtkNew<vtkPolyData> mixed;
+  mixed->DeepCopy(mesh);
+  vtkNew<vtkCellArray> verts, lines;
+  const vtkIdType v[1] = { 5 };
+  const vtkIdType l[3] = { 1, 2, 3 };
+  verts->InsertNextCell(1, v);
+  lines->InsertNextCell(3, l);
+  mixed->SetVerts(verts);
+  mixed->SetLines(lines);
+  vtkSmartPointer<vtkPolyData> a = Lines(mesh), b = Lines(mixed);
+  EXPECT_EQ(a->GetNumberOfCells(), b->GetNumberOfCells());
+  EXPECT_EQ(a->GetNumberOfPoints(), b->GetNumberOfPoints());
+}
+
+TEST_F(RobustnessTest, CADPartWithSharpCreasesGivesPlausibleLines)
+{
+  const std::string dir = rvtest::DataDirectory();
+  if (dir.empty())
+    GTEST_SKIP() << "no RIDGEVALLEY_DATA_DIR";
+  vtkSmartPointer<vtkPolyData> fandisk = rvtest::ReadMesh(dir + "/fandisk.obj");
+  ASSERT_GT(fandisk->GetNumberOfPoints(), 6000);
+  vtkSmartPointer<vtkPolyData> lines;
+  {
+    rvtest::ScopedExpectMessages expect;
+    lines = Lines(fandisk);
+    EXPECT_EQ(expect.NumberOfErrors(), 0) << expect.All();
+    EXPECT_LE(expect.NumberOfWarnings(), 2) << expect.All();
+  }
+  // The creases of a CAD part are strong lines: a smooth fit rounds them but they remain the most
+  // salient features, so there are long lines of high strength.
+  vtkDataArray* strength = lines->GetCellData()->GetArray(names::Strength);
+  ASSERT_TRUE(strength);
+  double strongest = 0.0;
+  for (vtkIdType c = 0; c < lines->GetNumberOfCells(); ++c)
+    strongest = std::max(strongest, strength->GetComponent(c, 0));
+  std::cout << "fandisk: " << lines->GetNumberOfCells() << " polylines, strongest line T = "
+            << strongest << "\n";
+  EXPECT_GT(lines->GetNumberOfCells(), 10);
+  EXPECT_GT(strongest, 5.0);
+}
