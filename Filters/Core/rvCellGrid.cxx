@@ -95,4 +95,18 @@ std::vector<std::size_t> CellGrid::Build(const double* points, std::size_t n, do
   return order;
 }
 
+std::vector<double> CellGrid::BuildSorted(const double* points, std::size_t n, double cellSize)
+{
+  const std::vector<std::size_t> order = this->Build(points, n, cellSize);
+  std::vector<double> sorted(3 * n);
+  for (std::size_t j = 0; j < n; ++j)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      sorted[3 * j + a] = points[3 * order[j] + a];
+    }
+  }
+  return sorted;
+}
+
 } // namespace rv

@@ -27,6 +27,9 @@ public:
   /// sorted position j holds input point order[j].
   std::vector<std::size_t> Build(const double* points, std::size_t n, double cellSize);
 
+  /// Builds the grid and returns the points themselves in grid order (what the ranges index).
+  std::vector<double> BuildSorted(const double* points, std::size_t n, double cellSize);
+
   /// Calls visit(begin, end) for the index range of every occupied bucket among the 27 around x.
   template <typename Visit>
   void ForEachNearbyRange(const double x[3], Visit&& visit) const

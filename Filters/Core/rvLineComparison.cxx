@@ -50,15 +50,7 @@ std::vector<double> NearestDistances(const Samples& query, const Samples& target
     return d;
   }
   CellGrid grid;
-  const std::vector<std::size_t> order = grid.Build(target.Points.data(), nt, radius);
-  std::vector<double> sorted(3 * nt);
-  for (std::size_t j = 0; j < nt; ++j)
-  {
-    for (int q = 0; q < 3; ++q)
-    {
-      sorted[3 * j + q] = target.Points[3 * order[j] + q];
-    }
-  }
+  const std::vector<double> sorted = grid.BuildSorted(target.Points.data(), nt, radius);
   for (std::size_t i = 0; i < nq; ++i)
   {
     const double* x = &query.Points[3 * i];

@@ -61,15 +61,7 @@ double EstimatePointSpacing(const double* points, std::size_t n, double radius, 
     return 0.0;
   }
   CellGrid grid;
-  const std::vector<std::size_t> order = grid.Build(points, n, radius);
-  std::vector<double> sorted(3 * n);
-  for (std::size_t j = 0; j < n; ++j)
-  {
-    for (int a = 0; a < 3; ++a)
-    {
-      sorted[3 * j + a] = points[3 * order[j] + a];
-    }
-  }
+  const std::vector<double> sorted = grid.BuildSorted(points, n, radius);
   const std::size_t stride = std::max<std::size_t>(1, n / std::max<std::size_t>(1, maxSamples));
   const double r2 = radius * radius;
   std::vector<double> spacing;

@@ -23,17 +23,8 @@ namespace names = vtkRidgeValleyArrayNames;
 
 namespace
 {
-const double Bounds[6] = { -1.15, 1.15, -1.15, 1.15, -1.15, 1.15 };
+using rvtest::Figure5Bounds;
 
-vtkSmartPointer<vtkPolyData> Lines(vtkPolyData* mesh)
-{
-  vtkNew<vtkRidgeValleyLines> lines;
-  lines->SetInputData(mesh);
-  lines->Update();
-  auto out = vtkSmartPointer<vtkPolyData>::New();
-  out->DeepCopy(lines->GetOutput());
-  return out;
-}
 
 vtkSmartPointer<vtkPolyData> Transformed(vtkPolyData* data, vtkTransform* t)
 {
@@ -74,8 +65,8 @@ TEST_F(RidgeInvariantsTest, FlippingTheNormalsSwapsRidgesAndValleys)
 {
   vtkNew<vtkPolynomialImplicitFunction> f;
   f->SetToDodecahedronLike();
-  vtkSmartPointer<vtkPolyData> mesh = rvtest::MeshImplicit(f, Bounds, 80);
-  vtkSmartPointer<vtkPolyData> original = Lines(mesh);
+  vtkSmartPointer<vtkPolyData> mesh = rvtest::MeshImplicit(f, Figure5Bounds, 80);
+  vtkSmartPointer<vtkPolyData> original = rvtest::RidgeValleyLines(mesh);
   vtkNew<vtkReverseSense> reverse;
   reverse->SetInputData(mesh);
   reverse->ReverseCellsOn();
@@ -83,7 +74,7 @@ TEST_F(RidgeInvariantsTest, FlippingTheNormalsSwapsRidgesAndValleys)
   vtkSmartPointer<vtkPolyData> flipped;
   {
     rvtest::ScopedExpectMessages expect; // the fitter warns that the mesh looks inward-oriented
-    flipped = Lines(reverse->GetOutput());
+    flipped = rvtest::RidgeValleyLines(reverse->GetOutput());
     EXPECT_TRUE(expect.HasWarning("inward")) << expect.All();
   }
   const double tol = 0.005 * vtkRidgeValleyAccuracy::Diagonal(mesh);
@@ -97,13 +88,13 @@ TEST_F(RidgeInvariantsTest, RigidRotationKeepsTheSalientLinesOfTheFigure5Surface
 {
   vtkNew<vtkPolynomialImplicitFunction> f;
   f->SetToDodecahedronLike();
-  vtkSmartPointer<vtkPolyData> mesh = rvtest::MeshImplicit(f, Bounds, 80);
+  vtkSmartPointer<vtkPolyData> mesh = rvtest::MeshImplicit(f, Figure5Bounds, 80);
   vtkNew<vtkTransform> rotation; // pi/4 about two orthogonal axes (paper, Fig. 6)
   rotation->RotateX(45.0);
   rotation->RotateZ(45.0);
-  vtkSmartPointer<vtkPolyData> lines = Lines(mesh);
+  vtkSmartPointer<vtkPolyData> lines = rvtest::RidgeValleyLines(mesh);
   vtkSmartPointer<vtkPolyData> rotatedBack =
-    Transformed(Lines(Transformed(mesh, rotation)), vtkTransform::SafeDownCast(rotation->GetInverse()));
+    Transformed(rvtest::RidgeValleyLines(Transformed(mesh, rotation)), vtkTransform::SafeDownCast(rotation->GetInverse()));
   const double tol = 0.005 * vtkRidgeValleyAccuracy::Diagonal(mesh);
   // Salient: ridges T >= 0.5 (the paper's Fig. 6 threshold); the Fig. 5 valleys are all weaker than
   // that (their strengths are 0.1-0.3), so valleys are compared at T >= 0.1.
@@ -127,9 +118,9 @@ TEST_F(RidgeInvariantsTest, RigidRotationKeepsTheSalientLinesOfScans)
     {
       // Real scans have a few vertices where the fit cannot be evaluated: one summary warning each.
       rvtest::ScopedExpectMessages expect;
-      lines = Lines(mesh);
+      lines = rvtest::RidgeValleyLines(mesh);
       rotatedBack = Transformed(
-        Lines(Transformed(mesh, rotation)), vtkTransform::SafeDownCast(rotation->GetInverse()));
+        rvtest::RidgeValleyLines(Transformed(mesh, rotation)), vtkTransform::SafeDownCast(rotation->GetInverse()));
       EXPECT_EQ(expect.NumberOfErrors(), 0) << expect.All();
     }
     const double tol = 0.005 * vtkRidgeValleyAccuracy::Diagonal(mesh);
@@ -145,14 +136,14 @@ TEST_F(RidgeInvariantsTest, LinesAndStrengthsAreScaleIndependent)
   // rounding, from 1e-6 to 1e6 (every tolerance of the pipeline is relative to the mesh size).
   vtkNew<vtkPolynomialImplicitFunction> f;
   f->SetToDodecahedronLike();
-  vtkSmartPointer<vtkPolyData> mesh = rvtest::MeshImplicit(f, Bounds, 60);
-  vtkSmartPointer<vtkPolyData> a = Lines(mesh);
+  vtkSmartPointer<vtkPolyData> mesh = rvtest::MeshImplicit(f, Figure5Bounds, 60);
+  vtkSmartPointer<vtkPolyData> a = rvtest::RidgeValleyLines(mesh);
   vtkDataArray* sa = a->GetCellData()->GetArray(names::Strength);
   for (double factor : { 1e-6, 1e3, 1e6 })
   {
     vtkNew<vtkTransform> scale;
     scale->Scale(factor, factor, factor);
-    vtkSmartPointer<vtkPolyData> b = Lines(Transformed(mesh, scale));
+    vtkSmartPointer<vtkPolyData> b = rvtest::RidgeValleyLines(Transformed(mesh, scale));
     ASSERT_EQ(b->GetNumberOfCells(), a->GetNumberOfCells()) << factor;
     ASSERT_EQ(b->GetNumberOfPoints(), a->GetNumberOfPoints()) << factor;
     vtkDataArray* sb = b->GetCellData()->GetArray(names::Strength);
@@ -184,7 +175,7 @@ TEST_F(RidgeInvariantsTest, StrengthOfTheEllipsoidEquatorIsTheIntegralOfItsCurva
     const double k = 1.0 / (c * c * std::sqrt(std::cos(t) * std::cos(t) / (a * a) + std::sin(t) * std::sin(t) / (b * b)));
     exact += k * std::sqrt(a * a * std::sin(t) * std::sin(t) + b * b * std::cos(t) * std::cos(t)) * 2 * M_PI / n;
   }
-  vtkSmartPointer<vtkPolyData> lines = Lines(rvtest::MakeEllipsoid(a, b, c, 6));
+  vtkSmartPointer<vtkPolyData> lines = rvtest::RidgeValleyLines(rvtest::MakeEllipsoid(a, b, c, 6));
   // The line whose points all lie within 1 % of the size of the equator.
   vtkDataArray* ids = lines->GetCellData()->GetArray(names::LineId);
   vtkDataArray* strength = lines->GetCellData()->GetArray(names::Strength);

@@ -22,17 +22,8 @@ namespace names = vtkRidgeValleyArrayNames;
 
 namespace
 {
-const double Bounds[6] = { -1.15, 1.15, -1.15, 1.15, -1.15, 1.15 };
+using rvtest::Figure5Bounds;
 
-vtkSmartPointer<vtkPolyData> Lines(vtkPolyData* mesh)
-{
-  vtkNew<vtkRidgeValleyLines> lines;
-  lines->SetInputData(mesh);
-  lines->Update();
-  auto out = vtkSmartPointer<vtkPolyData>::New();
-  out->DeepCopy(lines->GetOutput());
-  return out;
-}
 
 /// Fraction of `a`'s lines (both classes) within tol of `b`'s: {precision, recall}.
 std::array<double, 2> Match(vtkPolyData* a, vtkPolyData* b, double tol, int type)
@@ -47,8 +38,8 @@ TEST_F(RobustnessTest, InconsistentlyOrientedTrianglesAreRepaired)
 {
   vtkNew<vtkPolynomialImplicitFunction> f;
   f->SetToDodecahedronLike();
-  vtkSmartPointer<vtkPolyData> mesh = rvtest::MeshImplicit(f, Bounds, 80);
-  vtkSmartPointer<vtkPolyData> clean = Lines(mesh);
+  vtkSmartPointer<vtkPolyData> mesh = rvtest::MeshImplicit(f, Figure5Bounds, 80);
+  vtkSmartPointer<vtkPolyData> clean = rvtest::RidgeValleyLines(mesh);
   // Flip 10 % of the triangles.
   vtkNew<vtkPolyData> messy;
   messy->SetPoints(mesh->GetPoints());
@@ -66,7 +57,7 @@ TEST_F(RobustnessTest, InconsistentlyOrientedTrianglesAreRepaired)
   vtkSmartPointer<vtkPolyData> repaired;
   {
     rvtest::ScopedExpectMessages expect;
-    repaired = Lines(messy);
+    repaired = rvtest::RidgeValleyLines(messy);
     EXPECT_EQ(expect.NumberOfWarnings(), 1) << expect.All();
     EXPECT_TRUE(expect.HasWarning("inconsistently oriented")) << expect.All();
   }
@@ -83,7 +74,7 @@ TEST_F(RobustnessTest, OpenBoundariesGiveNoFalseLinesAlongTheBorder)
 {
   vtkNew<vtkPolynomialImplicitFunction> f;
   f->SetToDodecahedronLike();
-  vtkSmartPointer<vtkPolyData> mesh = rvtest::MeshImplicit(f, Bounds, 80);
+  vtkSmartPointer<vtkPolyData> mesh = rvtest::MeshImplicit(f, Figure5Bounds, 80);
   vtkNew<vtkPlane> plane;
   plane->SetOrigin(0, 0, 0.35);
   plane->SetNormal(0, 0, -1); // keep z < 0.35
@@ -91,8 +82,8 @@ TEST_F(RobustnessTest, OpenBoundariesGiveNoFalseLinesAlongTheBorder)
   clip->SetInputData(mesh);
   clip->SetClipFunction(plane);
   clip->Update();
-  vtkSmartPointer<vtkPolyData> open = Lines(clip->GetOutput());
-  vtkSmartPointer<vtkPolyData> closed = Lines(mesh);
+  vtkSmartPointer<vtkPolyData> open = rvtest::RidgeValleyLines(clip->GetOutput());
+  vtkSmartPointer<vtkPolyData> closed = rvtest::RidgeValleyLines(mesh);
   const double tol = 0.005 * vtkRidgeValleyAccuracy::Diagonal(mesh);
   // Every line of the open mesh is a line of the closed one (no false lines along the cut), and the
   // open mesh's lines stay away from the cut.
@@ -117,7 +108,7 @@ TEST_F(RobustnessTest, VertexAndLineCellsMixedWithTrianglesAreIgnored)
 {
   vtkNew<vtkPolynomialImplicitFunction> f;
   f->SetToDodecahedronLike();
-  vtkSmartPointer<vtkPolyData> mesh = rvtest::MeshImplicit(f, Bounds, 60);
+  vtkSmartPointer<vtkPolyData> mesh = rvtest::MeshImplicit(f, Figure5Bounds, 60);
   vtkNew<vtkPolyData> mixed;
   mixed->DeepCopy(mesh);
   vtkNew<vtkCellArray> verts, lines;
@@ -127,7 +118,7 @@ TEST_F(RobustnessTest, VertexAndLineCellsMixedWithTrianglesAreIgnored)
   lines->InsertNextCell(3, l);
   mixed->SetVerts(verts);
   mixed->SetLines(lines);
-  vtkSmartPointer<vtkPolyData> a = Lines(mesh), b = Lines(mixed);
+  vtkSmartPointer<vtkPolyData> a = rvtest::RidgeValleyLines(mesh), b = rvtest::RidgeValleyLines(mixed);
   EXPECT_EQ(a->GetNumberOfCells(), b->GetNumberOfCells());
   EXPECT_EQ(a->GetNumberOfPoints(), b->GetNumberOfPoints());
 }
@@ -142,7 +133,7 @@ TEST_F(RobustnessTest, CADPartWithSharpCreasesGivesPlausibleLines)
   vtkSmartPointer<vtkPolyData> lines;
   {
     rvtest::ScopedExpectMessages expect;
-    lines = Lines(fandisk);
+    lines = rvtest::RidgeValleyLines(fandisk);
     EXPECT_EQ(expect.NumberOfErrors(), 0) << expect.All();
     EXPECT_LE(expect.NumberOfWarnings(), 2) << expect.All();
   }

@@ -1,6 +1,7 @@
 #include "rvTestUtilities.h"
 
 #include "vtkImplicitSurfaceSource.h"
+#include "vtkRidgeValleyLines.h"
 #include "vtkTriangleMeshReader.h"
 
 #include "vtkCellArray.h"
@@ -177,6 +178,18 @@ void Test::TearDown()
   }
   st.Errors.clear();
   st.Warnings.clear();
+}
+
+const double Figure5Bounds[6] = { -1.15, 1.15, -1.15, 1.15, -1.15, 1.15 };
+
+vtkSmartPointer<vtkPolyData> RidgeValleyLines(vtkPolyData* mesh)
+{
+  vtkNew<vtkRidgeValleyLines> lines;
+  lines->SetInputData(mesh);
+  lines->Update();
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->DeepCopy(lines->GetOutput());
+  return out;
 }
 
 vtkSmartPointer<vtkPolyData> MeshImplicit(

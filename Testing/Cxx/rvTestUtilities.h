@@ -45,6 +45,12 @@ protected:
 vtkSmartPointer<vtkPolyData> MeshImplicit(
   vtkImplicitFunction* f, const double bounds[6], int n, double noise = 0.0, int seed = 1);
 
+/// Sampling box used for the paper's Fig. 5 surface x^6+y^6+z^6+20(x^4y^2+y^4z^2+z^4x^2) = 1.
+extern const double Figure5Bounds[6];
+
+/// The lines of vtkRidgeValleyLines with default settings (a copy of its output).
+vtkSmartPointer<vtkPolyData> RidgeValleyLines(vtkPolyData* mesh);
+
 /// Icosphere-based ellipsoid mesh (subdivision level `subdiv`: 10 * 4^subdiv + 2 vertices).
 vtkSmartPointer<vtkPolyData> MakeEllipsoid(double a, double b, double c, int subdiv);
 
