@@ -2,6 +2,8 @@
 // and no stale state: the next run gives the normal result.
 #include "rvTestUtilities.h"
 
+#include "vtkCSRBFImplicitFitter.h"
+#include "vtkImplicitCurvature.h"
 #include "vtkRidgeValleyLines.h"
 
 #include "vtkCallbackCommand.h"
@@ -86,4 +88,38 @@ TEST_F(AbortTest, ProgressMovesThroughTheFitAndTheCurvatureStage)
   EXPECT_GT(duringFit, 10);
   EXPECT_GT(duringCurvature, 5);
   EXPECT_NEAR(values.back(), 1.0, 1e-12);
+}
+
+TEST_F(AbortTest, ChangingTheThresholdDoesNotRefit)
+{
+  vtkSmartPointer<vtkPolyData> mesh = rvtest::MakeEllipsoid(1.0, 0.75, 0.5, 4);
+  vtkNew<vtkRidgeValleyLines> lines;
+  lines->SetInputData(mesh);
+  int fits = 0, curvatures = 0;
+  vtkNew<vtkCallbackCommand> countFit, countCurvature;
+  countFit->SetCallback([](vtkObject*, unsigned long, void* n, void*) { ++*static_cast<int*>(n); });
+  countFit->SetClientData(&fits);
+  countCurvature->SetCallback([](vtkObject*, unsigned long, void* n, void*) { ++*static_cast<int*>(n); });
+  countCurvature->SetClientData(&curvatures);
+  lines->GetFitter()->AddObserver(vtkCommand::StartEvent, countFit);
+  lines->GetCurvature()->AddObserver(vtkCommand::StartEvent, countCurvature);
+  lines->Update();
+  EXPECT_EQ(fits, 1);
+  lines->SetThreshold(2.0);
+  lines->Update();
+  lines->SetExtractValleys(false);
+  lines->Update();
+  EXPECT_EQ(fits, 1) << "a strength or tracing change refitted";
+  EXPECT_EQ(curvatures, 1) << "a strength or tracing change re-evaluated the curvature";
+  lines->SetSmoothingLevels(1);
+  lines->Update();
+  EXPECT_EQ(fits, 1) << "smoothing (evaluation level) refitted";
+  EXPECT_EQ(curvatures, 2);
+  lines->SetSupportFactor(5.0);
+  lines->Update();
+  EXPECT_EQ(fits, 2); // a fit property refits
+  mesh->Modified();
+  lines->Modified();
+  lines->Update();
+  EXPECT_EQ(fits, 3); // a modified input refits
 }

@@ -10,11 +10,17 @@
 #include "vtkPolyData.h"
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLPolyDataWriter.h"
+#include "vtkPLYWriter.h"
+#include "vtkPolyDataWriter.h"
+#include "vtkSTLWriter.h"
+#include "vtkAlgorithm.h"
 
 #include <cstdlib>
 #include <fstream>
 #include <string>
 #include <sys/wait.h>
+#include <utility>
+#include <vector>
 
 using CommandLineTest = rvtest::Test;
 
@@ -117,4 +123,56 @@ TEST_F(CommandLineTest, ReadsTriangleStripsOfIgea)
   obj->Update();
   EXPECT_EQ(obj->GetOutput()->GetNumberOfPoints(), 35947);
   EXPECT_EQ(obj->GetOutput()->GetNumberOfPolys(), 69451);
+}
+
+TEST_F(CommandLineTest, ReadsEveryDocumentedFormat)
+{
+  // The same mesh written as .stl, legacy .vtk, .ply, .vtp and .off reads back with its triangles.
+  vtkSmartPointer<vtkPolyData> mesh = rvtest::MakeEllipsoid(1.0, 0.8, 0.6, 2);
+  const vtkIdType np = mesh->GetNumberOfPoints(), nt = mesh->GetNumberOfPolys();
+  std::vector<std::pair<std::string, vtkSmartPointer<vtkAlgorithm>>> writers;
+  {
+    auto w = vtkSmartPointer<vtkSTLWriter>::New();
+    w->SetFileName((Out + "/formats.stl").c_str());
+    writers.emplace_back(Out + "/formats.stl", w);
+    auto v = vtkSmartPointer<vtkPolyDataWriter>::New();
+    v->SetFileName((Out + "/formats.vtk").c_str());
+    writers.emplace_back(Out + "/formats.vtk", v);
+    auto p = vtkSmartPointer<vtkPLYWriter>::New();
+    p->SetFileName((Out + "/formats.ply").c_str());
+    writers.emplace_back(Out + "/formats.ply", p);
+    auto x = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
+    x->SetFileName((Out + "/formats.vtp").c_str());
+    writers.emplace_back(Out + "/formats.vtp", x);
+  }
+  for (auto& w : writers)
+  {
+    w.second->SetInputDataObject(mesh);
+    w.second->Update();
+  }
+  {
+    std::ofstream off(Out + "/formats.off");
+    off << "OFF\n" << np << " " << nt << " 0\n";
+    for (vtkIdType i = 0; i < np; ++i)
+    {
+      double p[3];
+      mesh->GetPoint(i, p);
+      off << p[0] << " " << p[1] << " " << p[2] << "\n";
+    }
+    vtkIdType n;
+    const vtkIdType* ids;
+    mesh->GetPolys()->InitTraversal();
+    while (mesh->GetPolys()->GetNextCell(n, ids))
+      off << "3 " << ids[0] << " " << ids[1] << " " << ids[2] << "\n";
+  }
+  for (const char* ext : { "stl", "vtk", "ply", "vtp", "off" })
+  {
+    vtkNew<vtkTriangleMeshReader> reader;
+    reader->SetFileName((Out + "/formats." + ext).c_str());
+    reader->Update();
+    EXPECT_EQ(reader->GetOutput()->GetNumberOfPolys(), nt) << ext;
+    EXPECT_GE(reader->GetOutput()->GetNumberOfPoints(), np) << ext; // STL repeats points
+    EXPECT_EQ(RunTool(Out + "/formats." + ext + " -q -o " + Out + "/formats-" + ext + "-lines.vtp"), 0)
+      << ext << "\n" << Log();
+  }
 }

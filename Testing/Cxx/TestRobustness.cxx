@@ -10,7 +10,9 @@
 #include "vtkCellData.h"
 #include "vtkClipPolyData.h"
 #include "vtkDataArray.h"
+#include "vtkMath.h"
 #include "vtkPlane.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 
 #include <algorithm>
@@ -148,4 +150,74 @@ TEST_F(RobustnessTest, CADPartWithSharpCreasesGivesPlausibleLines)
             << strongest << "\n";
   EXPECT_GT(lines->GetNumberOfCells(), 10);
   EXPECT_GT(strongest, 5.0);
+}
+
+TEST_F(RobustnessTest, DuplicateTrianglesNonManifoldFinsAndSeveralComponents)
+{
+  // Two separate ellipsoids (two components), one with every 50th triangle duplicated, plus a
+  // non-manifold fin (a triangle hanging off an edge shared by two others).
+  vtkSmartPointer<vtkPolyData> a = rvtest::MakeEllipsoid(1.0, 0.8, 0.6, 4);
+  vtkNew<vtkPolyData> mesh;
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> polys;
+  const vtkIdType na = a->GetNumberOfPoints();
+  for (int copy = 0; copy < 2; ++copy)
+  {
+    for (vtkIdType i = 0; i < na; ++i)
+    {
+      double p[3];
+      a->GetPoint(i, p);
+      p[0] += 3.0 * copy;
+      pts->InsertNextPoint(p);
+    }
+    vtkIdType n;
+    const vtkIdType* ids;
+    int k = 0;
+    a->GetPolys()->InitTraversal();
+    while (a->GetPolys()->GetNextCell(n, ids))
+    {
+      const vtkIdType t[3] = { ids[0] + copy * na, ids[1] + copy * na, ids[2] + copy * na };
+      polys->InsertNextCell(3, t);
+      if (copy == 0 && k++ % 50 == 0)
+        polys->InsertNextCell(3, t); // duplicate
+    }
+  }
+  // The fin: an extra point outside the first ellipsoid joined to the edge of its first triangle.
+  vtkIdType n;
+  const vtkIdType* ids;
+  a->GetPolys()->InitTraversal();
+  a->GetPolys()->GetNextCell(n, ids);
+  double p0[3];
+  a->GetPoint(ids[0], p0);
+  const vtkIdType tip = pts->InsertNextPoint(1.5 * p0[0], 1.5 * p0[1], 1.5 * p0[2]);
+  const vtkIdType fin[3] = { ids[0], ids[1], tip };
+  polys->InsertNextCell(3, fin);
+  mesh->SetPoints(pts);
+  mesh->SetPolys(polys);
+
+  vtkNew<vtkRidgeValleyLines> lines;
+  lines->SetInputData(mesh);
+  rvtest::ScopedExpectMessages expect;
+  lines->Update();
+  EXPECT_EQ(expect.NumberOfErrors(), 0) << expect.All();
+  // Both ellipsoids keep their ridges: the equator ridge of each (k_max ridge in z = 0).
+  vtkPolyData* out = lines->GetOutput();
+  int onFirst = 0, onSecond = 0;
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    out->GetPoint(i, p);
+    (p[0] < 1.5 ? onFirst : onSecond) += 1;
+  }
+  EXPECT_GT(onFirst, 20);
+  EXPECT_GT(onSecond, 20);
+  // No line point near the fin's tip (the non-manifold edge and its rings take no part).
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    double p[3], t[3];
+    out->GetPoint(i, p);
+    pts->GetPoint(tip, t);
+    EXPECT_GT(std::sqrt(vtkMath::Distance2BetweenPoints(p, t)), 0.1);
+  }
 }
