@@ -12,11 +12,15 @@
 #include "vtkDataArray.h"
 #include "vtkMath.h"
 #include "vtkPlane.h"
+#include "vtkPointData.h"
+#include "vtkTriangleFilter.h"
+#include "vtkImplicitCurvature.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <random>
 
 using RobustnessTest = rvtest::Test;
@@ -193,6 +197,13 @@ TEST_F(RobustnessTest, DuplicateTrianglesNonManifoldFinsAndSeveralComponents)
   const vtkIdType tip = pts->InsertNextPoint(1.5 * p0[0], 1.5 * p0[1], 1.5 * p0[2]);
   const vtkIdType fin[3] = { ids[0], ids[1], tip };
   polys->InsertNextCell(3, fin);
+  // A non-manifold vertex: a triangle attached to the ellipsoid at vertex ids[2] only.
+  double p2[3];
+  a->GetPoint(ids[2], p2);
+  const vtkIdType b1 = pts->InsertNextPoint(1.4 * p2[0], 1.4 * p2[1] + 0.1, 1.4 * p2[2]);
+  const vtkIdType b2 = pts->InsertNextPoint(1.4 * p2[0] + 0.1, 1.4 * p2[1], 1.4 * p2[2]);
+  const vtkIdType bowtie[3] = { ids[2], b1, b2 };
+  polys->InsertNextCell(3, bowtie);
   mesh->SetPoints(pts);
   mesh->SetPolys(polys);
 
@@ -220,4 +231,65 @@ TEST_F(RobustnessTest, DuplicateTrianglesNonManifoldFinsAndSeveralComponents)
     pts->GetPoint(tip, t);
     EXPECT_GT(std::sqrt(vtkMath::Distance2BetweenPoints(p, t)), 0.1);
   }
+}
+
+TEST_F(RobustnessTest, QuadsAreFanTriangulated)
+{
+  // A bumpy height field built of quads (fan-triangulated internally, like any polygon) gives the
+  // lines of the same surface triangulated by vtkTriangleFilter.
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  const int n = 90;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i)
+    {
+      const double x = -1.0 + 2.0 * i / n, y = -1.0 + 2.0 * j / n;
+      pts->InsertNextPoint(x, y, 0.3 * std::exp(-4 * (x * x + 2 * y * y)) + 0.1 * std::sin(3 * x));
+    }
+  vtkNew<vtkCellArray> quads;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+    {
+      const vtkIdType q[4] = { j * (n + 1) + i, j * (n + 1) + i + 1, (j + 1) * (n + 1) + i + 1,
+        (j + 1) * (n + 1) + i };
+      quads->InsertNextCell(4, q);
+    }
+  vtkNew<vtkPolyData> quadMesh;
+  quadMesh->SetPoints(pts);
+  quadMesh->SetPolys(quads);
+  vtkNew<vtkTriangleFilter> triangulate;
+  triangulate->SetInputData(quadMesh);
+  triangulate->Update();
+  vtkSmartPointer<vtkPolyData> fromQuads = rvtest::RidgeValleyLines(quadMesh);
+  vtkSmartPointer<vtkPolyData> fromTriangles = rvtest::RidgeValleyLines(triangulate->GetOutput());
+  ASSERT_GT(fromQuads->GetNumberOfCells(), 3);
+  const double tol = 0.005 * vtkRidgeValleyAccuracy::Diagonal(quadMesh);
+  for (int type = 1; type <= 2; ++type)
+  {
+    double c[5];
+    vtkRidgeValleyAccuracy::Compare(fromQuads, fromTriangles, type, tol, 0.5, 0.25, c);
+    std::cout << "quads vs triangles, type " << type << ": precision " << c[0] << " (length " << c[3]
+              << ")\n";
+    EXPECT_GE(c[0], 0.95) << type;
+  }
+}
+
+TEST_F(RobustnessTest, IsolatedVerticesAreIgnoredAndMarkedInvalid)
+{
+  vtkSmartPointer<vtkPolyData> mesh = rvtest::MakeEllipsoid(1.0, 0.8, 0.6, 4);
+  vtkSmartPointer<vtkPolyData> clean = rvtest::RidgeValleyLines(mesh);
+  vtkNew<vtkPolyData> withIsolated;
+  withIsolated->DeepCopy(mesh);
+  withIsolated->GetPoints()->InsertNextPoint(3.0, 3.0, 3.0); // far away, in no triangle
+  withIsolated->GetPoints()->InsertNextPoint(0.0, 0.0, 0.0); // inside, in no triangle
+  vtkNew<vtkRidgeValleyLines> lines;
+  lines->SetInputData(withIsolated);
+  rvtest::ScopedExpectMessages expect;
+  lines->Update();
+  EXPECT_EQ(expect.NumberOfErrors(), 0) << expect.All();
+  EXPECT_TRUE(expect.HasWarning("2 point(s) without a usable normal")) << expect.All();
+  EXPECT_EQ(lines->GetOutput()->GetNumberOfCells(), clean->GetNumberOfCells());
+  vtkDataArray* valid =
+    lines->GetCurvature()->GetOutput()->GetPointData()->GetArray(names::IsValid);
+  EXPECT_EQ(valid->GetComponent(mesh->GetNumberOfPoints(), 0), 0.0); // the far one cannot project
 }
