@@ -22,7 +22,13 @@ EdgeTable BuildEdges(const std::int64_t* tris, std::size_t numTriangles)
 {
   EdgeTable t;
   const std::size_t m = 3 * numTriangles;
-  std::vector<std::pair<std::int64_t, std::int64_t>> keys(m);
+  // One record per triangle corner edge, sorted by the undirected edge (a, b), a < b.
+  struct Record
+  {
+    std::int64_t A, B;
+    std::size_t Slot;
+  };
+  std::vector<Record> records(m);
   for (std::size_t i = 0; i < numTriangles; ++i)
   {
     for (int q = 0; q < 3; ++q)
@@ -32,26 +38,57 @@ EdgeTable BuildEdges(const std::int64_t* tris, std::size_t numTriangles)
       {
         std::swap(a, b);
       }
-      keys[3 * i + q] = { a, b };
+      records[3 * i + q] = { a, b, 3 * i + q };
     }
   }
-  std::vector<std::size_t> order(m);
-  std::iota(order.begin(), order.end(), std::size_t(0));
-  std::sort(order.begin(), order.end(),
-    [&keys](std::size_t x, std::size_t y) { return keys[x] < keys[y]; });
+  std::sort(records.begin(), records.end(), [](const Record& x, const Record& y)
+    { return x.A != y.A ? x.A < y.A : (x.B != y.B ? x.B < y.B : x.Slot < y.Slot); });
   t.TriangleEdges.assign(m, -1);
   for (std::size_t j = 0; j < m; ++j)
   {
-    if (j == 0 || keys[order[j]] != keys[order[j - 1]])
+    if (j == 0 || records[j].A != records[j - 1].A || records[j].B != records[j - 1].B)
     {
-      t.A.push_back(keys[order[j]].first);
-      t.B.push_back(keys[order[j]].second);
+      t.A.push_back(records[j].A);
+      t.B.push_back(records[j].B);
       t.TriangleCount.push_back(0);
     }
-    t.TriangleEdges[order[j]] = static_cast<std::int64_t>(t.A.size() - 1);
+    t.TriangleEdges[records[j].Slot] = static_cast<std::int64_t>(t.A.size() - 1);
     ++t.TriangleCount.back();
   }
   return t;
+}
+
+/// Vertices within `rings` edge rings of a boundary (or non-manifold) edge of `edges`.
+std::vector<unsigned char> MarkNearBoundary(const EdgeTable& edges, std::size_t numPoints, int rings)
+{
+  std::vector<unsigned char> near(numPoints, 0);
+  if (rings <= 0)
+  {
+    return near;
+  }
+  for (std::size_t e = 0; e < edges.A.size(); ++e)
+  {
+    if (edges.TriangleCount[e] != 2)
+    {
+      near[edges.A[e]] = 1;
+      near[edges.B[e]] = 1;
+    }
+  }
+  // Grow by rings - 1 more edge rings.
+  for (int r = 1; r < rings; ++r)
+  {
+    std::vector<unsigned char> next(near);
+    for (std::size_t e = 0; e < edges.A.size(); ++e)
+    {
+      if (near[edges.A[e]] || near[edges.B[e]])
+      {
+        next[edges.A[e]] = 1;
+        next[edges.B[e]] = 1;
+      }
+    }
+    near.swap(next);
+  }
+  return near;
 }
 
 double Dot3(const double* a, const double* b)
@@ -132,40 +169,6 @@ Crossing TestEdge(const RidgeInput& in, const RidgeParameters& p, const std::vec
 }
 } // namespace
 
-std::vector<unsigned char> MarkBoundaryNeighbourhood(
-  std::size_t numPoints, const std::int64_t* triangles, std::size_t numTriangles, int rings)
-{
-  std::vector<unsigned char> near(numPoints, 0);
-  if (rings <= 0 || numTriangles == 0)
-  {
-    return near;
-  }
-  const EdgeTable edges = BuildEdges(triangles, numTriangles);
-  for (std::size_t e = 0; e < edges.A.size(); ++e)
-  {
-    if (edges.TriangleCount[e] != 2)
-    {
-      near[edges.A[e]] = 1;
-      near[edges.B[e]] = 1;
-    }
-  }
-  // Grow by rings - 1 more edge rings.
-  for (int r = 1; r < rings; ++r)
-  {
-    std::vector<unsigned char> next(near);
-    for (std::size_t e = 0; e < edges.A.size(); ++e)
-    {
-      if (near[edges.A[e]] || near[edges.B[e]])
-      {
-        next[edges.A[e]] = 1;
-        next[edges.B[e]] = 1;
-      }
-    }
-    near.swap(next);
-  }
-  return near;
-}
-
 RidgeLines TraceRidges(const RidgeInput& in, const RidgeParameters& params, const ExecutionContext& ctx)
 {
   RidgeLines out;
@@ -174,8 +177,7 @@ RidgeLines TraceRidges(const RidgeInput& in, const RidgeParameters& params, cons
   const std::size_t numEdges = edges.A.size();
 
   // Vertices usable for crossings: valid, away from umbilics and from boundaries.
-  const std::vector<unsigned char> nearBoundary =
-    MarkBoundaryNeighbourhood(n, in.Triangles, in.NumberOfTriangles, params.BoundaryRings);
+  const std::vector<unsigned char> nearBoundary = MarkNearBoundary(edges, n, params.BoundaryRings);
   std::vector<unsigned char> usable(n, 0);
   ctx.For(0, n, 4096,
     [&](std::size_t b, std::size_t e)

@@ -68,10 +68,6 @@ struct RidgeLines
   std::size_t NumberOfPoints() const { return this->Curvature.size(); }
 };
 
-/// Vertex flags: which vertices lie within `rings` edge rings of a boundary (or non-manifold) edge.
-std::vector<unsigned char> MarkBoundaryNeighbourhood(
-  std::size_t numPoints, const std::int64_t* triangles, std::size_t numTriangles, int rings);
-
 /**
  * For each mesh edge [v1, v2] and each class (ridges; valleys mirrored):
  *  1. flip t(v2), e(v2) when t(v1) . t(v2) < 0;
