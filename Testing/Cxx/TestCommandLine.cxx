@@ -93,6 +93,12 @@ TEST_F(CommandLineTest, BadInvocationsAndInputsFailClearly)
   }
   EXPECT_EQ(RunTool(Out + "/empty.off -o " + Out + "/x.vtp"), 2);
   {
+    std::ofstream pointsOnly(Out + "/points-only.off"); // points, no faces
+    pointsOnly << "OFF\n4 0 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n";
+  }
+  EXPECT_EQ(RunTool(Out + "/points-only.off -o " + Out + "/x.vtp"), 2);
+  EXPECT_NE(Log().find("no triangles"), std::string::npos) << Log();
+  {
     std::ofstream junk(Out + "/junk.ply");
     junk << "this is not a mesh\n";
   }
