@@ -78,6 +78,25 @@ public:
     }
   }
 
+  /**
+   * Calls visit(j, d2) for every point j of `sorted` (the points in grid order, from BuildSorted)
+   * in the 27 buckets around x, with its squared distance d2 to x; the caller applies its radius.
+   */
+  template <typename Visit>
+  void ForEachNearbyPoint(const std::vector<double>& sorted, const double x[3], Visit&& visit) const
+  {
+    this->ForEachNearbyRange(x,
+      [&](std::size_t b, std::size_t e)
+      {
+        for (std::size_t j = b; j < e; ++j)
+        {
+          const double* y = &sorted[3 * j];
+          const double d0 = x[0] - y[0], d1 = x[1] - y[1], d2 = x[2] - y[2];
+          visit(j, d0 * d0 + d1 * d1 + d2 * d2);
+        }
+      });
+  }
+
   double GetCellSize() const { return this->CellSize; }
   std::size_t GetNumberOfOccupiedCells() const { return this->NumberOfOccupied; }
   std::size_t GetMemorySize() const { return this->Slots.capacity() * sizeof(Slot); }

@@ -56,19 +56,13 @@ std::vector<double> NearestDistances(const Samples& query, const Samples& target
     const double* x = &query.Points[3 * i];
     double best = radius * radius;
     bool found = false;
-    grid.ForEachNearbyRange(x,
-      [&](std::size_t b, std::size_t e)
+    grid.ForEachNearbyPoint(sorted, x,
+      [&](std::size_t, double d2)
       {
-        for (std::size_t j = b; j < e; ++j)
+        if (d2 <= best)
         {
-          const double* y = &sorted[3 * j];
-          const double d2 =
-            (x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) + (x[2] - y[2]) * (x[2] - y[2]);
-          if (d2 <= best)
-          {
-            best = d2;
-            found = true;
-          }
+          best = d2;
+          found = true;
         }
       });
     if (found)

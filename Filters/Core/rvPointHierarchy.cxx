@@ -69,17 +69,7 @@ double EstimatePointSpacing(const double* points, std::size_t n, double radius, 
   {
     const double* x = points + 3 * p;
     std::size_t count = 0;
-    grid.ForEachNearbyRange(x,
-      [&](std::size_t b, std::size_t e)
-      {
-        for (std::size_t j = b; j < e; ++j)
-        {
-          const double* y = &sorted[3 * j];
-          const double d2 =
-            (x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) + (x[2] - y[2]) * (x[2] - y[2]);
-          count += d2 < r2 ? 1 : 0;
-        }
-      });
+    grid.ForEachNearbyPoint(sorted, x, [&](std::size_t, double d2) { count += d2 < r2 ? 1 : 0; });
     if (count >= 4) // the point itself and at least three neighbours: a surface patch
     {
       spacing.push_back(radius * std::sqrt(3.14159265358979323846 / static_cast<double>(count)));
