@@ -118,8 +118,41 @@ int ChooseFinestDepth(const PointOctree& tree, std::size_t n, double occupancy)
   return PointOctree::MaxDepth;
 }
 
+std::vector<std::size_t> SelectPartitionPoints(
+  const double* points, std::size_t n, const CSRBFPartition& partition, double finestSupportRadius)
+{
+  std::vector<double> own;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    if (partition.Owner[i] == partition.Piece)
+    {
+      own.insert(own.end(), points + 3 * i, points + 3 * i + 3);
+    }
+  }
+  std::vector<std::size_t> selected;
+  if (own.empty())
+  {
+    return selected;
+  }
+  CellGrid grid;
+  grid.Build(own.data(), own.size() / 3, partition.HaloFactor * finestSupportRadius);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    bool near = partition.Owner[i] == partition.Piece;
+    if (!near)
+    {
+      grid.ForEachNearbyRange(points + 3 * i, [&near](std::size_t, std::size_t) { near = true; });
+    }
+    if (near)
+    {
+      selected.push_back(i);
+    }
+  }
+  return selected;
+}
+
 CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t n,
-  const CSRBFFitParameters& params, const ExecutionContext& ctx)
+  const CSRBFFitParameters& params, const ExecutionContext& ctx, const CSRBFPartition* partition)
 {
   const auto t0 = Clock::now();
   CSRBFFitResult result;
@@ -154,16 +187,51 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
   for (int k = 0; k < numLevels; ++k)
   {
     const bool inputLevel = (k == numLevels - 1) && !capped;
-    if (inputLevel)
+    if (!inputLevel)
     {
-      levels[k].Points.assign(points, points + 3 * n);
-      levels[k].Normals.assign(normals, normals + 3 * n);
+      levels[k] = tree.Cluster(points, normals, k + 1, &dropped[k]);
+      totalWork += static_cast<double>(levels[k].Size());
+    }
+  }
+  // The input level's support radius (see CSRBFFitParameters) and, for a piece, its point subset.
+  std::vector<std::size_t> inputIds;
+  double inputSupport = 0.0;
+  if (!capped)
+  {
+    const int k = numLevels - 1;
+    inputSupport = params.SupportFactor * std::sqrt(3.0) * cube.CellSize(k + 1);
+    if (result.PointSpacing > 0.0)
+    {
+      // The finest level follows the measured sampling density, not its octree cell (which can be up
+      // to twice the spacing or half of it); it stays below the next coarser level's support.
+      const double coarser =
+        k > 0 ? params.SupportFactor * std::sqrt(3.0) * cube.CellSize(k) : inputSupport;
+      inputSupport = std::min(params.FinestSupportFactor * result.PointSpacing, 0.9 * coarser);
+    }
+    if (partition && partition->Owner)
+    { // a piece of a distributed fit: its own points and their halo
+      inputIds = SelectPartitionPoints(points, n, *partition, inputSupport);
     }
     else
     {
-      levels[k] = tree.Cluster(points, normals, k + 1, &dropped[k]);
+      inputIds.resize(n);
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        inputIds[i] = i;
+      }
     }
-    totalWork += static_cast<double>(levels[k].Size());
+    OrientedPoints& level = levels[k];
+    level.Points.resize(3 * inputIds.size());
+    level.Normals.resize(3 * inputIds.size());
+    for (std::size_t j = 0; j < inputIds.size(); ++j)
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        level.Points[3 * j + a] = points[3 * inputIds[j] + a];
+        level.Normals[3 * j + a] = normals[3 * inputIds[j] + a];
+      }
+    }
+    totalWork += static_cast<double>(inputIds.size());
   }
 
   double doneWork = 0.0;
@@ -175,14 +243,20 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
     report.InputPoints = (k == numLevels - 1) && !capped;
     report.DroppedCenters = dropped[k];
     report.SupportRadius = params.SupportFactor * std::sqrt(3.0) * cube.CellSize(k + 1);
-    if (report.InputPoints && result.PointSpacing > 0.0)
+    if (report.InputPoints)
     {
-      // The finest level follows the measured sampling density, not its octree cell (which can be up
-      // to twice the spacing or half of it); it stays below the next coarser level's support.
-      const double coarser = k > 0 ? result.Levels[k - 1].SupportRadius : report.SupportRadius;
-      report.SupportRadius = std::min(params.FinestSupportFactor * result.PointSpacing, 0.9 * coarser);
+      report.SupportRadius = inputSupport;
     }
-    model.AddLevel(report.SupportRadius, levels[k].Points, levels[k].Normals);
+    const std::vector<std::size_t> order =
+      model.AddLevel(report.SupportRadius, levels[k].Points, levels[k].Normals);
+    if (report.InputPoints)
+    {
+      result.FinestPointIds.resize(order.size());
+      for (std::size_t j = 0; j < order.size(); ++j)
+      {
+        result.FinestPointIds[j] = inputIds[order[j]];
+      }
+    }
     levels[k] = OrientedPoints(); // the model holds the (sorted) copy now
     report.NumberOfCenters = model.Levels[k].GetNumberOfCenters();
 

@@ -37,6 +37,24 @@ struct CSRBFFitParameters
   double BaseValue = 1.0;
 };
 
+/**
+ * A piece of a partitioned point set (a distributed fit). Every piece fits the coarse levels from all
+ * points, identically; the finest level, when it is the input points, solves only for the piece's own
+ * points and those in a halo around them: every point whose grid bucket (edge HaloFactor * sigma_n) is
+ * next to a bucket holding an own point, so the halo is at least HaloFactor * sigma_n wide. The
+ * coefficients of the own points are the piece's result; the caller replaces the halo coefficients by
+ * those of the pieces owning them, so that every piece evaluates the same F where it needs it. The
+ * CS-RBF system is local (compact support, regularised), so the truncation of the halo's outer rim
+ * perturbs the own coefficients by an amount that decays with HaloFactor (measured in
+ * TestCSRBFFit.PartitionedFitMatchesSerial).
+ */
+struct CSRBFPartition
+{
+  const int* Owner = nullptr; ///< per input point, the piece that owns it
+  int Piece = 0;              ///< this piece
+  double HaloFactor = 3.0;    ///< halo width in finest support radii
+};
+
 struct CSRBFLevelReport
 {
   int Level = 0;                    ///< 1-based, coarse to fine
@@ -62,6 +80,8 @@ struct CSRBFFitResult
   double PointSpacing = 0.0; ///< median nearest-neighbour distance of the input points
   std::vector<CSRBFLevelReport> Levels;
   double Seconds = 0.0;
+  /// When the finest level is the input points: the input point of each of its centres (model order).
+  std::vector<std::size_t> FinestPointIds;
 };
 
 /**
@@ -76,7 +96,11 @@ struct CSRBFFitResult
  * validates input (the VTK filter does). Work runs through ctx (threads, progress, abort).
  */
 CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t n,
-  const CSRBFFitParameters& params, const ExecutionContext& ctx);
+  const CSRBFFitParameters& params, const ExecutionContext& ctx, const CSRBFPartition* partition = nullptr);
+
+/// The input points a piece's finest level uses (its own and its halo, CSRBFPartition), ascending.
+std::vector<std::size_t> SelectPartitionPoints(
+  const double* points, std::size_t n, const CSRBFPartition& partition, double finestSupportRadius);
 
 /// The finest depth the rule of CSRBFFitParameters picks for this octree and point count (uncapped).
 int ChooseFinestDepth(const PointOctree& tree, std::size_t n, double occupancy);

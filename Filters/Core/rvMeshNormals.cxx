@@ -7,12 +7,10 @@
 namespace rv
 {
 
-void ComputeAreaWeightedNormals(const double* points, std::size_t numPoints,
-  const std::vector<std::int64_t>& triangles, std::vector<double>& normals,
-  std::vector<unsigned char>& valid)
+void AccumulateAreaWeightedNormals(const double* points, std::size_t numPoints,
+  const std::vector<std::int64_t>& triangles, std::vector<double>& sums)
 {
-  normals.assign(3 * numPoints, 0.0);
-  valid.assign(numPoints, 0);
+  sums.assign(3 * numPoints, 0.0);
   const std::size_t numTriangles = triangles.size() / 3;
   for (std::size_t t = 0; t < numTriangles; ++t)
   {
@@ -32,10 +30,16 @@ void ComputeAreaWeightedNormals(const double* points, std::size_t numPoints,
     {
       for (int q = 0; q < 3; ++q)
       {
-        normals[3 * v + q] += n[q];
+        sums[3 * v + q] += n[q];
       }
     }
   }
+}
+
+void NormalizeNormals(std::vector<double>& normals, std::vector<unsigned char>& valid)
+{
+  const std::size_t numPoints = normals.size() / 3;
+  valid.assign(numPoints, 0);
   for (std::size_t p = 0; p < numPoints; ++p)
   {
     double* n = &normals[3 * p];
@@ -52,6 +56,14 @@ void ComputeAreaWeightedNormals(const double* points, std::size_t numPoints,
       n[0] = n[1] = n[2] = 0.0;
     }
   }
+}
+
+void ComputeAreaWeightedNormals(const double* points, std::size_t numPoints,
+  const std::vector<std::int64_t>& triangles, std::vector<double>& normals,
+  std::vector<unsigned char>& valid)
+{
+  AccumulateAreaWeightedNormals(points, numPoints, triangles, normals);
+  NormalizeNormals(normals, valid);
 }
 
 std::size_t OrientConsistently(std::vector<std::int64_t>& triangles)

@@ -20,6 +20,17 @@ void ComputeAreaWeightedNormals(const double* points, std::size_t numPoints,
   std::vector<unsigned char>& valid);
 
 /**
+ * The un-normalised sums of ComputeAreaWeightedNormals (3 per point). Sums over several pieces of one
+ * mesh add up to the whole mesh's sums, which is how a partitioned mesh gets the same normals at the
+ * points its pieces share.
+ */
+void AccumulateAreaWeightedNormals(const double* points, std::size_t numPoints,
+  const std::vector<std::int64_t>& triangles, std::vector<double>& sums);
+
+/// Normalises 3-vectors in place; zero or non-finite ones become 0 with valid = 0.
+void NormalizeNormals(std::vector<double>& normals, std::vector<unsigned char>& valid);
+
+/**
  * Makes the orientation of a triangle list consistent across its manifold edges (each interior edge
  * traversed once in each direction), in place. Breadth-first over each edge-connected component, each
  * triangle is flipped to agree with the one it was reached from; then each component keeps the

@@ -16,6 +16,7 @@ add_executable(RidgeValleyTests
   TestFuzz.cxx
   TestImplicitCurvature.cxx
   TestJet.cxx
+  TestPartitionedFit.cxx
   TestPointHierarchy.cxx
   TestSparseSolver.cxx
   TestWendland.cxx)
