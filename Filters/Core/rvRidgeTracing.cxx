@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <tuple>
 
 namespace rv
 {
@@ -58,23 +59,53 @@ EdgeTable BuildEdges(const std::int64_t* tris, std::size_t numTriangles)
   return t;
 }
 
-/// Vertices within `rings` edge rings of a boundary (or non-manifold) edge of `edges`.
-std::vector<unsigned char> MarkNearBoundary(const EdgeTable& edges, std::size_t numPoints, int rings)
+/// Vertices within `rings` edge rings of a boundary (or non-manifold) edge of `edges` (see the header).
+std::vector<unsigned char> MarkNearBoundary(
+  const EdgeTable& edges, std::size_t numPoints, int rings, const BoundaryExchange* exchange)
 {
   std::vector<unsigned char> near(numPoints, 0);
   if (rings <= 0)
   {
     return near;
   }
+  std::vector<std::uint32_t> count(edges.TriangleCount);
+  if (exchange && exchange->TrianglesElsewhere)
+  {
+    // Edges with one local triangle may have their second one on another piece.
+    std::vector<std::int64_t> a, b;
+    std::vector<std::size_t> which;
+    for (std::size_t e = 0; e < edges.A.size(); ++e)
+    {
+      if (count[e] == 1)
+      {
+        a.push_back(edges.A[e]);
+        b.push_back(edges.B[e]);
+        which.push_back(e);
+      }
+    }
+    const std::vector<int> elsewhere = exchange->TrianglesElsewhere(a, b);
+    for (std::size_t i = 0; i < which.size() && i < elsewhere.size(); ++i)
+    {
+      count[which[i]] += static_cast<std::uint32_t>(elsewhere[i]);
+    }
+  }
   for (std::size_t e = 0; e < edges.A.size(); ++e)
   {
-    if (edges.TriangleCount[e] != 2)
+    if (count[e] != 2)
     {
       near[edges.A[e]] = 1;
       near[edges.B[e]] = 1;
     }
   }
-  // Grow by rings - 1 more edge rings.
+  auto combine = [&]()
+  {
+    if (exchange && exchange->CombineShared)
+    {
+      exchange->CombineShared(near);
+    }
+  };
+  combine();
+  // Grow by rings - 1 more edge rings (across piece borders through the shared vertices).
   for (int r = 1; r < rings; ++r)
   {
     std::vector<unsigned char> next(near);
@@ -87,6 +118,7 @@ std::vector<unsigned char> MarkNearBoundary(const EdgeTable& edges, std::size_t 
       }
     }
     near.swap(next);
+    combine();
   }
   return near;
 }
@@ -177,7 +209,12 @@ RidgeLines TraceRidges(const RidgeInput& in, const RidgeParameters& params, cons
   const std::size_t numEdges = edges.A.size();
 
   // Vertices usable for crossings: valid, away from umbilics and from boundaries.
-  const std::vector<unsigned char> nearBoundary = MarkNearBoundary(edges, n, params.BoundaryRings);
+  std::vector<unsigned char> computedNear;
+  if (!in.NearBoundary)
+  {
+    computedNear = MarkNearBoundary(edges, n, params.BoundaryRings, nullptr);
+  }
+  const unsigned char* nearBoundary = in.NearBoundary ? in.NearBoundary : computedNear.data();
   std::vector<unsigned char> usable(n, 0);
   ctx.For(0, n, 4096,
     [&](std::size_t b, std::size_t e)
@@ -276,64 +313,164 @@ RidgeLines TraceRidges(const RidgeInput& in, const RidgeParameters& params, cons
       }
     }
 
-    // Chain segments into polylines between nodes of degree != 2, then the remaining closed loops.
-    const std::size_t numPts = out.NumberOfPoints();
-    std::vector<std::vector<std::size_t>> incident(numPts);
-    for (std::size_t s = 0; s < segments.size(); ++s)
+    ChainSegments(segments, cls, out);
+  }
+  return out;
+}
+
+std::vector<unsigned char> MarkNearBoundary(const std::int64_t* triangles, std::size_t numTriangles,
+  std::size_t numPoints, int rings, const BoundaryExchange* exchange)
+{
+  return MarkNearBoundary(BuildEdges(triangles, numTriangles), numPoints, rings, exchange);
+}
+
+void ChainSegments(
+  const std::vector<std::pair<std::int64_t, std::int64_t>>& segments, int cls, RidgeLines& out)
+{
+  const std::size_t numPts = out.NumberOfPoints();
+  std::vector<std::vector<std::size_t>> incident(numPts);
+  for (std::size_t s = 0; s < segments.size(); ++s)
+  {
+    incident[segments[s].first].push_back(s);
+    incident[segments[s].second].push_back(s);
+  }
+  std::vector<unsigned char> used(segments.size(), 0);
+  auto other = [&](std::size_t s, std::int64_t p)
+  { return segments[s].first == p ? segments[s].second : segments[s].first; };
+  auto walk = [&](std::int64_t start, std::size_t firstSegment)
+  {
+    std::vector<std::int64_t> line{ start };
+    std::size_t s = firstSegment;
+    std::int64_t p = start;
+    while (true)
     {
-      incident[segments[s].first].push_back(s);
-      incident[segments[s].second].push_back(s);
+      used[s] = 1;
+      p = other(s, p);
+      line.push_back(p);
+      if (incident[p].size() != 2)
+      {
+        break;
+      }
+      const std::size_t next = incident[p][0] == s ? incident[p][1] : incident[p][0];
+      if (used[next])
+      {
+        break; // closed loop
+      }
+      s = next;
     }
-    std::vector<unsigned char> used(segments.size(), 0);
-    auto other = [&](std::size_t s, std::int64_t p)
-    { return segments[s].first == p ? segments[s].second : segments[s].first; };
-    auto walk = [&](std::int64_t start, std::size_t firstSegment)
+    out.Lines.push_back(std::move(line));
+    out.LineType.push_back(cls);
+  };
+  for (std::size_t p = 0; p < numPts; ++p)
+  {
+    if (incident[p].size() == 2)
     {
-      std::vector<std::int64_t> line{ start };
-      std::size_t s = firstSegment;
-      std::int64_t p = start;
-      while (true)
-      {
-        used[s] = 1;
-        p = other(s, p);
-        line.push_back(p);
-        if (incident[p].size() != 2)
-        {
-          break;
-        }
-        const std::size_t next = incident[p][0] == s ? incident[p][1] : incident[p][0];
-        if (used[next])
-        {
-          break; // closed loop
-        }
-        s = next;
-      }
-      out.Lines.push_back(std::move(line));
-      out.LineType.push_back(cls);
-    };
-    for (std::size_t p = 0; p < numPts; ++p)
-    {
-      if (incident[p].size() == 2)
-      {
-        continue;
-      }
-      for (std::size_t s : incident[p])
-      {
-        if (!used[s])
-        {
-          walk(static_cast<std::int64_t>(p), s);
-        }
-      }
+      continue;
     }
-    for (std::size_t s = 0; s < segments.size(); ++s)
+    for (std::size_t s : incident[p])
     {
       if (!used[s])
       {
-        walk(segments[s].first, s);
+        walk(static_cast<std::int64_t>(p), s);
       }
     }
   }
-  return out;
+  for (std::size_t s = 0; s < segments.size(); ++s)
+  {
+    if (!used[s])
+    {
+      walk(segments[s].first, s);
+    }
+  }
+}
+
+JoinedLines JoinPieces(
+  const std::vector<RidgeLines>& pieces, const std::vector<std::vector<std::int64_t>>& keys)
+{
+  JoinedLines joined;
+  RidgeLines& out = joined.Lines;
+  // Points: one per (key, class) for keyed crossings, every other point as it is.
+  std::vector<std::vector<std::int64_t>> merged(pieces.size());
+  std::vector<std::tuple<std::int64_t, int, std::int64_t>> keyed; // (key, class, joined point), sorted
+  std::vector<std::tuple<std::int64_t, int, std::int64_t>> lookup;
+  for (std::size_t r = 0; r < pieces.size(); ++r)
+  {
+    const RidgeLines& piece = pieces[r];
+    merged[r].assign(piece.NumberOfPoints(), -1);
+    // Sorted (key, class) -> joined id of the points kept so far.
+    std::sort(keyed.begin(), keyed.end());
+    for (std::size_t p = 0; p < piece.NumberOfPoints(); ++p)
+    {
+      const std::int64_t key = r < keys.size() && p < keys[r].size() ? keys[r][p] : -1;
+      if (key >= 0)
+      {
+        const auto probe = std::make_tuple(key, piece.PointType[p], std::int64_t(-1));
+        const auto it = std::lower_bound(keyed.begin(), keyed.end(), probe);
+        if (it != keyed.end() && std::get<0>(*it) == key && std::get<1>(*it) == piece.PointType[p])
+        {
+          merged[r][p] = std::get<2>(*it);
+          continue;
+        }
+      }
+      const std::int64_t id = static_cast<std::int64_t>(out.NumberOfPoints());
+      merged[r][p] = id;
+      out.Points.insert(out.Points.end(), &piece.Points[3 * p], &piece.Points[3 * p] + 3);
+      out.Curvature.push_back(piece.Curvature[p]);
+      out.EdgeA.push_back(piece.EdgeA[p]);
+      out.EdgeB.push_back(piece.EdgeB[p]);
+      out.EdgeParameter.push_back(piece.EdgeParameter[p]);
+      out.PointType.push_back(piece.PointType[p]);
+      joined.PieceOfPoint.push_back(static_cast<int>(r));
+      if (key >= 0)
+      {
+        lookup.emplace_back(key, piece.PointType[p], id);
+      }
+    }
+    // Points of this piece are matched by later pieces only (a piece never repeats its own edge).
+    keyed.insert(keyed.end(), lookup.begin(), lookup.end());
+    lookup.clear();
+  }
+  // Segments of every piece's polylines, per class, and the piece that contributed each.
+  for (int cls = 1; cls <= 2; ++cls)
+  {
+    std::vector<std::pair<std::int64_t, std::int64_t>> segments;
+    for (std::size_t r = 0; r < pieces.size(); ++r)
+    {
+      for (std::size_t l = 0; l < pieces[r].Lines.size(); ++l)
+      {
+        if (pieces[r].LineType[l] != cls)
+        {
+          continue;
+        }
+        const auto& line = pieces[r].Lines[l];
+        for (std::size_t i = 0; i + 1 < line.size(); ++i)
+        {
+          segments.emplace_back(merged[r][line[i]], merged[r][line[i + 1]]);
+        }
+      }
+    }
+    ChainSegments(segments, cls, out);
+  }
+  // Each connected line goes to the lowest piece holding one of its points.
+  const LineComponents components = ConnectLines(out);
+  std::vector<int> pieceOfComponent(components.Strength.size(), static_cast<int>(pieces.size()));
+  for (std::size_t l = 0; l < out.Lines.size(); ++l)
+  {
+    const std::int64_t c = components.ComponentOfPolyline[l];
+    for (std::int64_t p : out.Lines[l])
+    {
+      if (c >= 0)
+      {
+        pieceOfComponent[c] = std::min(pieceOfComponent[c], joined.PieceOfPoint[p]);
+      }
+    }
+  }
+  for (std::size_t l = 0; l < out.Lines.size(); ++l)
+  {
+    const std::int64_t c = components.ComponentOfPolyline[l];
+    joined.PieceOfLine.push_back(c >= 0 ? pieceOfComponent[c] : 0);
+  }
+  return joined;
 }
 
 double LineStrength(const RidgeLines& lines, const std::vector<std::int64_t>& polyline)

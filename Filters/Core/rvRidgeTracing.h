@@ -7,6 +7,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
+#include <utility>
 #include <vector>
 
 namespace rv
@@ -28,6 +30,8 @@ struct RidgeInput
   const double* DEMax = nullptr; ///< d e_max / d t_max, for the analytic test (may be null)
   const double* DEMin = nullptr;
   const unsigned char* Valid = nullptr; ///< may be null: all valid
+  /// Vertices near a mesh boundary (MarkNearBoundary); null: computed from Triangles.
+  const unsigned char* NearBoundary = nullptr;
 };
 
 enum class DerivativeTest
@@ -79,6 +83,56 @@ struct RidgeLines
  * centroid (a triple junction, whose curvature is the mean of the three).
  */
 RidgeLines TraceRidges(const RidgeInput& in, const RidgeParameters& params, const ExecutionContext& ctx);
+
+/**
+ * What one piece of a partitioned mesh needs from the other pieces to find the whole mesh's boundary.
+ * An edge on the border between two pieces has one triangle on each, so locally it looks like a
+ * boundary edge; it is not one.
+ */
+struct BoundaryExchange
+{
+  /// For the piece's edges with one local triangle (end points a[i], b[i]), the number of triangles the
+  /// other pieces have on the same edge.
+  std::function<std::vector<int>(const std::vector<std::int64_t>& a, const std::vector<std::int64_t>& b)>
+    TrianglesElsewhere;
+  /// OR of the flags of every vertex shared with other pieces, over all pieces holding it, in place.
+  std::function<void(std::vector<unsigned char>& flags)> CombineShared;
+};
+
+/**
+ * Vertices within `rings` edge rings of a boundary or non-manifold edge (an edge without exactly two
+ * triangles). With `exchange`, the piece's edges and rings are counted over the whole partitioned mesh,
+ * so every piece marks exactly the vertices a serial run marks.
+ */
+std::vector<unsigned char> MarkNearBoundary(const std::int64_t* triangles, std::size_t numTriangles,
+  std::size_t numPoints, int rings, const BoundaryExchange* exchange = nullptr);
+
+/**
+ * Appends to `out` the polylines of a segment graph over out's points, all of class `cls`: polylines
+ * run between nodes whose degree is not 2; what remains are closed loops (first point repeated).
+ */
+void ChainSegments(const std::vector<std::pair<std::int64_t, std::int64_t>>& segments, int cls, RidgeLines& out);
+
+/**
+ * The lines traced on the pieces of a partitioned mesh, joined into the lines of the whole mesh.
+ * keys[r][p] identifies the mesh edge of piece r's crossing p by a value every piece holding that edge
+ * gives it, or is -1 for a point only piece r has (a junction, a crossing on an edge of no other piece).
+ * Crossings with equal key and class are one point (the lowest piece's copy); all segments are chained
+ * again (ChainSegments), so a line across piece borders is one polyline, as in a serial run, and the
+ * whole joined output equals the serial output up to the order of points and lines.
+ */
+struct JoinedLines
+{
+  RidgeLines Lines;
+  /// Per polyline, the piece that outputs it: every polyline of a connected line (ConnectLines) goes to
+  /// the lowest piece among those whose points the line kept, so that strengths, thresholds and
+  /// thicknesses stay whole-line quantities computed on one piece.
+  std::vector<int> PieceOfLine;
+  /// Per point, the piece whose copy was kept.
+  std::vector<int> PieceOfPoint;
+};
+JoinedLines JoinPieces(
+  const std::vector<RidgeLines>& pieces, const std::vector<std::vector<std::int64_t>>& keys);
 
 /// Strength T = integral of |k| ds of a polyline by the trapezoid rule (paper, formula (5)).
 double LineStrength(const RidgeLines& lines, const std::vector<std::int64_t>& polyline);

@@ -17,6 +17,7 @@ add_executable(RidgeValleyTests
   TestImplicitCurvature.cxx
   TestJet.cxx
   TestPartitionedFit.cxx
+  TestPartitionedTracing.cxx
   TestPointHierarchy.cxx
   TestSparseSolver.cxx
   TestWendland.cxx)
