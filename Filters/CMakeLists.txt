@@ -47,8 +47,8 @@ set(core_headers
 vtk_module_add_module(RidgeValley::Filters
   CLASSES ${classes}
   HEADERS vtkRidgeValleyArrayNames.h ${core_headers}
-  SOURCES ${core_sources} vtkRidgeValleyMesh.cxx
-  PRIVATE_HEADERS vtkRidgeValleyExecution.h vtkRidgeValleyMesh.h)
+  SOURCES ${core_sources} vtkRidgeValleyMesh.cxx vtkRidgeValleyDistributed.cxx
+  PRIVATE_HEADERS vtkRidgeValleyDistributed.h vtkRidgeValleyExecution.h vtkRidgeValleyMesh.h)
 # Core headers are included without a prefix, so installed headers stay flat under include/RidgeValley.
 vtk_module_include(RidgeValley::Filters PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Core>")

@@ -6,31 +6,38 @@
 #include "vtkCSRBFImplicitFunction.h"
 #include "vtkRidgeValleyArrayNames.h"
 #include "vtkRidgeValleyExecution.h"
+#include "vtkRidgeValleyDistributed.h"
 #include "vtkRidgeValleyMesh.h"
 
+#include "vtkDataSetAttributes.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <cmath>
 #include <sstream>
 
 vtkStandardNewMacro(vtkCSRBFImplicitFitter);
+vtkCxxSetObjectMacro(vtkCSRBFImplicitFitter, Controller, vtkMultiProcessController);
 
 namespace names = vtkRidgeValleyArrayNames;
 
 vtkCSRBFImplicitFitter::vtkCSRBFImplicitFitter()
   : ImplicitFunction(vtkCSRBFImplicitFunction::New())
 {
+  this->SetController(vtkMultiProcessController::GetGlobalController());
 }
 
 vtkCSRBFImplicitFitter::~vtkCSRBFImplicitFitter()
 {
+  this->SetController(nullptr);
   this->ImplicitFunction->Delete();
 }
 
@@ -59,6 +66,138 @@ void AddLevelArray(vtkFieldData* fd, const char* name, const std::vector<rv::CSR
 }
 } // namespace
 
+int vtkCSRBFImplicitFitter::FillInputPortInformation(int, vtkInformation* info)
+{
+  vtkRidgeValleyMesh::AcceptSurfaces(info);
+  return 1;
+}
+
+namespace
+{
+/**
+ * A distributed run: every rank's finite points with their normals (or, from triangles, the
+ * un-normalised area-weighted sums), gathered on every rank, points shared by pieces merged (sums
+ * added, so shared points get the serial normals). owner[i] = the lowest rank holding point i.
+ * Identical on every rank.
+ */
+void GatherOrientedPoints(vtkMultiProcessController* controller, std::vector<double>& points,
+  std::vector<double>& normals, std::vector<unsigned char>& usable, bool sums, std::vector<int>& owner)
+{
+  const std::size_t n = points.size() / 3;
+  std::vector<double> local;
+  local.reserve(7 * n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const double* p = &points[3 * i];
+    if (std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]))
+    {
+      local.insert(local.end(), p, p + 3);
+      local.insert(local.end(), &normals[3 * i], &normals[3 * i] + 3);
+      local.push_back(usable[i] ? 1.0 : 0.0);
+    }
+  }
+  std::vector<vtkIdType> counts;
+  const std::vector<double> all = vtkRidgeValleyDistributed::AllGather(controller, local, &counts);
+  local.clear();
+  local.shrink_to_fit();
+  const std::size_t m = all.size() / 7;
+  std::vector<int> rankOf(m);
+  std::size_t e = 0;
+  for (int r = 0; r < static_cast<int>(counts.size()); ++r)
+  {
+    for (vtkIdType i = 0; i < counts[r] / 7; ++i)
+    {
+      rankOf[e++] = r;
+    }
+  }
+  std::vector<double> xyz(3 * m);
+  for (std::size_t i = 0; i < m; ++i)
+  {
+    std::copy_n(&all[7 * i], 3, &xyz[3 * i]);
+  }
+  const std::vector<std::int64_t> first = vtkRidgeValleyDistributed::FirstCopies(xyz);
+  xyz.clear();
+  xyz.shrink_to_fit();
+  std::vector<std::int64_t> merged(m, -1);
+  points.clear();
+  normals.clear();
+  owner.clear();
+  std::vector<unsigned char> any;
+  for (std::size_t i = 0; i < m; ++i)
+  {
+    const double* entry = &all[7 * i];
+    if (first[i] == static_cast<std::int64_t>(i))
+    {
+      merged[i] = static_cast<std::int64_t>(owner.size());
+      points.insert(points.end(), entry, entry + 3);
+      normals.insert(normals.end(), entry + 3, entry + 6);
+      any.push_back(entry[6] != 0.0 ? 1 : 0);
+      owner.push_back(rankOf[i]);
+      continue;
+    }
+    const std::int64_t j = merged[first[i]];
+    if (sums)
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        normals[3 * j + a] += entry[3 + a];
+      }
+    }
+    else if (!any[j] && entry[6] != 0.0)
+    {
+      std::copy_n(entry + 3, 3, &normals[3 * j]);
+      any[j] = 1;
+    }
+  }
+  if (sums)
+  {
+    rv::NormalizeNormals(normals, usable);
+  }
+  else
+  {
+    usable = any;
+  }
+}
+/**
+ * Every rank solved the finest level for its own points and a halo; the owners' coefficients are the
+ * result. Each rank sends its own points' coefficients (in ascending point order) to all, and every
+ * rank then uses the owners' values for all its finest centres, halo included.
+ */
+void ExchangeFinestCoefficients(
+  vtkMultiProcessController* controller, const std::vector<int>& owner, rv::CSRBFFitResult& fit)
+{
+  const int rank = controller->GetLocalProcessId();
+  const int np = controller->GetNumberOfProcesses();
+  std::vector<std::int64_t> ordinal(owner.size()), perRank(np, 0);
+  for (std::size_t i = 0; i < owner.size(); ++i)
+  {
+    ordinal[i] = perRank[owner[i]]++;
+  }
+  rv::CSRBFLevel& finest = fit.Model.Levels.back();
+  std::vector<double> own(static_cast<std::size_t>(perRank[rank]), 0.0);
+  for (std::size_t j = 0; j < fit.FinestPointIds.size(); ++j)
+  {
+    const std::size_t i = fit.FinestPointIds[j];
+    if (owner[i] == rank)
+    {
+      own[ordinal[i]] = finest.Coefficients[j];
+    }
+  }
+  std::vector<vtkIdType> counts;
+  const std::vector<double> all = vtkRidgeValleyDistributed::AllGather(controller, own, &counts);
+  std::vector<std::int64_t> offset(np, 0);
+  for (int r = 1; r < np; ++r)
+  {
+    offset[r] = offset[r - 1] + counts[r - 1];
+  }
+  for (std::size_t j = 0; j < fit.FinestPointIds.size(); ++j)
+  {
+    const std::size_t i = fit.FinestPointIds[j];
+    finest.Coefficients[j] = all[offset[owner[i]] + ordinal[i]];
+  }
+}
+} // namespace
+
 int vtkCSRBFImplicitFitter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -66,30 +205,47 @@ int vtkCSRBFImplicitFitter::RequestData(
   {
     return 1; // aborted (here or upstream): empty output, no error
   }
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkSmartPointer<vtkPolyData> input =
+    vtkRidgeValleyMesh::AsSurface(vtkDataObject::GetData(inputVector[0]));
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   this->ImplicitFunction->SetFitData(nullptr);
-  if (!input || input->GetNumberOfPoints() == 0)
+  vtkMultiProcessController* controller = vtkRidgeValleyDistributed::Active(this->Controller);
+  const int rank = controller ? controller->GetLocalProcessId() : 0;
+  // In a distributed run the data checked below are the whole mesh's, identical on every rank: rank 0
+  // reports for all.
+  const bool reporter = rank == 0;
+  const vtkIdType numLocal = input ? input->GetNumberOfPoints() : 0;
+  if (!controller && numLocal == 0)
   {
     vtkErrorMacro("Input has no points: nothing to fit.");
     return 1;
   }
-  const vtkIdType numPoints = input->GetNumberOfPoints();
-  std::vector<double> points = vtkRidgeValleyMesh::GetPoints(input);
+  std::vector<double> points =
+    input ? vtkRidgeValleyMesh::GetPoints(input) : std::vector<double>();
 
   // Normals: the input's, or area-weighted from its triangles.
   std::vector<double> normals;
   std::vector<unsigned char> usable;
-  vtkDataArray* inputNormals = input->GetPointData()->GetNormals();
-  if (!inputNormals)
+  vtkDataArray* inputNormals = input ? input->GetPointData()->GetNormals() : nullptr;
+  if (input && !inputNormals)
   {
     inputNormals = input->GetPointData()->GetArray(names::Normals);
   }
-  if (this->UseInputNormals && inputNormals && inputNormals->GetNumberOfComponents() == 3)
+  bool useNormals =
+    this->UseInputNormals && inputNormals && inputNormals->GetNumberOfComponents() == 3;
+  if (controller)
   {
-    normals.resize(3 * numPoints);
-    usable.assign(numPoints, 0);
-    for (vtkIdType i = 0; i < numPoints; ++i)
+    // One choice for all pieces: input normals only if every non-empty piece has them.
+    const double lacking = vtkRidgeValleyDistributed::AllSum(
+      controller, (numLocal > 0 && !useNormals) ? 1.0 : 0.0);
+    useNormals = this->UseInputNormals && lacking == 0.0 &&
+      vtkRidgeValleyDistributed::AllSum(controller, useNormals ? 1.0 : 0.0) > 0.0;
+  }
+  if (useNormals)
+  {
+    normals.assign(3 * numLocal, 0.0);
+    usable.assign(numLocal, 0);
+    for (vtkIdType i = 0; i < numLocal; ++i)
     {
       double n[3];
       inputNormals->GetTuple(i, n);
@@ -106,14 +262,22 @@ int vtkCSRBFImplicitFitter::RequestData(
   }
   else
   {
-    std::vector<std::int64_t> triangles = vtkRidgeValleyMesh::ExtractTriangles(input);
-    if (triangles.empty())
+    std::vector<std::int64_t> triangles =
+      input ? vtkRidgeValleyMesh::ExtractTriangles(input) : std::vector<std::int64_t>();
+    const double numTriangles = controller
+      ? vtkRidgeValleyDistributed::AllSum(controller, static_cast<double>(triangles.size()))
+      : static_cast<double>(triangles.size());
+    if (numTriangles == 0.0)
     {
-      vtkErrorMacro("Input has neither triangles (polygons or strips) nor a 3-component point array "
-                    "'Normals': the fit needs oriented points.");
+      if (reporter)
+      {
+        vtkErrorMacro("Input has neither triangles (polygons or strips) nor a 3-component point "
+                      "array 'Normals': the fit needs oriented points.");
+      }
       return 1;
     }
-    // Inconsistently oriented faces would cancel in the normal sums: orient them first.
+    // Inconsistently oriented faces would cancel in the normal sums: orient them first (in a
+    // distributed run, within each piece).
     const std::size_t flipped = rv::OrientConsistently(triangles);
     if (flipped > 0)
     {
@@ -121,12 +285,39 @@ int vtkCSRBFImplicitFitter::RequestData(
                          << " triangles were inconsistently oriented; they are reoriented to agree "
                             "with the majority of their connected component for the normals.");
     }
-    rv::ComputeAreaWeightedNormals(
-      points.data(), static_cast<std::size_t>(numPoints), triangles, normals, usable);
+    if (controller)
+    {
+      rv::AccumulateAreaWeightedNormals(
+        points.data(), static_cast<std::size_t>(numLocal), triangles, normals);
+      usable.assign(numLocal, 1);
+    }
+    else
+    {
+      rv::ComputeAreaWeightedNormals(
+        points.data(), static_cast<std::size_t>(numLocal), triangles, normals, usable);
+    }
   }
+  std::vector<int> owner;
+  vtkIdType gatheredNonFinite = 0;
+  if (controller)
+  {
+    vtkIdType localNonFinite = 0;
+    for (vtkIdType i = 0; i < numLocal; ++i)
+    {
+      localNonFinite += std::isfinite(points[3 * i] + points[3 * i + 1] + points[3 * i + 2]) ? 0 : 1;
+    }
+    gatheredNonFinite = static_cast<vtkIdType>(
+      vtkRidgeValleyDistributed::AllSum(controller, static_cast<double>(localNonFinite)));
+    GatherOrientedPoints(controller, points, normals, usable, !useNormals, owner);
+  }
+  const vtkIdType numPoints = static_cast<vtkIdType>(points.size() / 3);
+  const vtkIdType numInput = controller
+    ? static_cast<vtkIdType>(vtkRidgeValleyDistributed::AllSum(controller, double(numLocal)))
+    : numLocal;
 
   // Keep finite points with a usable normal.
   std::vector<double> fitPoints, fitNormals;
+  std::vector<int> fitOwner;
   fitPoints.reserve(points.size());
   fitNormals.reserve(points.size());
   vtkIdType nonFinite = 0, noNormal = 0;
@@ -145,16 +336,28 @@ int vtkCSRBFImplicitFitter::RequestData(
     }
     fitPoints.insert(fitPoints.end(), p, p + 3);
     fitNormals.insert(fitNormals.end(), &normals[3 * i], &normals[3 * i] + 3);
+    if (controller)
+    {
+      fitOwner.push_back(owner[i]);
+    }
   }
+  nonFinite += gatheredNonFinite;
+  points.clear();
+  points.shrink_to_fit();
+  normals.clear();
+  normals.shrink_to_fit();
   const std::size_t n = fitPoints.size() / 3;
   if (n < 4)
   {
-    vtkErrorMacro("Only " << n << " of " << numPoints
+    if (reporter)
+    {
+      vtkErrorMacro("Only " << n << " of " << numInput
                           << " points have finite coordinates and a usable normal; at least 4 are "
                              "needed to fit a surface.");
+    }
     return 1;
   }
-  if (nonFinite > 0 || noNormal > 0)
+  if (reporter && (nonFinite > 0 || noNormal > 0))
   {
     vtkWarningMacro("Fit ignores " << nonFinite << " point(s) with non-finite coordinates and "
                                    << noNormal
@@ -189,7 +392,7 @@ int vtkCSRBFImplicitFitter::RequestData(
           len;
       }
     }
-    if (outward < -0.25 * static_cast<double>(n))
+    if (reporter && outward < -0.25 * static_cast<double>(n))
     {
       vtkWarningMacro("The normals point towards the centroid on average: the mesh looks inward-"
                       "oriented, so the fitted surface is mirrored (F > 0 inside) and ridges and "
@@ -205,7 +408,17 @@ int vtkCSRBFImplicitFitter::RequestData(
   params.SolverTolerance = this->SolverTolerance;
   params.MaximumIterations = this->MaximumIterations;
   const rv::ExecutionContext ctx = vtkRidgeValleyExecution::Make(this);
-  rv::CSRBFFitResult fit = rv::FitCSRBF(fitPoints.data(), fitNormals.data(), n, params, ctx);
+  // Distributed: coarse levels from all points on every rank, the finest level from this rank's
+  // points and a halo (rv::CSRBFPartition), then the owners' coefficients everywhere.
+  rv::CSRBFPartition partition;
+  partition.Owner = fitOwner.data();
+  partition.Piece = rank;
+  rv::CSRBFFitResult fit = rv::FitCSRBF(
+    fitPoints.data(), fitNormals.data(), n, params, ctx, controller ? &partition : nullptr);
+  if (controller && fit.Success && !fit.Levels.empty() && fit.Levels.back().InputPoints)
+  {
+    ExchangeFinestCoefficients(controller, fitOwner, fit);
+  }
   if (fit.Aborted)
   {
     return 1;
@@ -235,6 +448,25 @@ int vtkCSRBFImplicitFitter::RequestData(
 
   vtkSmartPointer<vtkPolyData> fitData = vtkCSRBFImplicitFunction::CreateFitData(fit.Model);
   output->ShallowCopy(fitData);
+  if (controller)
+  {
+    // Every rank's output defines F where its piece is; each centre is marked as a duplicate on all
+    // ranks but one (coarse levels: rank 0; finest: the point's owner), so the union has it once.
+    vtkNew<vtkUnsignedCharArray> ghosts;
+    ghosts->SetName(vtkDataSetAttributes::GhostArrayName());
+    ghosts->SetNumberOfTuples(output->GetNumberOfPoints());
+    vtkIdType id = 0;
+    for (int k = 0; k < fit.Model.GetNumberOfLevels(); ++k)
+    {
+      const bool finest = k + 1 == fit.Model.GetNumberOfLevels() && fit.Levels.back().InputPoints;
+      for (std::size_t j = 0; j < fit.Model.Levels[k].GetNumberOfCenters(); ++j, ++id)
+      {
+        const bool mine = finest ? fitOwner[fit.FinestPointIds[j]] == rank : rank == 0;
+        ghosts->SetValue(id, mine ? 0 : vtkDataSetAttributes::DUPLICATEPOINT);
+      }
+    }
+    output->GetPointData()->AddArray(ghosts);
+  }
   vtkFieldData* fd = output->GetFieldData();
   AddLevelArray(fd, names::FitLevelCenters, fit.Levels,
     [](const rv::CSRBFLevelReport& l) { return static_cast<double>(l.NumberOfCenters); });

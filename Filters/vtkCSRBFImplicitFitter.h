@@ -51,6 +51,8 @@
 #include "RidgeValleyFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+class vtkMultiProcessController;
+
 class vtkCSRBFImplicitFunction;
 
 class RIDGEVALLEYFILTERS_EXPORT vtkCSRBFImplicitFitter : public vtkPolyDataAlgorithm
@@ -128,11 +130,23 @@ public:
   /// Number of levels fitted by the last update (0 if none).
   int GetNumberOfLevels();
 
+  ///@{
+  /**
+   * The controller of a distributed run: ParaView's (pvbatch, pvserver under MPI), by default
+   * vtkMultiProcessController::GetGlobalController(). With more than one process the input is one
+   * piece of a partitioned mesh and the fit is one global F: see the README, "Distributed runs"; every process must then execute the filter (as ParaView
+   * does), including those with an empty piece. Set nullptr to process the local data alone.
+   */
+  virtual void SetController(vtkMultiProcessController*);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
 protected:
   vtkCSRBFImplicitFitter();
   ~vtkCSRBFImplicitFitter() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
 
   bool UseInputNormals = true;
   int MaximumLevel = 16;
@@ -142,6 +156,8 @@ protected:
   double SolverTolerance = 1e-5;
   int MaximumIterations = 2000;
   vtkCSRBFImplicitFunction* ImplicitFunction;
+
+  vtkMultiProcessController* Controller = nullptr;
 
 private:
   vtkCSRBFImplicitFitter(const vtkCSRBFImplicitFitter&) = delete;

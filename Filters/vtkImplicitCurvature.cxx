@@ -8,12 +8,14 @@
 #include "vtkDifferentiableImplicitFunction.h"
 #include "vtkRidgeValleyArrayNames.h"
 #include "vtkRidgeValleyExecution.h"
+#include "vtkRidgeValleyDistributed.h"
 #include "vtkRidgeValleyMesh.h"
 
 #include "vtkDoubleArray.h"
 #include "vtkImplicitFunction.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -24,6 +26,7 @@
 #include <limits>
 
 vtkStandardNewMacro(vtkImplicitCurvature);
+vtkCxxSetObjectMacro(vtkImplicitCurvature, Controller, vtkMultiProcessController);
 vtkCxxSetObjectMacro(vtkImplicitCurvature, ImplicitFunction, vtkImplicitFunction);
 
 namespace names = vtkRidgeValleyArrayNames;
@@ -32,10 +35,12 @@ vtkImplicitCurvature::vtkImplicitCurvature()
   : FitFunction(vtkCSRBFImplicitFunction::New())
 {
   this->SetNumberOfInputPorts(2);
+  this->SetController(vtkMultiProcessController::GetGlobalController());
 }
 
 vtkImplicitCurvature::~vtkImplicitCurvature()
 {
+  this->SetController(nullptr);
   this->SetImplicitFunction(nullptr);
   this->FitFunction->Delete();
 }
@@ -52,7 +57,14 @@ vtkMTimeType vtkImplicitCurvature::GetMTime()
 
 int vtkImplicitCurvature::FillInputPortInformation(int port, vtkInformation* info)
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  if (port == 0)
+  {
+    vtkRidgeValleyMesh::AcceptSurfaces(info);
+  }
+  else
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  }
   if (port == 1)
   {
     info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
@@ -79,12 +91,17 @@ int vtkImplicitCurvature::RequestData(
   {
     return 1; // aborted (here or upstream): empty output, no error
   }
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkSmartPointer<vtkPolyData> input =
+    vtkRidgeValleyMesh::AsSurface(vtkDataObject::GetData(inputVector[0]));
   vtkPolyData* fitData = vtkPolyData::GetData(inputVector[1]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   this->NumberOfInvalidPoints = 0;
   if (!input || input->GetNumberOfPoints() == 0)
   {
+    if (input && vtkRidgeValleyDistributed::Active(this->Controller))
+    {
+      return 1; // an empty piece of a distributed mesh: nothing to do here
+    }
     vtkErrorMacro("Input mesh has no points.");
     return 1;
   }

@@ -57,6 +57,8 @@
 #include "RidgeValleyFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+class vtkMultiProcessController;
+
 class vtkCSRBFImplicitFunction;
 class vtkImplicitFunction;
 
@@ -128,6 +130,17 @@ public:
 
   vtkMTimeType GetMTime() override;
 
+  ///@{
+  /**
+   * The controller of a distributed run: ParaView's (pvbatch, pvserver under MPI), by default
+   * vtkMultiProcessController::GetGlobalController(). With more than one process the input is one
+   * piece of a partitioned mesh and an empty piece gives an empty output without an error; every process must then execute the filter (as ParaView
+   * does), including those with an empty piece. Set nullptr to process the local data alone.
+   */
+  virtual void SetController(vtkMultiProcessController*);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
 protected:
   vtkImplicitCurvature();
   ~vtkImplicitCurvature() override;
@@ -144,6 +157,8 @@ protected:
   bool ComputeSecondDerivatives = false;
   double FiniteDifferenceStep = 1e-3;
   vtkIdType NumberOfInvalidPoints = 0;
+
+  vtkMultiProcessController* Controller = nullptr;
 
 private:
   vtkImplicitCurvature(const vtkImplicitCurvature&) = delete;

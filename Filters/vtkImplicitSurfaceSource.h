@@ -65,6 +65,7 @@ protected:
   vtkImplicitSurfaceSource();
   ~vtkImplicitSurfaceSource() override;
 
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   vtkImplicitFunction* ImplicitFunction = nullptr;

@@ -3,6 +3,7 @@
 
 #include "rvRidgeTracing.h"
 #include "vtkRidgeValleyArrayNames.h"
+#include "vtkRidgeValleyDistributed.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -14,6 +15,8 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
+#include "vtkCommunicator.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -22,6 +25,17 @@
 #include <cmath>
 
 vtkStandardNewMacro(vtkRidgeStrengthFilter);
+vtkCxxSetObjectMacro(vtkRidgeStrengthFilter, Controller, vtkMultiProcessController);
+
+vtkRidgeStrengthFilter::vtkRidgeStrengthFilter()
+{
+  this->SetController(vtkMultiProcessController::GetGlobalController());
+}
+
+vtkRidgeStrengthFilter::~vtkRidgeStrengthFilter()
+{
+  this->SetController(nullptr);
+}
 
 namespace names = vtkRidgeValleyArrayNames;
 
@@ -40,16 +54,24 @@ int vtkRidgeStrengthFilter::RequestData(
     vtkErrorMacro("No input.");
     return 1;
   }
-  if (input->GetNumberOfLines() == 0)
+  // Distributed (lines from vtkRidgeValleyExtractor: each connected line whole on one rank): the
+  // strengths are local, LineId is numbered across ranks and the thickness uses global means.
+  vtkMultiProcessController* controller = vtkRidgeValleyDistributed::Active(this->Controller);
+  if (input->GetNumberOfLines() == 0 && !controller)
   {
     return 1; // no lines: an empty result, not an error
   }
   vtkDataArray* curvature = input->GetPointData()->GetArray(names::Curvature);
   vtkDataArray* type = input->GetCellData()->GetArray(names::FeatureType);
-  if (!curvature || curvature->GetNumberOfComponents() != 1)
+  const bool missing = input->GetNumberOfLines() > 0 &&
+    (!curvature || curvature->GetNumberOfComponents() != 1);
+  if (missing)
   {
     vtkErrorMacro("Input lines lack the point array " << names::Curvature
                                                       << " (run vtkRidgeValleyExtractor first).");
+  }
+  if (controller ? vtkRidgeValleyDistributed::AllSum(controller, missing ? 1.0 : 0.0) > 0.0 : missing)
+  {
     return 1;
   }
 
@@ -61,11 +83,13 @@ int vtkRidgeStrengthFilter::RequestData(
   for (vtkIdType i = 0; i < np; ++i)
   {
     input->GetPoint(i, &lines.Points[3 * i]);
-    lines.Curvature[i] = curvature->GetComponent(i, 0);
+    lines.Curvature[i] = curvature ? curvature->GetComponent(i, 0) : 0.0;
   }
   // Cell ids of the lines: the input may hold only lines, but count verts first to be safe.
   const vtkIdType firstLineCell = input->GetNumberOfVerts();
-  auto it = vtk::TakeSmartPointer(input->GetLines()->NewIterator());
+  vtkNew<vtkCellArray> noLines;
+  auto it = vtk::TakeSmartPointer(
+    (input->GetLines() ? input->GetLines() : noLines.Get())->NewIterator());
   for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
   {
     vtkIdType npts;
@@ -155,14 +179,35 @@ int vtkRidgeStrengthFilter::RequestData(
   {
     output->GetCellData()->CopyData(input->GetCellData(), kept->GetId(c), c);
   }
+  if (controller)
+  {
+    std::vector<vtkIdType> counts;
+    vtkRidgeValleyDistributed::AllGather(
+      controller, std::vector<double>(static_cast<std::size_t>(this->NumberOfKeptLines)), &counts);
+    vtkIdType offset = 0;
+    for (int r = 0; r < controller->GetLocalProcessId(); ++r)
+    {
+      offset += counts[r];
+    }
+    for (vtkIdType c = 0; c < lineId->GetNumberOfTuples(); ++c)
+    {
+      lineId->SetValue(c, lineId->GetValue(c) + offset);
+    }
+  }
   output->GetCellData()->AddArray(strength);
   output->GetCellData()->AddArray(lineId);
 
   vtkNew<vtkDoubleArray> thickness;
   thickness->SetName(names::Thickness);
   thickness->SetNumberOfTuples(numNew);
-  const double meanK = numNew > 0 ? sumK / numNew : 0.0;
-  const double meanLength = numSegments > 0 ? sumLength / numSegments : 0.0;
+  double totals[4] = { sumK, static_cast<double>(numNew), sumLength, static_cast<double>(numSegments) };
+  if (controller)
+  {
+    double local[4] = { totals[0], totals[1], totals[2], totals[3] };
+    controller->AllReduce(local, totals, 4, vtkCommunicator::SUM_OP);
+  }
+  const double meanK = totals[1] > 0 ? totals[0] / totals[1] : 0.0;
+  const double meanLength = totals[3] > 0 ? totals[2] / totals[3] : 0.0;
   for (vtkIdType p = 0; p < numNew; ++p)
   {
     const double k = std::abs(lines.Curvature[oldIds->GetId(p)]);

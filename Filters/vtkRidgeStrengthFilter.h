@@ -31,6 +31,8 @@
 #include "RidgeValleyFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+class vtkMultiProcessController;
+
 class RIDGEVALLEYFILTERS_EXPORT vtkRidgeStrengthFilter : public vtkPolyDataAlgorithm
 {
 public:
@@ -54,9 +56,21 @@ public:
   vtkGetMacro(NumberOfLines, vtkIdType);
   vtkGetMacro(NumberOfKeptLines, vtkIdType);
 
+  ///@{
+  /**
+   * The controller of a distributed run (default: vtkMultiProcessController::GetGlobalController()).
+   * With more than one process each connected line must be whole on one process (as
+   * vtkRidgeValleyExtractor delivers them): strengths stay per line, LineId is numbered across
+   * processes (rank r's ids follow those of ranks < r) and the thickness uses the means over all
+   * processes, so the union of the outputs equals a serial run. Every process must execute the filter.
+   */
+  virtual void SetController(vtkMultiProcessController*);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
 protected:
-  vtkRidgeStrengthFilter() = default;
-  ~vtkRidgeStrengthFilter() override = default;
+  vtkRidgeStrengthFilter();
+  ~vtkRidgeStrengthFilter() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
@@ -64,6 +78,8 @@ protected:
   double ThicknessScale = 0.5;
   vtkIdType NumberOfLines = 0;
   vtkIdType NumberOfKeptLines = 0;
+
+  vtkMultiProcessController* Controller = nullptr;
 
 private:
   vtkRidgeStrengthFilter(const vtkRidgeStrengthFilter&) = delete;

@@ -48,6 +48,8 @@ constexpr const char* IsValid = "IsValid";
 constexpr const char* FeatureType = "FeatureType"; ///< cell array: 1 ridge, 2 valley
 constexpr const char* Curvature = "Curvature";     ///< point array: k_max (ridges), k_min (valleys)
 constexpr const char* MeshEdge = "MeshEdge";       ///< point array: the crossed mesh edge (-1 -1: junction)
+/// point array of distributed runs only: the rank whose piece MeshEdge's vertex ids refer to
+constexpr const char* MeshEdgePiece = "MeshEdgePiece";
 constexpr const char* EdgeParameter = "EdgeParameter";
 constexpr const char* Strength = "Strength"; ///< cell array: integral of |k| ds over the whole line
 constexpr const char* LineId = "LineId";     ///< cell array: connected line of the polyline

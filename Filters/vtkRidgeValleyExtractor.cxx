@@ -4,6 +4,7 @@
 #include "rvRidgeTracing.h"
 #include "vtkRidgeValleyArrayNames.h"
 #include "vtkRidgeValleyExecution.h"
+#include "vtkRidgeValleyDistributed.h"
 #include "vtkRidgeValleyMesh.h"
 
 #include "vtkCellArray.h"
@@ -16,19 +17,24 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 
+#include <algorithm>
+#include <memory>
 #include <string>
 
 vtkStandardNewMacro(vtkRidgeValleyExtractor);
+vtkCxxSetObjectMacro(vtkRidgeValleyExtractor, Controller, vtkMultiProcessController);
 
 namespace names = vtkRidgeValleyArrayNames;
 
 vtkRidgeValleyExtractor::vtkRidgeValleyExtractor()
 {
+  this->SetController(vtkMultiProcessController::GetGlobalController());
   const char* defaults[9] = { names::MaxCurvature, names::MinCurvature, names::MaxDirection,
     names::MinDirection, names::MaxCurvatureDerivative, names::MinCurvatureDerivative, names::IsValid,
     names::MaxCurvatureSecondDerivative, names::MinCurvatureSecondDerivative };
@@ -39,103 +45,54 @@ vtkRidgeValleyExtractor::vtkRidgeValleyExtractor()
   }
 }
 
-int vtkRidgeValleyExtractor::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+vtkRidgeValleyExtractor::~vtkRidgeValleyExtractor()
 {
-  if (this->CheckAbort())
-  {
-    return 1; // aborted (here or upstream): empty output, no error
-  }
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  if (!input || input->GetNumberOfPoints() == 0)
-  {
-    vtkErrorMacro("Input has no points.");
-    return 1;
-  }
-  const vtkIdType n = input->GetNumberOfPoints();
-  const std::vector<std::int64_t> triangles = vtkRidgeValleyMesh::ExtractTriangles(input);
-  if (triangles.empty())
-  {
-    vtkErrorMacro("Input has no triangles (polygons or strips): ridges are traced on mesh edges.");
-    return 1;
-  }
+  this->SetController(nullptr);
+}
 
-  // Input arrays as contiguous doubles.
-  const bool analytic = this->DerivativeTest == ANALYTIC;
-  const char* roles[9] = { "k_max", "k_min", "t_max", "t_min", "e_max", "e_min", "validity",
-    "de_max/dt", "de_min/dt" };
-  const int components[9] = { 1, 1, 3, 3, 1, 1, 1, 1, 1 };
-  std::vector<double> data[9];
-  for (int i = 0; i < 9; ++i)
+int vtkRidgeValleyExtractor::FillInputPortInformation(int, vtkInformation* info)
+{
+  vtkRidgeValleyMesh::AcceptSurfaces(info);
+  return 1;
+}
+
+namespace
+{
+/// Per-point values of one crossing in the gathered line data.
+constexpr int PointRecord = 9; // x y z, curvature, edge a, edge b, edge parameter, class, key
+
+/**
+ * The output polydata from `lines`, keeping the polylines for which keep(l) is true and their points
+ * (renumbered in order of first use). piece: the piece of each point (distributed runs), or null.
+ */
+template <typename Keep>
+void WriteLines(const rv::RidgeLines& lines, Keep keep, const std::vector<int>* piece, vtkPolyData* output)
+{
+  std::vector<vtkIdType> newId(lines.NumberOfPoints(), -1);
+  std::vector<vtkIdType> kept;
+  vtkNew<vtkCellArray> cells;
+  vtkNew<vtkIntArray> type;
+  type->SetName(names::FeatureType);
+  for (std::size_t l = 0; l < lines.Lines.size(); ++l)
   {
-    const bool required = i < 6 || (i >= 7 && analytic);
-    vtkDataArray* a = this->GetInputArrayToProcess(i, input);
-    if (!a)
+    if (!keep(l))
     {
-      if (required)
-      {
-        vtkErrorMacro("Missing input array for " << roles[i]
-                                                 << (i >= 7 ? " (the Analytic derivative test needs "
-                                                              "vtkImplicitCurvature's "
-                                                              "ComputeSecondDerivatives)"
-                                                            : " (run vtkImplicitCurvature first)")
-                                                 << ".");
-        return 1;
-      }
       continue;
     }
-    if (a->GetNumberOfComponents() != components[i] || a->GetNumberOfTuples() != n)
+    const auto& line = lines.Lines[l];
+    cells->InsertNextCell(static_cast<vtkIdType>(line.size()));
+    for (std::int64_t p : line)
     {
-      vtkErrorMacro("Input array " << (a->GetName() ? a->GetName() : "(unnamed)") << " for "
-                                   << roles[i] << " must have " << components[i]
-                                   << " component(s) and one tuple per point.");
-      return 1;
-    }
-    data[i].resize(static_cast<std::size_t>(n) * components[i]);
-    for (vtkIdType p = 0; p < n; ++p)
-    {
-      for (int c = 0; c < components[i]; ++c)
+      if (newId[p] < 0)
       {
-        data[i][p * components[i] + c] = a->GetComponent(p, c);
+        newId[p] = static_cast<vtkIdType>(kept.size());
+        kept.push_back(static_cast<vtkIdType>(p));
       }
+      cells->InsertCellPoint(newId[p]);
     }
+    type->InsertNextValue(lines.LineType[l]);
   }
-  std::vector<unsigned char> valid;
-  if (!data[6].empty())
-  {
-    valid.resize(n);
-    for (vtkIdType p = 0; p < n; ++p)
-    {
-      valid[p] = data[6][p] != 0.0 ? 1 : 0;
-    }
-  }
-  const std::vector<double> points = vtkRidgeValleyMesh::GetPoints(input);
-
-  rv::RidgeInput in;
-  in.NumberOfPoints = static_cast<std::size_t>(n);
-  in.Points = points.data();
-  in.Triangles = triangles.data();
-  in.NumberOfTriangles = triangles.size() / 3;
-  in.KMax = data[0].data();
-  in.KMin = data[1].data();
-  in.TMax = data[2].data();
-  in.TMin = data[3].data();
-  in.EMax = data[4].data();
-  in.EMin = data[5].data();
-  in.Valid = valid.empty() ? nullptr : valid.data();
-  in.DEMax = data[7].empty() ? nullptr : data[7].data();
-  in.DEMin = data[8].empty() ? nullptr : data[8].data();
-  rv::RidgeParameters params;
-  params.Ridges = this->ExtractRidges;
-  params.Valleys = this->ExtractValleys;
-  params.Test = analytic ? rv::DerivativeTest::Analytic : rv::DerivativeTest::FiniteDifference;
-  params.UmbilicTolerance = this->UmbilicTolerance;
-  params.BoundaryRings = this->BoundaryRings;
-  const rv::RidgeLines lines = rv::TraceRidges(in, params, vtkRidgeValleyExecution::Make(this));
-  this->UpdateProgress(0.9);
-
-  const vtkIdType np = static_cast<vtkIdType>(lines.NumberOfPoints());
+  const vtkIdType np = static_cast<vtkIdType>(kept.size());
   vtkNew<vtkPoints> pts;
   pts->SetDataTypeToDouble();
   pts->SetNumberOfPoints(np);
@@ -149,33 +106,260 @@ int vtkRidgeValleyExtractor::RequestData(
   vtkNew<vtkDoubleArray> parameter;
   parameter->SetName(names::EdgeParameter);
   parameter->SetNumberOfTuples(np);
+  vtkNew<vtkIntArray> edgePiece;
+  edgePiece->SetName(names::MeshEdgePiece);
+  edgePiece->SetNumberOfTuples(piece ? np : 0);
   for (vtkIdType i = 0; i < np; ++i)
   {
-    pts->SetPoint(i, &lines.Points[3 * i]);
-    curvature->SetValue(i, lines.Curvature[i]);
-    edge->SetTypedComponent(i, 0, static_cast<vtkIdType>(lines.EdgeA[i]));
-    edge->SetTypedComponent(i, 1, static_cast<vtkIdType>(lines.EdgeB[i]));
-    parameter->SetValue(i, lines.EdgeParameter[i]);
-  }
-  vtkNew<vtkCellArray> cells;
-  vtkNew<vtkIntArray> type;
-  type->SetName(names::FeatureType);
-  for (std::size_t l = 0; l < lines.Lines.size(); ++l)
-  {
-    const auto& line = lines.Lines[l];
-    cells->InsertNextCell(static_cast<vtkIdType>(line.size()));
-    for (std::int64_t p : line)
+    const vtkIdType p = kept[i];
+    pts->SetPoint(i, &lines.Points[3 * p]);
+    curvature->SetValue(i, lines.Curvature[p]);
+    edge->SetTypedComponent(i, 0, static_cast<vtkIdType>(lines.EdgeA[p]));
+    edge->SetTypedComponent(i, 1, static_cast<vtkIdType>(lines.EdgeB[p]));
+    parameter->SetValue(i, lines.EdgeParameter[p]);
+    if (piece)
     {
-      cells->InsertCellPoint(static_cast<vtkIdType>(p));
+      edgePiece->SetValue(i, (*piece)[p]);
     }
-    type->InsertNextValue(lines.LineType[l]);
   }
   output->SetPoints(pts);
   output->SetLines(cells);
   output->GetPointData()->AddArray(curvature);
   output->GetPointData()->AddArray(edge);
   output->GetPointData()->AddArray(parameter);
+  if (piece)
+  {
+    output->GetPointData()->AddArray(edgePiece);
+  }
   output->GetCellData()->AddArray(type);
+}
+
+/// Every rank's lines and crossing keys, gathered, joined into the whole mesh's lines.
+rv::JoinedLines GatherAndJoin(vtkMultiProcessController* controller, const rv::RidgeLines& lines,
+  const vtkRidgeValleyDistributed::SharedPoints& shared)
+{
+  std::vector<double> points;
+  points.reserve(PointRecord * lines.NumberOfPoints());
+  for (std::size_t p = 0; p < lines.NumberOfPoints(); ++p)
+  {
+    long long key = -1;
+    if (lines.EdgeA[p] >= 0)
+    {
+      const long long a = shared.Key(lines.EdgeA[p]), b = shared.Key(lines.EdgeB[p]);
+      if (a >= 0 && b >= 0)
+      {
+        key = (std::min(a, b) << 32) + std::max(a, b); // keys are gathered-entry indices < 2^31
+      }
+    }
+    points.insert(points.end(), &lines.Points[3 * p], &lines.Points[3 * p] + 3);
+    points.push_back(lines.Curvature[p]);
+    points.push_back(static_cast<double>(lines.EdgeA[p]));
+    points.push_back(static_cast<double>(lines.EdgeB[p]));
+    points.push_back(lines.EdgeParameter[p]);
+    points.push_back(lines.PointType[p]);
+    points.push_back(static_cast<double>(key));
+  }
+  std::vector<long long> cells;
+  for (std::size_t l = 0; l < lines.Lines.size(); ++l)
+  {
+    cells.push_back(lines.LineType[l]);
+    cells.push_back(static_cast<long long>(lines.Lines[l].size()));
+    cells.insert(cells.end(), lines.Lines[l].begin(), lines.Lines[l].end());
+  }
+  std::vector<vtkIdType> pointCounts, cellCounts;
+  const std::vector<double> allPoints =
+    vtkRidgeValleyDistributed::AllGather(controller, points, &pointCounts);
+  const std::vector<long long> allCells =
+    vtkRidgeValleyDistributed::AllGather(controller, cells, &cellCounts);
+  const std::size_t np = pointCounts.size();
+  std::vector<rv::RidgeLines> pieces(np);
+  std::vector<std::vector<std::int64_t>> keys(np);
+  std::size_t pOffset = 0, cOffset = 0;
+  for (std::size_t r = 0; r < np; ++r)
+  {
+    rv::RidgeLines& piece = pieces[r];
+    for (vtkIdType i = 0; i < pointCounts[r] / PointRecord; ++i)
+    {
+      const double* rec = &allPoints[pOffset + PointRecord * i];
+      piece.Points.insert(piece.Points.end(), rec, rec + 3);
+      piece.Curvature.push_back(rec[3]);
+      piece.EdgeA.push_back(static_cast<std::int64_t>(rec[4]));
+      piece.EdgeB.push_back(static_cast<std::int64_t>(rec[5]));
+      piece.EdgeParameter.push_back(rec[6]);
+      piece.PointType.push_back(static_cast<int>(rec[7]));
+      keys[r].push_back(static_cast<std::int64_t>(rec[8]));
+    }
+    pOffset += pointCounts[r];
+    const std::size_t cEnd = cOffset + cellCounts[r];
+    while (cOffset < cEnd)
+    {
+      piece.LineType.push_back(static_cast<int>(allCells[cOffset]));
+      const std::size_t len = static_cast<std::size_t>(allCells[cOffset + 1]);
+      piece.Lines.emplace_back(&allCells[cOffset + 2], &allCells[cOffset + 2] + len);
+      cOffset += 2 + len;
+    }
+  }
+  return rv::JoinPieces(pieces, keys);
+}
+} // namespace
+
+int vtkRidgeValleyExtractor::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (this->CheckAbort())
+  {
+    return 1; // aborted (here or upstream): empty output, no error
+  }
+  vtkSmartPointer<vtkPolyData> input =
+    vtkRidgeValleyMesh::AsSurface(vtkDataObject::GetData(inputVector[0]));
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  vtkMultiProcessController* controller = vtkRidgeValleyDistributed::Active(this->Controller);
+  // In a distributed run an empty piece is normal, and every rank must reach the exchanges below:
+  // a rank with bad input reports it and all ranks stop together.
+  auto stopAll = [controller](bool failed)
+  { return controller ? vtkRidgeValleyDistributed::AllSum(controller, failed ? 1.0 : 0.0) > 0.0 : failed; };
+  const vtkIdType n = input ? input->GetNumberOfPoints() : 0;
+  const bool emptyPiece = controller && n == 0;
+  if (!input || (n == 0 && !controller))
+  {
+    vtkErrorMacro("Input has no points.");
+    stopAll(true);
+    return 1;
+  }
+  const std::vector<std::int64_t> triangles =
+    emptyPiece ? std::vector<std::int64_t>() : vtkRidgeValleyMesh::ExtractTriangles(input);
+  if (triangles.empty() && !controller)
+  {
+    vtkErrorMacro("Input has no triangles (polygons or strips): ridges are traced on mesh edges.");
+    return 1;
+  }
+
+  // Input arrays as contiguous doubles.
+  const bool analytic = this->DerivativeTest == ANALYTIC;
+  const char* roles[9] = { "k_max", "k_min", "t_max", "t_min", "e_max", "e_min", "validity",
+    "de_max/dt", "de_min/dt" };
+  const int components[9] = { 1, 1, 3, 3, 1, 1, 1, 1, 1 };
+  std::vector<double> data[9];
+  bool failed = false;
+  for (int i = 0; i < 9 && !failed && !emptyPiece; ++i)
+  {
+    const bool required = i < 6 || (i >= 7 && analytic);
+    vtkDataArray* a = this->GetInputArrayToProcess(i, input);
+    if (!a)
+    {
+      if (required)
+      {
+        vtkErrorMacro("Missing input array for " << roles[i]
+                                                 << (i >= 7 ? " (the Analytic derivative test needs "
+                                                              "vtkImplicitCurvature's "
+                                                              "ComputeSecondDerivatives)"
+                                                            : " (run vtkImplicitCurvature first)")
+                                                 << ".");
+        failed = true;
+      }
+      continue;
+    }
+    if (a->GetNumberOfComponents() != components[i] || a->GetNumberOfTuples() != n)
+    {
+      vtkErrorMacro("Input array " << (a->GetName() ? a->GetName() : "(unnamed)") << " for "
+                                   << roles[i] << " must have " << components[i]
+                                   << " component(s) and one tuple per point.");
+      failed = true;
+      continue;
+    }
+    data[i].resize(static_cast<std::size_t>(n) * components[i]);
+    for (vtkIdType p = 0; p < n; ++p)
+    {
+      for (int c = 0; c < components[i]; ++c)
+      {
+        data[i][p * components[i] + c] = a->GetComponent(p, c);
+      }
+    }
+  }
+  if (stopAll(failed))
+  {
+    return 1;
+  }
+  for (int i = 0; i < 9; ++i)
+  {
+    data[i].resize(static_cast<std::size_t>(n) * components[i], i == 6 ? 1.0 : 0.0);
+  }
+  const std::vector<double> points =
+    emptyPiece ? std::vector<double>() : vtkRidgeValleyMesh::GetPoints(input);
+
+  rv::RidgeParameters params;
+  params.Ridges = this->ExtractRidges;
+  params.Valleys = this->ExtractValleys;
+  params.Test = analytic ? rv::DerivativeTest::Analytic : rv::DerivativeTest::FiniteDifference;
+  params.UmbilicTolerance = this->UmbilicTolerance;
+  params.BoundaryRings = this->BoundaryRings;
+
+  // Distributed: the points on the piece's border are shared with other pieces. They take the lowest
+  // rank's values, so that every piece decides the same on a shared edge, and the boundary rings are
+  // counted over the whole mesh (a piece border is not a mesh boundary).
+  std::unique_ptr<vtkRidgeValleyDistributed::SharedPoints> shared;
+  std::vector<unsigned char> nearBoundary;
+  if (controller)
+  {
+    const std::vector<unsigned char> border = rv::MarkNearBoundary(
+      triangles.data(), triangles.size() / 3, static_cast<std::size_t>(n), 1);
+    std::vector<std::int64_t> candidates;
+    for (vtkIdType p = 0; p < n; ++p)
+    {
+      if (border[p])
+      {
+        candidates.push_back(p);
+      }
+    }
+    shared = std::make_unique<vtkRidgeValleyDistributed::SharedPoints>(controller, points, candidates);
+    for (int i = 0; i < 9; ++i)
+    {
+      shared->CopyFromOwner(data[i], components[i]);
+    }
+    rv::BoundaryExchange exchange;
+    exchange.TrianglesElsewhere = [&shared](const std::vector<std::int64_t>& a,
+                                    const std::vector<std::int64_t>& b)
+    { return shared->EdgesElsewhere(a, b); };
+    exchange.CombineShared = [&shared](std::vector<unsigned char>& flags)
+    { shared->CombineOr(flags); };
+    nearBoundary = rv::MarkNearBoundary(triangles.data(), triangles.size() / 3,
+      static_cast<std::size_t>(n), params.BoundaryRings, &exchange);
+  }
+
+  std::vector<unsigned char> valid(static_cast<std::size_t>(n)); // no validity array: all valid
+  for (vtkIdType p = 0; p < n; ++p)
+  {
+    valid[p] = data[6][p] != 0.0 ? 1 : 0;
+  }
+  rv::RidgeInput in;
+  in.NumberOfPoints = static_cast<std::size_t>(n);
+  in.Points = points.data();
+  in.Triangles = triangles.data();
+  in.NumberOfTriangles = triangles.size() / 3;
+  in.KMax = data[0].data();
+  in.KMin = data[1].data();
+  in.TMax = data[2].data();
+  in.TMin = data[3].data();
+  in.EMax = data[4].data();
+  in.EMin = data[5].data();
+  in.Valid = valid.data();
+  in.DEMax = analytic ? data[7].data() : nullptr; // checked present above
+  in.DEMin = analytic ? data[8].data() : nullptr;
+  in.NearBoundary = controller ? nearBoundary.data() : nullptr;
+  const rv::RidgeLines lines = rv::TraceRidges(in, params, vtkRidgeValleyExecution::Make(this));
+  this->UpdateProgress(0.9);
+
+  if (!controller)
+  {
+    WriteLines(lines, [](std::size_t) { return true; }, nullptr, output);
+    return 1;
+  }
+  // The whole mesh's lines on every rank; each rank outputs the connected lines assigned to it.
+  const rv::JoinedLines joined = GatherAndJoin(controller, lines, *shared);
+  const int rank = controller->GetLocalProcessId();
+  WriteLines(
+    joined.Lines, [&](std::size_t l) { return joined.PieceOfLine[l] == rank; }, &joined.PieceOfPoint,
+    output);
   return 1;
 }
 

@@ -49,6 +49,8 @@
 #include "RidgeValleyFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+class vtkMultiProcessController;
+
 class RIDGEVALLEYFILTERS_EXPORT vtkRidgeValleyExtractor : public vtkPolyDataAlgorithm
 {
 public:
@@ -93,9 +95,21 @@ public:
   vtkGetMacro(BoundaryRings, int);
   ///@}
 
+  ///@{
+  /**
+   * The controller of a distributed run: ParaView's (pvbatch, pvserver under MPI), by default
+   * vtkMultiProcessController::GetGlobalController(). With more than one process the input is one
+   * piece of a partitioned mesh and the lines are those of the whole mesh, each connected line output whole by one process; every process must then execute the filter (as ParaView
+   * does), including those with an empty piece. Set nullptr to process the local data alone.
+   */
+  virtual void SetController(vtkMultiProcessController*);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
 protected:
   vtkRidgeValleyExtractor();
-  ~vtkRidgeValleyExtractor() override = default;
+  ~vtkRidgeValleyExtractor() override;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
@@ -104,6 +118,8 @@ protected:
   bool ExtractValleys = true;
   double UmbilicTolerance = 0.01;
   int BoundaryRings = 3;
+
+  vtkMultiProcessController* Controller = nullptr;
 
 private:
   vtkRidgeValleyExtractor(const vtkRidgeValleyExtractor&) = delete;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkRidgeValleyLines.h"
 
+#include "vtkRidgeValleyMesh.h"
+
 #include "vtkCSRBFImplicitFitter.h"
 #include "vtkImplicitCurvature.h"
 #include "vtkRidgeStrengthFilter.h"
@@ -10,6 +12,7 @@
 #include "vtkCommand.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
 
@@ -45,9 +48,41 @@ vtkRidgeValleyLines::vtkRidgeValleyLines()
     stage->AddObserver(vtkCommand::ProgressEvent, this->ProgressObserver);
     stage->SetContainerAlgorithm(this); // stage->CheckAbort() sees this filter's abort
   }
+  this->SetController(vtkMultiProcessController::GetGlobalController());
 }
 
-vtkRidgeValleyLines::~vtkRidgeValleyLines() = default;
+vtkRidgeValleyLines::~vtkRidgeValleyLines()
+{
+  this->SetController(nullptr);
+}
+
+void vtkRidgeValleyLines::SetController(vtkMultiProcessController* controller)
+{
+  if (controller == this->Controller)
+  {
+    return;
+  }
+  if (this->Controller)
+  {
+    this->Controller->UnRegister(this);
+  }
+  this->Controller = controller;
+  if (controller)
+  {
+    controller->Register(this);
+  }
+  this->Fitter->SetController(controller);
+  this->CurvatureStage->SetController(controller);
+  this->Extractor->SetController(controller);
+  this->Strength->SetController(controller);
+  this->Modified();
+}
+
+int vtkRidgeValleyLines::FillInputPortInformation(int, vtkInformation* info)
+{
+  vtkRidgeValleyMesh::AcceptSurfaces(info);
+  return 1;
+}
 
 vtkCSRBFImplicitFitter* vtkRidgeValleyLines::GetFitter()
 {
@@ -90,9 +125,10 @@ std::array<vtkAlgorithm*, 4> vtkRidgeValleyLines::Stages()
 int vtkRidgeValleyLines::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkDataObject* input = vtkDataObject::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  if (!input)
+  vtkSmartPointer<vtkPolyData> surface = vtkRidgeValleyMesh::AsSurface(input);
+  if (!surface)
   {
     vtkErrorMacro("No input.");
     return 1;
@@ -100,7 +136,7 @@ int vtkRidgeValleyLines::RequestData(
   // Replace the stages' input only when the real input changed, so unchanged stages do not re-run.
   if (input->GetMTime() != this->InputTime)
   {
-    this->Input->ShallowCopy(input);
+    this->Input->ShallowCopy(surface);
     this->InputTime = input->GetMTime();
   }
 

@@ -28,6 +28,8 @@
 
 #include "RidgeValleyFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
+
+class vtkMultiProcessController;
 #include "vtkSmartPointer.h" // for members
 
 #include <array> // for Stages()
@@ -104,11 +106,23 @@ public:
   vtkRidgeStrengthFilter* GetStrengthFilter();
   ///@}
 
+  ///@{
+  /**
+   * The controller of a distributed run: ParaView's (pvbatch, pvserver under MPI), by default
+   * vtkMultiProcessController::GetGlobalController(). With more than one process the input is one
+   * piece of a partitioned mesh and its stages run distributed (see each stage); every process must then execute the filter (as ParaView
+   * does), including those with an empty piece. Set nullptr to process the local data alone.
+   */
+  virtual void SetController(vtkMultiProcessController*);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
 protected:
   vtkRidgeValleyLines();
   ~vtkRidgeValleyLines() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
 
   int MaximumLevel = 16;
   double SupportFactor = 4.0;
@@ -122,6 +136,8 @@ protected:
   int BoundaryRings = 3;
   double Threshold = 0.0;
   double ThicknessScale = 0.5;
+
+  vtkMultiProcessController* Controller = nullptr;
 
 private:
   vtkRidgeValleyLines(const vtkRidgeValleyLines&) = delete;

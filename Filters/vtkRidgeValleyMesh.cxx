@@ -3,8 +3,19 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
+#include "vtkFieldData.h"
+#include "vtkNew.h"
+#include "vtkAlgorithm.h"
+#include "vtkCellData.h"
+#include "vtkCellType.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkIdList.h"
+#include "vtkInformation.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
 
 namespace vtkRidgeValleyMesh
 {
@@ -73,6 +84,107 @@ std::vector<std::int64_t> ExtractTriangles(vtkPolyData* mesh, TriangleStatistics
     *stats = local;
   }
   return tris;
+}
+
+namespace
+{
+bool IsDuplicate(vtkUnsignedCharArray* ghosts, vtkIdType cell)
+{
+  return ghosts && (ghosts->GetValue(cell) & vtkDataSetAttributes::DUPLICATECELL);
+}
+} // namespace
+
+vtkSmartPointer<vtkPolyData> AsSurface(vtkDataObject* input)
+{
+  if (auto* poly = vtkPolyData::SafeDownCast(input))
+  {
+    vtkUnsignedCharArray* ghosts = poly->GetCellGhostArray();
+    if (!ghosts)
+    {
+      return poly;
+    }
+    // Keep the polygons and strips no other piece owns (cell ids run verts, lines, polys, strips).
+    auto out = vtkSmartPointer<vtkPolyData>::New();
+    out->SetPoints(poly->GetPoints());
+    out->GetPointData()->ShallowCopy(poly->GetPointData());
+    out->GetFieldData()->ShallowCopy(poly->GetFieldData());
+    vtkIdType cell = poly->GetNumberOfVerts() + poly->GetNumberOfLines();
+    vtkNew<vtkCellArray> polys, strips;
+    for (auto pair : { std::make_pair(poly->GetPolys(), polys.Get()),
+           std::make_pair(poly->GetStrips(), strips.Get()) })
+    {
+      if (!pair.first)
+      {
+        continue;
+      }
+      auto it = vtk::TakeSmartPointer(pair.first->NewIterator());
+      for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++cell)
+      {
+        vtkIdType npts;
+        const vtkIdType* pts;
+        it->GetCurrentCell(npts, pts);
+        if (!IsDuplicate(ghosts, cell))
+        {
+          pair.second->InsertNextCell(npts, pts);
+        }
+      }
+    }
+    out->SetPolys(polys);
+    out->SetStrips(strips);
+    return out;
+  }
+  auto* grid = vtkUnstructuredGrid::SafeDownCast(input);
+  if (!grid)
+  {
+    return nullptr;
+  }
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  if (grid->GetPoints())
+  {
+    out->SetPoints(grid->GetPoints());
+  }
+  out->GetPointData()->ShallowCopy(grid->GetPointData());
+  out->GetFieldData()->ShallowCopy(grid->GetFieldData());
+  vtkUnsignedCharArray* ghosts = grid->GetCellGhostArray();
+  vtkNew<vtkCellArray> polys, strips;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+  {
+    if (IsDuplicate(ghosts, c))
+    {
+      continue;
+    }
+    const int type = grid->GetCellType(c);
+    if (type != VTK_TRIANGLE && type != VTK_QUAD && type != VTK_POLYGON && type != VTK_PIXEL &&
+      type != VTK_TRIANGLE_STRIP)
+    {
+      continue;
+    }
+    grid->GetCellPoints(c, ids);
+    if (type == VTK_PIXEL) // pixel corners are in raster order: make them a quad's loop
+    {
+      const vtkIdType quad[4] = { ids->GetId(0), ids->GetId(1), ids->GetId(3), ids->GetId(2) };
+      polys->InsertNextCell(4, quad);
+    }
+    else
+    {
+      (type == VTK_TRIANGLE_STRIP ? strips.Get() : polys.Get())
+        ->InsertNextCell(ids->GetNumberOfIds(), ids->GetPointer(0));
+    }
+  }
+  out->SetPolys(polys);
+  if (strips->GetNumberOfCells() > 0)
+  {
+    out->SetStrips(strips);
+  }
+  return out;
+}
+
+void AcceptSurfaces(vtkInformation* info)
+{
+  info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkUnstructuredGrid");
 }
 
 std::vector<double> GetPoints(vtkPolyData* mesh)

@@ -6,11 +6,14 @@
 #ifndef vtkRidgeValleyMesh_h
 #define vtkRidgeValleyMesh_h
 
+#include "vtkSmartPointer.h"
 #include "vtkType.h"
 
 #include <cstdint>
 #include <vector>
 
+class vtkDataObject;
+class vtkInformation;
 class vtkPolyData;
 
 namespace vtkRidgeValleyMesh
@@ -31,6 +34,17 @@ struct TriangleStatistics
  * that all triangles keep the strip's orientation. Triangles with a repeated vertex id are dropped.
  */
 std::vector<std::int64_t> ExtractTriangles(vtkPolyData* mesh, TriangleStatistics* stats = nullptr);
+
+/**
+ * The input as a surface vtkPolyData: a vtkPolyData as it is, or, for a vtkUnstructuredGrid (what
+ * ParaView's RedistributeDataSet produces), its 2D cells (triangles, quads, pixels, polygons, strips)
+ * over the same points and point data. Cells marked as duplicates in a ghost array (another piece
+ * owns them) are left out. nullptr for any other type or no input.
+ */
+vtkSmartPointer<vtkPolyData> AsSurface(vtkDataObject* input);
+
+/// Input port information accepting what AsSurface converts (vtkPolyData, vtkUnstructuredGrid).
+void AcceptSurfaces(vtkInformation* info);
 
 /// The points as doubles, xyz interleaved.
 std::vector<double> GetPoints(vtkPolyData* mesh);

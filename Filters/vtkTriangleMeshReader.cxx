@@ -6,6 +6,7 @@
 #include "vtkInformationVector.h"
 #include "vtkOBJReader.h"
 #include "vtkObjectFactory.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkPLYReader.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -380,10 +381,25 @@ bool vtkTriangleMeshReader::IsSupported(const std::string& fileName)
     ext == ".off";
 }
 
+int vtkTriangleMeshReader::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  // Pieces are answered (in a distributed run ParaView asks every rank for its piece): piece 0 holds
+  // the whole mesh, the others are empty, to be redistributed downstream (RedistributeDataSet).
+  outputVector->GetInformationObject(0)->Set(vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST(), 1);
+  return 1;
+}
+
 int vtkTriangleMeshReader::RequestData(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) &&
+    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) > 0)
+  {
+    return 1; // not piece 0: empty
+  }
   const std::string& name = this->FileName;
   if (name.empty())
   {

@@ -36,6 +36,7 @@ protected:
   vtkTriangleMeshReader();
   ~vtkTriangleMeshReader() override = default;
 
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   std::string FileName;

@@ -22,6 +22,7 @@
         </ProxyGroupDomain>
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData"/>
+          <DataType value="vtkUnstructuredGrid"/>
         </DataTypeDomain>
         <Documentation>A triangle mesh (polygons or triangle strips), or points with a 'Normals' array.</Documentation>
       </InputProperty>
@@ -85,6 +86,7 @@
         </ProxyGroupDomain>
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData"/>
+          <DataType value="vtkUnstructuredGrid"/>
         </DataTypeDomain>
         <Documentation>The triangle mesh (port 0).</Documentation>
       </InputProperty>
@@ -154,6 +156,7 @@
         </ProxyGroupDomain>
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData"/>
+          <DataType value="vtkUnstructuredGrid"/>
         </DataTypeDomain>
         <InputArrayDomain name="input_array1" attribute_type="point" number_of_components="1"/>
         <InputArrayDomain name="input_array3" attribute_type="point" number_of_components="3"/>
@@ -345,6 +348,7 @@
         </ProxyGroupDomain>
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData"/>
+          <DataType value="vtkUnstructuredGrid"/>
         </DataTypeDomain>
         <Documentation>A triangle mesh with consistently outward-oriented faces.</Documentation>
       </InputProperty>

@@ -32,6 +32,57 @@ if(RIDGEVALLEY_WRAP_PYTHON)
     FAIL_REGULAR_EXPRESSION "ERROR|Traceback")
 endif()
 
+# Distributed runs: RidgeValleyLines under mpirun pvbatch (2 ranks, and 3 oversubscribed) on a mesh
+# ParaView redistributes, against the serial result of the same script under pvpython; and the
+# client/server path (pvserver on 2 ranks, pvpython client). Needs the Python wrapping (the checks
+# use vtkRidgeValleyAccuracy).
+find_program(RIDGEVALLEY_MPIEXEC NAMES mpiexec mpirun)
+find_program(RIDGEVALLEY_PVSERVER pvserver)
+if(RIDGEVALLEY_WRAP_PYTHON AND RIDGEVALLEY_PVPYTHON AND RIDGEVALLEY_PVBATCH AND RIDGEVALLEY_MPIEXEC)
+  set(distributed_script "${CMAKE_CURRENT_SOURCE_DIR}/Parallel/TestDistributed.py")
+  # OpenMPI refuses root (CI containers) unless told, and needs no cross-memory attach there.
+  set(distributed_env
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/${ridgevalley_python_destination}"
+    "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+    "OMPI_MCA_btl_vader_single_copy_mechanism=none" "OMPI_MCA_rmaps_base_oversubscribe=1")
+  set(distributed_meshes "fig5=${PROJECT_SOURCE_DIR}/Data/fig5-10k.ply")
+  if(RIDGEVALLEY_DATA_DIR)
+    list(APPEND distributed_meshes "bunny=${RIDGEVALLEY_DATA_DIR}/stanford-bunny.obj")
+  endif()
+  foreach(entry IN LISTS distributed_meshes)
+    string(REPLACE "=" ";" entry "${entry}")
+    list(GET entry 0 name)
+    list(GET entry 1 mesh)
+    set(reference "${CMAKE_CURRENT_BINARY_DIR}/distributed-reference-${name}.vtp")
+    add_test(NAME Distributed.Serial.${name}
+      COMMAND "${RIDGEVALLEY_PVPYTHON}" "${distributed_script}" "$<TARGET_FILE:RidgeValley>" "${mesh}"
+              --write-reference "${reference}")
+    set_tests_properties(Distributed.Serial.${name} PROPERTIES TIMEOUT 300 FIXTURES_SETUP dist_${name}
+      ENVIRONMENT "${distributed_env}" PASS_REGULAR_EXPRESSION "reference written"
+      FAIL_REGULAR_EXPRESSION "ERROR|Traceback")
+    foreach(ranks IN ITEMS 2 3)
+      add_test(NAME Distributed.MPI${ranks}.${name}
+        COMMAND "${RIDGEVALLEY_MPIEXEC}" --oversubscribe -np ${ranks} "${RIDGEVALLEY_PVBATCH}"
+                "${distributed_script}" "$<TARGET_FILE:RidgeValley>" "${mesh}" --reference "${reference}"
+                --output "${CMAKE_CURRENT_BINARY_DIR}/distributed-${name}-${ranks}.vtp")
+      set_tests_properties(Distributed.MPI${ranks}.${name} PROPERTIES TIMEOUT 600 PROCESSORS 2
+        FIXTURES_REQUIRED dist_${name} ENVIRONMENT "${distributed_env}"
+        PASS_REGULAR_EXPRESSION "distributed test OK" FAIL_REGULAR_EXPRESSION "ERROR|Traceback|FAIL")
+    endforeach()
+  endforeach()
+  if(RIDGEVALLEY_PVSERVER)
+    add_test(NAME Distributed.ClientServer.fig5
+      COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/Parallel/run-pvserver-test.sh" "${RIDGEVALLEY_MPIEXEC}"
+              "${RIDGEVALLEY_PVSERVER}" "${RIDGEVALLEY_PVPYTHON}" "${distributed_script}"
+              "$<TARGET_FILE:RidgeValley>" "${PROJECT_SOURCE_DIR}/Data/fig5-10k.ply"
+              "${CMAKE_CURRENT_BINARY_DIR}/distributed-reference-fig5.vtp"
+              "${CMAKE_CURRENT_BINARY_DIR}/pvserver-test")
+    set_tests_properties(Distributed.ClientServer.fig5 PROPERTIES TIMEOUT 300
+      FIXTURES_REQUIRED dist_fig5 ENVIRONMENT "${distributed_env}"
+      PASS_REGULAR_EXPRESSION "distributed test OK" FAIL_REGULAR_EXPRESSION "ERROR|Traceback|FAIL")
+  endif()
+endif()
+
 # An external CMake project that find_package()s the installed module (install, configure, build, run).
 add_test(NAME Install.Consumer
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/Consumer/run-consumer.sh" "${CMAKE_BINARY_DIR}"
