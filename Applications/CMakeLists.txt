@@ -11,4 +11,5 @@ install(TARGETS ridgevalley RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 # The benchmark driver (a timed program, not a test); its --quick mode runs in ctest.
 add_executable(ridgevalley-benchmark ridgevalley-benchmark.cxx)
 target_link_libraries(ridgevalley-benchmark PRIVATE
-  RidgeValley::Filters VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersModeling)
+  RidgeValley::Filters VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersModeling
+  VTK::IOXML)

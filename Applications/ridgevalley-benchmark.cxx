@@ -24,6 +24,7 @@
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 #include "vtkTriangleFilter.h"
+#include "vtkXMLPolyDataWriter.h"
 
 #include <chrono>
 #include <cmath>
@@ -152,7 +153,7 @@ int main(int argc, char** argv)
 {
   std::vector<double> sizes = { 1e5, 5e5, 2e6 };
   std::vector<int> threads = { 1, 2 };
-  std::string input;
+  std::string input, writeMesh;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -170,6 +171,8 @@ int main(int argc, char** argv)
       list(threads);
     else if (a == "--input" && i + 1 < argc)
       input = argv[++i];
+    else if (a == "--write-mesh" && i + 1 < argc)
+      writeMesh = argv[++i];
     else if (a == "--quick")
     {
       sizes = { 2e4 };
@@ -177,11 +180,28 @@ int main(int argc, char** argv)
     }
     else
     {
-      std::cerr << "usage: ridgevalley-benchmark [--sizes N,N,...] [--threads T,T] [--input MESH] [--quick]\n";
+      std::cerr << "usage: ridgevalley-benchmark [--sizes N,N,...] [--threads T,T] [--input MESH] [--quick]\n"
+                   "       ridgevalley-benchmark --sizes N [--input MESH] --write-mesh OUT.vtp\n"
+                   "         (writes the benchmark mesh of size N, e.g. for the distributed benchmark)\n";
       return 1;
     }
   }
   vtkSMPTools::SetBackend("STDThread");
+  if (!writeMesh.empty())
+  {
+    vtkSMPTools::Initialize(2);
+    vtkSmartPointer<vtkPolyData> mesh = MakeMesh(input, sizes.front());
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    writer->SetFileName(writeMesh.c_str());
+    writer->SetInputData(mesh);
+    writer->SetDataModeToAppended();
+    writer->SetCompressorTypeToNone();
+    if (!writer->Write())
+      return 2;
+    std::cout << "wrote " << mesh->GetNumberOfPoints() << " vertices, " << mesh->GetNumberOfPolys()
+              << " triangles to " << writeMesh << std::endl;
+    return 0;
+  }
   for (double size : sizes)
   {
     for (int nt : threads)

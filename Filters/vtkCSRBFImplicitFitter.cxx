@@ -159,42 +159,46 @@ void GatherOrientedPoints(vtkMultiProcessController* controller, std::vector<dou
   }
 }
 /**
- * Every rank solved the finest level for its own points and a halo; the owners' coefficients are the
- * result. Each rank sends its own points' coefficients (in ascending point order) to all, and every
- * rank then uses the owners' values for all its finest centres, halo included.
+ * The part of a partitioned fit one rank outputs: every level's centres in this rank's system (its own
+ * and their halo, enough to evaluate F near its points), and for each whether another rank owns it.
  */
-void ExchangeFinestCoefficients(
-  vtkMultiProcessController* controller, const std::vector<int>& owner, rv::CSRBFFitResult& fit)
+rv::CSRBFModel PieceOfModel(const rv::CSRBFFitResult& fit, int rank, std::vector<unsigned char>& duplicate)
 {
-  const int rank = controller->GetLocalProcessId();
-  const int np = controller->GetNumberOfProcesses();
-  std::vector<std::int64_t> ordinal(owner.size()), perRank(np, 0);
-  for (std::size_t i = 0; i < owner.size(); ++i)
+  rv::CSRBFModel piece;
+  piece.BaseValue = fit.Model.BaseValue;
+  piece.GradientScale = fit.Model.GradientScale;
+  piece.BlendFloor = fit.Model.BlendFloor;
+  duplicate.clear();
+  for (int k = 0; k < fit.Model.GetNumberOfLevels(); ++k)
   {
-    ordinal[i] = perRank[owner[i]]++;
-  }
-  rv::CSRBFLevel& finest = fit.Model.Levels.back();
-  std::vector<double> own(static_cast<std::size_t>(perRank[rank]), 0.0);
-  for (std::size_t j = 0; j < fit.FinestPointIds.size(); ++j)
-  {
-    const std::size_t i = fit.FinestPointIds[j];
-    if (owner[i] == rank)
+    const rv::CSRBFLevel& level = fit.Model.Levels[k];
+    std::vector<double> centers, normals, coefficients;
+    for (std::size_t j = 0; j < level.GetNumberOfCenters(); ++j)
     {
-      own[ordinal[i]] = finest.Coefficients[j];
+      if (!fit.CenterInPiece[k][j])
+      {
+        continue;
+      }
+      centers.insert(centers.end(), &level.Centers[3 * j], &level.Centers[3 * j] + 3);
+      normals.insert(normals.end(), &level.Normals[3 * j], &level.Normals[3 * j] + 3);
+      coefficients.push_back(level.Coefficients[j]);
+    }
+    const std::vector<std::size_t> order = piece.AddLevel(level.SupportRadius, centers, normals);
+    std::vector<std::size_t> inPiece;
+    for (std::size_t j = 0; j < level.GetNumberOfCenters(); ++j)
+    {
+      if (fit.CenterInPiece[k][j])
+      {
+        inPiece.push_back(j);
+      }
+    }
+    for (std::size_t j = 0; j < order.size(); ++j)
+    {
+      piece.Levels[k].Coefficients[j] = coefficients[order[j]];
+      duplicate.push_back(fit.CenterOwner[k][inPiece[order[j]]] != rank ? 1 : 0);
     }
   }
-  std::vector<vtkIdType> counts;
-  const std::vector<double> all = vtkRidgeValleyDistributed::AllGather(controller, own, &counts);
-  std::vector<std::int64_t> offset(np, 0);
-  for (int r = 1; r < np; ++r)
-  {
-    offset[r] = offset[r - 1] + counts[r - 1];
-  }
-  for (std::size_t j = 0; j < fit.FinestPointIds.size(); ++j)
-  {
-    const std::size_t i = fit.FinestPointIds[j];
-    finest.Coefficients[j] = all[offset[owner[i]] + ordinal[i]];
-  }
+  return piece;
 }
 } // namespace
 
@@ -408,17 +412,17 @@ int vtkCSRBFImplicitFitter::RequestData(
   params.SolverTolerance = this->SolverTolerance;
   params.MaximumIterations = this->MaximumIterations;
   const rv::ExecutionContext ctx = vtkRidgeValleyExecution::Make(this);
-  // Distributed: coarse levels from all points on every rank, the finest level from this rank's
-  // points and a halo (rv::CSRBFPartition), then the owners' coefficients everywhere.
+  // Distributed: every rank solves each level for its own centres and a halo, and the ranks exchange
+  // their own coefficients (rv::CSRBFPartition).
   rv::CSRBFPartition partition;
   partition.Owner = fitOwner.data();
   partition.Piece = rank;
+  partition.NumberOfPieces = controller ? controller->GetNumberOfProcesses() : 1;
+  partition.AllGather = [controller](const std::vector<double>& own)
+  { return vtkRidgeValleyDistributed::AllGather(controller, own); };
   rv::CSRBFFitResult fit = rv::FitCSRBF(
     fitPoints.data(), fitNormals.data(), n, params, ctx, controller ? &partition : nullptr);
-  if (controller && fit.Success && !fit.Levels.empty() && fit.Levels.back().InputPoints)
-  {
-    ExchangeFinestCoefficients(controller, fitOwner, fit);
-  }
+
   if (fit.Aborted)
   {
     return 1;
@@ -446,24 +450,20 @@ int vtkCSRBFImplicitFitter::RequestData(
                                                                 << unconverged.str() << ".");
   }
 
-  vtkSmartPointer<vtkPolyData> fitData = vtkCSRBFImplicitFunction::CreateFitData(fit.Model);
+  // Distributed: this rank's part of F, each centre marked as a duplicate on every rank but its owner,
+  // so that the union of the ranks' outputs holds every centre once.
+  std::vector<unsigned char> duplicate;
+  vtkSmartPointer<vtkPolyData> fitData = vtkCSRBFImplicitFunction::CreateFitData(
+    controller ? PieceOfModel(fit, rank, duplicate) : fit.Model);
   output->ShallowCopy(fitData);
   if (controller)
   {
-    // Every rank's output defines F where its piece is; each centre is marked as a duplicate on all
-    // ranks but one (coarse levels: rank 0; finest: the point's owner), so the union has it once.
     vtkNew<vtkUnsignedCharArray> ghosts;
     ghosts->SetName(vtkDataSetAttributes::GhostArrayName());
     ghosts->SetNumberOfTuples(output->GetNumberOfPoints());
-    vtkIdType id = 0;
-    for (int k = 0; k < fit.Model.GetNumberOfLevels(); ++k)
+    for (vtkIdType id = 0; id < output->GetNumberOfPoints(); ++id)
     {
-      const bool finest = k + 1 == fit.Model.GetNumberOfLevels() && fit.Levels.back().InputPoints;
-      for (std::size_t j = 0; j < fit.Model.Levels[k].GetNumberOfCenters(); ++j, ++id)
-      {
-        const bool mine = finest ? fitOwner[fit.FinestPointIds[j]] == rank : rank == 0;
-        ghosts->SetValue(id, mine ? 0 : vtkDataSetAttributes::DUPLICATEPOINT);
-      }
+      ghosts->SetValue(id, duplicate[id] ? vtkDataSetAttributes::DUPLICATEPOINT : 0);
     }
     output->GetPointData()->AddArray(ghosts);
   }
@@ -490,7 +490,10 @@ int vtkCSRBFImplicitFitter::RequestData(
   cube->InsertNextTypedTuple(cubeTuple);
   fd->AddArray(cube);
 
-  this->ImplicitFunction->SetFitData(output);
+  if (output->GetNumberOfPoints() > 0) // (a distributed run's empty piece needs no F)
+  {
+    this->ImplicitFunction->SetFitData(output);
+  }
   return 1;
 }
 

@@ -48,6 +48,10 @@ constexpr const char* IsValid = "IsValid";
 constexpr const char* FeatureType = "FeatureType"; ///< cell array: 1 ridge, 2 valley
 constexpr const char* Curvature = "Curvature";     ///< point array: k_max (ridges), k_min (valleys)
 constexpr const char* MeshEdge = "MeshEdge";       ///< point array: the crossed mesh edge (-1 -1: junction)
+/// field data of vtkRidgeValleyLines: wall seconds of fit, curvature, extraction, strength in its last
+/// update (0 for a stage that did not re-run), and the bytes received from other ranks (0 serially)
+constexpr const char* StageSeconds = "StageSeconds";
+constexpr const char* ReceivedBytes = "ReceivedBytes";
 /// point array of distributed runs only: the rank whose piece MeshEdge's vertex ids refer to
 constexpr const char* MeshEdgePiece = "MeshEdgePiece";
 constexpr const char* EdgeParameter = "EdgeParameter";

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkRidgeValleyLines.h"
 
+#include "vtkRidgeValleyArrayNames.h"
+#include "vtkRidgeValleyDistributed.h"
 #include "vtkRidgeValleyMesh.h"
 
 #include "vtkCSRBFImplicitFitter.h"
@@ -10,13 +12,19 @@
 
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
 
+#include <chrono>
+
 vtkStandardNewMacro(vtkRidgeValleyLines);
+
+namespace names = vtkRidgeValleyArrayNames;
 
 namespace
 {
@@ -159,24 +167,39 @@ int vtkRidgeValleyLines::RequestData(
     return true;
   };
 
+  // Wall time of each stage's update in this call (0 for a stage that did not need to re-run) and the
+  // bytes this process received from the others (distributed runs), reported as field data.
+  double seconds[4] = { 0.0, 0.0, 0.0, 0.0 };
+  const std::uint64_t bytesBefore = vtkRidgeValleyDistributed::GetReceivedBytes();
+  auto timed = [&seconds](int stage, vtkAlgorithm* algorithm)
+  {
+    const auto t0 = std::chrono::steady_clock::now();
+    algorithm->Update();
+    seconds[stage] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+
   this->Fitter->SetMaximumLevel(this->MaximumLevel);
   this->Fitter->SetSupportFactor(this->SupportFactor);
   this->Fitter->SetRegularization(this->Regularization);
-  this->Fitter->Update();
+  timed(0, this->Fitter);
   if (aborted(this->Fitter))
   {
     return 1;
   }
   const int levels = this->Fitter->GetNumberOfLevels();
-  if (levels == 0)
+  // The fit failed (the fitter reported why). Distributed, the fit is global, but a rank with an
+  // empty piece has no part of F: the ranks decide together, so that all run the next stages.
+  vtkMultiProcessController* controller = vtkRidgeValleyDistributed::Active(this->Controller);
+  if (controller ? vtkRidgeValleyDistributed::AllSum(controller, levels > 0 ? 1.0 : 0.0) == 0.0
+                 : levels == 0)
   {
-    return 1; // the fitter reported why
+    return 1;
   }
   this->CurvatureStage->SetEvaluationLevel(
     this->SmoothingLevels > 0 ? std::max(1, levels - this->SmoothingLevels) : 0);
   this->CurvatureStage->SetPrecision(this->Precision);
   this->CurvatureStage->SetComputeSecondDerivatives(this->DerivativeTest == 1);
-  this->CurvatureStage->Update();
+  timed(1, this->CurvatureStage);
   if (aborted(this->CurvatureStage))
   {
     return 1;
@@ -186,19 +209,34 @@ int vtkRidgeValleyLines::RequestData(
   this->Extractor->SetDerivativeTest(this->DerivativeTest);
   this->Extractor->SetUmbilicTolerance(this->UmbilicTolerance);
   this->Extractor->SetBoundaryRings(this->BoundaryRings);
-  this->Extractor->Update();
+  timed(2, this->Extractor);
   if (aborted(this->Extractor))
   {
     return 1;
   }
   this->Strength->SetThreshold(this->Threshold);
   this->Strength->SetThicknessScale(this->ThicknessScale);
-  this->Strength->Update();
+  timed(3, this->Strength);
   if (aborted(this->Strength))
   {
     return 1;
   }
   output->ShallowCopy(this->Strength->GetOutput());
+  vtkNew<vtkFieldData> fd;
+  fd->ShallowCopy(output->GetFieldData());
+  vtkNew<vtkDoubleArray> stageSeconds;
+  stageSeconds->SetName(names::StageSeconds);
+  for (double t : seconds)
+  {
+    stageSeconds->InsertNextValue(t);
+  }
+  fd->AddArray(stageSeconds);
+  vtkNew<vtkDoubleArray> received;
+  received->SetName(names::ReceivedBytes);
+  received->InsertNextValue(
+    static_cast<double>(vtkRidgeValleyDistributed::GetReceivedBytes() - bytesBefore));
+  fd->AddArray(received);
+  output->SetFieldData(fd);
   return 1;
 }
 

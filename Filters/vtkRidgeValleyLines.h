@@ -14,8 +14,14 @@
  * finest levels of the n fitted ones without refitting; MaximumLevel caps the fit itself.
  *
  * Output: the lines of vtkRidgeStrengthFilter (cell arrays FeatureType, Strength, LineId; point arrays
- * Curvature, MeshEdge, EdgeParameter, Thickness). The intermediate results are available through
+ * Curvature, MeshEdge, EdgeParameter, Thickness; MeshEdgePiece in distributed runs) and field data
+ * StageSeconds (4 values: wall seconds of the fit, curvature, tracing and strength stages in the last
+ * update, 0 for a stage that did not re-run) and ReceivedBytes (bytes this process received from the
+ * others during the update; 0 serially). The intermediate results are available through
  * GetFitter(), GetCurvature(), GetExtractor() and GetStrengthFilter() after an update.
+ *
+ * Distributed runs (pvbatch/pvserver under MPI, input partitioned e.g. by RedistributeDataSet, which
+ * produces the vtkUnstructuredGrid this filter also accepts): see SetController() and the README.
  *
  * Progress of the stages is reported as one range (fit 0-0.5, curvature 0.5-0.9, tracing and strength
  * 0.9-1). This filter is the stages' container algorithm, so setting its AbortExecute stops the running

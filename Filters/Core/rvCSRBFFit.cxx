@@ -6,6 +6,7 @@
 #include <chrono>
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace rv
 {
@@ -26,10 +27,24 @@ double SecondsSince(Clock::time_point t0)
  * the matrix itself; rows are independent, so threads write disjoint ranges.
  */
 void AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, double rho,
-  SparseSymmetricMatrix& A, std::vector<double>& rhs)
+  const std::vector<std::size_t>* rows, SparseSymmetricMatrix& A, std::vector<double>& rhs)
 {
   const CSRBFLevel& level = model.Levels[k];
-  const std::size_t n = level.GetNumberOfCenters();
+  const std::size_t n = rows ? rows->size() : level.GetNumberOfCenters();
+  // A subset system (a piece of a partitioned fit): rows and columns are the subset's centres; the
+  // blend Q_k still runs over all centres of the level.
+  std::vector<std::int64_t> column;
+  if (rows)
+  {
+    column.assign(level.GetNumberOfCenters(), -1);
+    for (std::size_t s = 0; s < n; ++s)
+    {
+      column[(*rows)[s]] = static_cast<std::int64_t>(s);
+    }
+  }
+  auto centerOfRow = [rows](std::size_t s) { return rows ? (*rows)[s] : s; };
+  auto columnOf = [rows, &column](std::size_t i)
+  { return rows ? column[i] : static_cast<std::int64_t>(i); };
   const double sigma = level.SupportRadius;
   const double sigma2 = sigma * sigma;
   const double invSigma = 1.0 / sigma;
@@ -42,9 +57,9 @@ void AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, 
   ctx.For(0, n, grain,
     [&](std::size_t j0, std::size_t j1)
     {
-      for (std::size_t j = j0; j < j1; ++j)
+      for (std::size_t s = j0; s < j1; ++s)
       {
-        const double* x = c + 3 * j;
+        const double* x = c + 3 * centerOfRow(s);
         std::uint64_t count = 0;
         level.Grid.ForEachNearbyRange(x,
           [&](std::size_t b, std::size_t e)
@@ -52,10 +67,10 @@ void AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, 
             for (std::size_t i = b; i < e; ++i)
             {
               const double u0 = x[0] - c[3 * i], u1 = x[1] - c[3 * i + 1], u2 = x[2] - c[3 * i + 2];
-              count += (u0 * u0 + u1 * u1 + u2 * u2 < sigma2) ? 1 : 0;
+              count += (u0 * u0 + u1 * u1 + u2 * u2 < sigma2 && columnOf(i) >= 0) ? 1 : 0;
             }
           });
-        counts[j + 1] = count;
+        counts[s + 1] = count;
       }
     });
   A.RowStart.assign(n + 1, 0);
@@ -73,10 +88,11 @@ void AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, 
   ctx.For(0, n, grain,
     [&](std::size_t j0, std::size_t j1)
     {
-      for (std::size_t j = j0; j < j1; ++j)
+      for (std::size_t s = j0; s < j1; ++s)
       {
+        const std::size_t j = centerOfRow(s);
         const double* x = c + 3 * j;
-        std::uint64_t e = A.RowStart[j];
+        std::uint64_t e = A.RowStart[s];
         double blend = 0.0, density = 0.0;
         level.Grid.ForEachNearbyRange(x,
           [&](std::size_t b, std::size_t end)
@@ -88,9 +104,13 @@ void AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, 
               if (r2 < sigma2)
               {
                 const double phi = WendlandC4::Value(std::sqrt(r2) * invSigma);
-                A.Columns[e] = static_cast<std::uint32_t>(i);
-                A.Values[e] = static_cast<float>(i == j ? phi + rho : phi);
-                ++e;
+                const std::int64_t col = columnOf(i);
+                if (col >= 0)
+                {
+                  A.Columns[e] = static_cast<std::uint32_t>(col);
+                  A.Values[e] = static_cast<float>(i == j ? phi + rho : phi);
+                  ++e;
+                }
                 // g_i(c_j) = s n_i . (c_j - c_i), blended with partition-of-unity weights
                 blend += gs * (nrm[3 * i] * u0 + nrm[3 * i + 1] * u1 + nrm[3 * i + 2] * u2) * phi;
                 density += phi;
@@ -99,7 +119,7 @@ void AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, 
           });
         // F_{k-1}: levels 1..k-1 only (this level's coefficients are still zero, but its g_i are not).
         const double previous = k == 0 ? model.BaseValue : model.EvaluateValue(x, k);
-        rhs[j] = -previous - blend / (density + model.BlendFloor);
+        rhs[s] = -previous - blend / (density + model.BlendFloor);
       }
     });
 }
@@ -118,32 +138,45 @@ int ChooseFinestDepth(const PointOctree& tree, std::size_t n, double occupancy)
   return PointOctree::MaxDepth;
 }
 
-std::vector<std::size_t> SelectPartitionPoints(
-  const double* points, std::size_t n, const CSRBFPartition& partition, double finestSupportRadius)
+std::vector<std::size_t> SelectPieceCenters(const ExecutionContext& ctx, const double* centers,
+  std::size_t n, const int* owner, int piece, const std::vector<double>& own, double halo)
 {
-  std::vector<double> own;
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    if (partition.Owner[i] == partition.Piece)
-    {
-      own.insert(own.end(), points + 3 * i, points + 3 * i + 3);
-    }
-  }
   std::vector<std::size_t> selected;
   if (own.empty())
   {
     return selected;
   }
   CellGrid grid;
-  grid.Build(own.data(), own.size() / 3, partition.HaloFactor * finestSupportRadius);
+  const std::vector<double> sorted = grid.BuildSorted(own.data(), own.size() / 3, halo);
+  const double halo2 = halo * halo;
+  std::vector<unsigned char> near(n, 0);
+  ctx.For(0, n, 1024, [&](std::size_t i0, std::size_t i1)
+  {
+    for (std::size_t i = i0; i < i1; ++i)
+    {
+      if (owner[i] == piece)
+      {
+        near[i] = 1;
+        continue;
+      }
+      const double* x = centers + 3 * i;
+      bool found = false;
+      grid.ForEachNearbyRange(x,
+        [&](std::size_t b, std::size_t e)
+        {
+          for (std::size_t j = b; j < e && !found; ++j)
+          {
+            const double d0 = x[0] - sorted[3 * j], d1 = x[1] - sorted[3 * j + 1],
+                         d2 = x[2] - sorted[3 * j + 2];
+            found = d0 * d0 + d1 * d1 + d2 * d2 <= halo2;
+          }
+        });
+      near[i] = found ? 1 : 0;
+    }
+  });
   for (std::size_t i = 0; i < n; ++i)
   {
-    bool near = partition.Owner[i] == partition.Piece;
-    if (!near)
-    {
-      grid.ForEachNearbyRange(points + 3 * i, [&near](std::size_t, std::size_t) { near = true; });
-    }
-    if (near)
+    if (near[i])
     {
       selected.push_back(i);
     }
@@ -183,17 +216,18 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
   // Progress: each level's share is proportional to its number of centres (its cost).
   std::vector<OrientedPoints> levels(numLevels);
   std::vector<std::size_t> dropped(numLevels, 0);
+  std::vector<std::vector<std::size_t>> representatives(numLevels); // input point of each centre
   double totalWork = 0.0;
   for (int k = 0; k < numLevels; ++k)
   {
     const bool inputLevel = (k == numLevels - 1) && !capped;
     if (!inputLevel)
     {
-      levels[k] = tree.Cluster(points, normals, k + 1, &dropped[k]);
+      levels[k] = tree.Cluster(points, normals, k + 1, &dropped[k], &representatives[k]);
       totalWork += static_cast<double>(levels[k].Size());
     }
   }
-  // The input level's support radius (see CSRBFFitParameters) and, for a piece, its point subset.
+  // The input level's support radius (see CSRBFFitParameters).
   std::vector<std::size_t> inputIds;
   double inputSupport = 0.0;
   if (!capped)
@@ -208,17 +242,10 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
         k > 0 ? params.SupportFactor * std::sqrt(3.0) * cube.CellSize(k) : inputSupport;
       inputSupport = std::min(params.FinestSupportFactor * result.PointSpacing, 0.9 * coarser);
     }
-    if (partition && partition->Owner)
-    { // a piece of a distributed fit: its own points and their halo
-      inputIds = SelectPartitionPoints(points, n, *partition, inputSupport);
-    }
-    else
+    inputIds.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
     {
-      inputIds.resize(n);
-      for (std::size_t i = 0; i < n; ++i)
-      {
-        inputIds[i] = i;
-      }
+      inputIds[i] = i;
     }
     OrientedPoints& level = levels[k];
     level.Points.resize(3 * inputIds.size());
@@ -232,6 +259,16 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
       }
     }
     totalWork += static_cast<double>(inputIds.size());
+    representatives[k] = inputIds;
+  }
+  const bool partitioned = partition && partition->Owner && partition->AllGather;
+  std::vector<double> ownPoints; // a piece's points: it needs every level near them
+  for (std::size_t i = 0; partitioned && i < n; ++i)
+  {
+    if (partition->Owner[i] == partition->Piece)
+    {
+      ownPoints.insert(ownPoints.end(), points + 3 * i, points + 3 * i + 3);
+    }
   }
 
   double doneWork = 0.0;
@@ -260,9 +297,33 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
     levels[k] = OrientedPoints(); // the model holds the (sorted) copy now
     report.NumberOfCenters = model.Levels[k].GetNumberOfCenters();
 
+    // A piece solves for its own centres and their halo only.
+    std::vector<std::size_t> rows;
+    std::vector<int> owner;
+    if (partitioned)
+    {
+      owner.resize(order.size());
+      for (std::size_t j = 0; j < order.size(); ++j)
+      {
+        owner[j] = partition->Owner[representatives[k][order[j]]];
+      }
+      rows = SelectPieceCenters(ctx, model.Levels[k].Centers.data(), order.size(), owner.data(),
+        partition->Piece, ownPoints, partition->HaloFactor * report.SupportRadius);
+      std::vector<unsigned char> inPiece(order.size(), 0);
+      for (std::size_t j : rows)
+      {
+        inPiece[j] = 1;
+      }
+      result.CenterOwner.push_back(owner);
+      result.CenterInPiece.push_back(std::move(inPiece));
+    }
+    representatives[k].clear();
+    representatives[k].shrink_to_fit();
+    report.SolvedCenters = partitioned ? rows.size() : report.NumberOfCenters;
+
     SparseSymmetricMatrix A;
     std::vector<double> rhs;
-    AssembleLevel(ctx, model, k, params.Regularization, A, rhs);
+    AssembleLevel(ctx, model, k, params.Regularization, partitioned ? &rows : nullptr, A, rhs);
     report.NumberOfNonZeros = A.GetNumberOfNonZeros();
     report.MatrixBytes = A.GetMemorySize();
     if (ctx.Aborted())
@@ -275,12 +336,50 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
     const double share = static_cast<double>(report.NumberOfCenters) / totalWork;
     levelCtx.Progress = [&ctx, doneWork, share, totalWork](double f)
     { ctx.ReportProgress(doneWork / totalWork + share * std::min(1.0, std::max(0.0, f))); };
-    const ConjugateGradientReport cg = SolveJacobiPCG(levelCtx, A, rhs, model.Levels[k].Coefficients,
-      params.SolverTolerance, params.MaximumIterations);
+    std::vector<double> solution;
+    std::vector<double>& x = partitioned ? solution : model.Levels[k].Coefficients;
+    const ConjugateGradientReport cg =
+      SolveJacobiPCG(levelCtx, A, rhs, x, params.SolverTolerance, params.MaximumIterations);
     if (cg.Aborted)
     {
       result.Aborted = true;
       return result;
+    }
+    if (partitioned)
+    {
+      // Every piece's own coefficients, in ascending centre order per piece, make the complete level.
+      std::vector<double> own;
+      for (std::size_t s = 0; s < rows.size(); ++s)
+      {
+        if (owner[rows[s]] == partition->Piece)
+        {
+          own.push_back(solution[s]);
+        }
+      }
+      const std::vector<double> all = partition->AllGather(own);
+      std::vector<std::size_t> next(partition->NumberOfPieces, 0);
+      for (int o : owner)
+      {
+        ++next[o];
+      }
+      std::size_t offset = 0;
+      for (std::size_t& c : next)
+      {
+        const std::size_t count = c;
+        c = offset;
+        offset += count;
+      }
+      if (offset != all.size())
+      {
+        result.Error = "the pieces of the partitioned fit disagree on the centres of level " +
+          std::to_string(k + 1);
+        return result;
+      }
+      std::vector<double>& coefficients = model.Levels[k].Coefficients;
+      for (std::size_t j = 0; j < owner.size(); ++j)
+      {
+        coefficients[j] = all[next[owner[j]]++];
+      }
     }
     report.Iterations = cg.Iterations;
     report.RelativeResidual = cg.RelativeResidual;

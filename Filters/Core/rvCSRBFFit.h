@@ -7,6 +7,7 @@
 #include "rvPointHierarchy.h"
 
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -38,21 +39,23 @@ struct CSRBFFitParameters
 };
 
 /**
- * A piece of a partitioned point set (a distributed fit). Every piece fits the coarse levels from all
- * points, identically; the finest level, when it is the input points, solves only for the piece's own
- * points and those in a halo around them: every point whose grid bucket (edge HaloFactor * sigma_n) is
- * next to a bucket holding an own point, so the halo is at least HaloFactor * sigma_n wide. The
- * coefficients of the own points are the piece's result; the caller replaces the halo coefficients by
- * those of the pieces owning them, so that every piece evaluates the same F where it needs it. The
- * CS-RBF system is local (compact support, regularised), so the truncation of the halo's outer rim
- * perturbs the own coefficients by an amount that decays with HaloFactor (measured in
- * TestCSRBFFit.PartitionedFitMatchesSerial).
+ * A piece of a partitioned point set (a distributed fit). Every piece holds all points and builds the
+ * same hierarchy; each level's system is solved by every piece only for its own centres (a centre
+ * belongs to the piece owning its input point) and those in a halo around them: the centres within
+ * HaloFactor * sigma_k of one of the piece's points. AllGather then gives every piece every piece's own
+ * coefficients, so all pieces continue with the same complete level (its right-hand sides and the next
+ * level's need it). The CS-RBF system is local (compact support, regularised), so cutting the halo's
+ * outer rim perturbs the own coefficients by an amount that decays fast with HaloFactor (measured in
+ * TestPartitionedFit: max |dF|/|grad F| 1.2e-5, 7.5e-7, 1.1e-7 of a unit-size ellipsoid for 1, 2, 3).
  */
 struct CSRBFPartition
 {
   const int* Owner = nullptr; ///< per input point, the piece that owns it
   int Piece = 0;              ///< this piece
-  double HaloFactor = 3.0;    ///< halo width in finest support radii
+  int NumberOfPieces = 1;
+  double HaloFactor = 2.0;    ///< halo width in support radii of the level
+  /// Collective over all pieces: the concatenation, in piece order, of every piece's `own`.
+  std::function<std::vector<double>(const std::vector<double>& own)> AllGather;
 };
 
 struct CSRBFLevelReport
@@ -60,6 +63,7 @@ struct CSRBFLevelReport
   int Level = 0;                    ///< 1-based, coarse to fine
   bool InputPoints = false;         ///< this level's centres are the input points
   std::size_t NumberOfCenters = 0;
+  std::size_t SolvedCenters = 0;    ///< rows of this piece's system (all centres unless partitioned)
   std::size_t DroppedCenters = 0;   ///< cells left out for cancelling normals
   std::size_t NumberOfNonZeros = 0; ///< of Phi + rho I
   double SupportRadius = 0.0;       ///< in input units
@@ -82,6 +86,10 @@ struct CSRBFFitResult
   double Seconds = 0.0;
   /// When the finest level is the input points: the input point of each of its centres (model order).
   std::vector<std::size_t> FinestPointIds;
+  /// Partitioned fits: per level and centre (model order), the owning piece, and whether the centre
+  /// is in this piece's system (own or halo; what the piece needs to evaluate F near its points).
+  std::vector<std::vector<int>> CenterOwner;
+  std::vector<std::vector<unsigned char>> CenterInPiece;
 };
 
 /**
@@ -98,9 +106,10 @@ struct CSRBFFitResult
 CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t n,
   const CSRBFFitParameters& params, const ExecutionContext& ctx, const CSRBFPartition* partition = nullptr);
 
-/// The input points a piece's finest level uses (its own and its halo, CSRBFPartition), ascending.
-std::vector<std::size_t> SelectPartitionPoints(
-  const double* points, std::size_t n, const CSRBFPartition& partition, double finestSupportRadius);
+/// The centres (n, xyz interleaved) owned by `piece` or within `halo` of one of its points (`own`,
+/// xyz interleaved), ascending.
+std::vector<std::size_t> SelectPieceCenters(const ExecutionContext& ctx, const double* centers,
+  std::size_t n, const int* owner, int piece, const std::vector<double>& own, double halo);
 
 /// The finest depth the rule of CSRBFFitParameters picks for this octree and point count (uncapped).
 int ChooseFinestDepth(const PointOctree& tree, std::size_t n, double occupancy);

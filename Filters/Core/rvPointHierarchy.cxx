@@ -139,9 +139,13 @@ std::size_t PointOctree::CountOccupiedCells(int depth) const
   return count;
 }
 
-OrientedPoints PointOctree::Cluster(
-  const double* points, const double* normals, int depth, std::size_t* dropped) const
+OrientedPoints PointOctree::Cluster(const double* points, const double* normals, int depth,
+  std::size_t* dropped, std::vector<std::size_t>* representatives) const
 {
+  if (representatives)
+  {
+    representatives->clear();
+  }
   OrientedPoints out;
   std::size_t droppedCount = 0;
   const int shift = 3 * (MaxDepth - depth);
@@ -195,6 +199,10 @@ OrientedPoints PointOctree::Cluster(
           bestD2 = d2;
           best = p;
         }
+      }
+      if (representatives)
+      {
+        representatives->push_back(best);
       }
       for (int a = 0; a < 3; ++a)
       {

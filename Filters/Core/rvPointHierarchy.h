@@ -53,9 +53,10 @@ public:
    * a pseudo-random offset from cell to cell that every finer level would have to undo, which shows up
    * as noise in third derivatives), with the normalised sum of the cell's normals. A cell whose normals nearly cancel (|sum| < 0.1 count, e.g. the
    * two sheets of a thin plate) has no reliable orientation and is left out; `dropped` counts them.
+   * `representatives`, if given, receives the input point index of each representative.
    */
   OrientedPoints Cluster(const double* points, const double* normals, int depth,
-    std::size_t* dropped = nullptr) const;
+    std::size_t* dropped = nullptr, std::vector<std::size_t>* representatives = nullptr) const;
 
 private:
   std::vector<std::uint64_t> Codes;     ///< sorted Morton codes

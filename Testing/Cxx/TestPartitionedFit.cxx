@@ -10,7 +10,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <condition_variable>
 #include <cstdio>
+#include <mutex>
+#include <thread>
 
 using PartitionedFitTest = rvtest::Test;
 
@@ -20,10 +23,49 @@ struct PieceComparison
 {
   double MaxValueError = 0.0;    ///< max |F_piece - F_serial| / |grad F_serial| at the own points
   double MaxGradientAngle = 0.0; ///< degrees
-  std::size_t HaloPoints = 0;    ///< summed over pieces
+  std::size_t SolvedCenters = 0; ///< rows of all pieces' systems, all levels
 };
 
-/// Fits `pieces` pieces (owner of a point = slab of x it lies in) with the given halo and compares.
+/// All-gather among piece threads (what MPI does between ranks).
+class ThreadAllGather
+{
+public:
+  explicit ThreadAllGather(int n) : Contributions(n), Count(n) {}
+  std::vector<double> operator()(int piece, const std::vector<double>& own)
+  {
+    std::unique_lock<std::mutex> lock(this->Mutex);
+    const int generation = this->Generation;
+    this->Contributions[piece] = own;
+    if (++this->Arrived == this->Count)
+    {
+      this->Result.clear();
+      for (const auto& c : this->Contributions)
+      {
+        this->Result.insert(this->Result.end(), c.begin(), c.end());
+      }
+      this->Arrived = 0;
+      ++this->Generation;
+      this->Condition.notify_all();
+    }
+    else
+    {
+      this->Condition.wait(lock, [&] { return generation != this->Generation; });
+    }
+    return this->Result;
+  }
+
+private:
+  std::mutex Mutex;
+  std::condition_variable Condition;
+  std::vector<std::vector<double>> Contributions;
+  std::vector<double> Result;
+  int Count, Arrived = 0, Generation = 0;
+};
+
+/**
+ * Fits `pieces` pieces concurrently (owner of a point = the slab of x it lies in) with the given halo
+ * and compares each piece's own part of F with the serial fit.
+ */
 PieceComparison ComparePieces(const std::vector<double>& points, const std::vector<double>& normals,
   const rv::CSRBFModel& serial, int pieces, double haloFactor)
 {
@@ -42,37 +84,39 @@ PieceComparison ComparePieces(const std::vector<double>& points, const std::vect
     owner[i] = pieces == 2 ? (f < 0.43 ? 0 : 1) : (f < 0.37 ? 0 : (f < 0.71 ? 1 : 2));
   }
   std::vector<rv::CSRBFFitResult> fits(pieces);
-  std::vector<double> coefficient(n, 0.0);
+  ThreadAllGather gather(pieces);
+  std::vector<std::thread> threads;
+  for (int p = 0; p < pieces; ++p)
+  {
+    threads.emplace_back(
+      [&, p]()
+      {
+        rv::CSRBFPartition partition;
+        partition.Owner = owner.data();
+        partition.Piece = p;
+        partition.NumberOfPieces = pieces;
+        partition.HaloFactor = haloFactor;
+        partition.AllGather = [&gather, p](const std::vector<double>& own) { return gather(p, own); };
+        fits[p] = rv::FitCSRBF(points.data(), normals.data(), n, rv::CSRBFFitParameters(),
+          rv::ExecutionContext(), &partition);
+      });
+  }
+  for (auto& t : threads)
+  {
+    t.join();
+  }
   PieceComparison out;
   for (int p = 0; p < pieces; ++p)
   {
-    rv::CSRBFPartition partition;
-    partition.Owner = owner.data();
-    partition.Piece = p;
-    partition.HaloFactor = haloFactor;
-    fits[p] = rv::FitCSRBF(points.data(), normals.data(), n, rv::CSRBFFitParameters(),
-      rv::ExecutionContext(), &partition);
-    EXPECT_TRUE(fits[p].Success);
-    const rv::CSRBFLevel& finest = fits[p].Model.Levels.back();
-    for (std::size_t j = 0; j < fits[p].FinestPointIds.size(); ++j)
+    EXPECT_TRUE(fits[p].Success) << fits[p].Error;
+    // Every piece ends with the same complete model.
+    for (int k = 0; k < fits[p].Model.GetNumberOfLevels(); ++k)
     {
-      const std::size_t i = fits[p].FinestPointIds[j];
-      if (owner[i] == p)
+      EXPECT_EQ(fits[p].Model.Levels[k].Coefficients, fits[0].Model.Levels[k].Coefficients);
+      for (std::size_t j = 0; j < fits[p].CenterInPiece[k].size(); ++j)
       {
-        coefficient[i] = finest.Coefficients[j];
+        out.SolvedCenters += fits[p].CenterInPiece[k][j];
       }
-      else
-      {
-        ++out.HaloPoints;
-      }
-    }
-  }
-  for (int p = 0; p < pieces; ++p)
-  {
-    rv::CSRBFLevel& finest = fits[p].Model.Levels.back();
-    for (std::size_t j = 0; j < fits[p].FinestPointIds.size(); ++j)
-    {
-      finest.Coefficients[j] = coefficient[fits[p].FinestPointIds[j]];
     }
     for (std::size_t i = 0; i < n; ++i)
     {
@@ -83,10 +127,14 @@ PieceComparison ComparePieces(const std::vector<double>& points, const std::vect
       rv::Jet a, b;
       serial.EvaluateJet(&points[3 * i], 1, a);
       fits[p].Model.EvaluateJet(&points[3 * i], 1, b);
-      const double ga = std::sqrt(a.Gradient[0] * a.Gradient[0] + a.Gradient[1] * a.Gradient[1] + a.Gradient[2] * a.Gradient[2]);
-      const double gb = std::sqrt(b.Gradient[0] * b.Gradient[0] + b.Gradient[1] * b.Gradient[1] + b.Gradient[2] * b.Gradient[2]);
+      const double ga = std::sqrt(a.Gradient[0] * a.Gradient[0] + a.Gradient[1] * a.Gradient[1] +
+        a.Gradient[2] * a.Gradient[2]);
+      const double gb = std::sqrt(b.Gradient[0] * b.Gradient[0] + b.Gradient[1] * b.Gradient[1] +
+        b.Gradient[2] * b.Gradient[2]);
       out.MaxValueError = std::max(out.MaxValueError, std::abs(a.Value - b.Value) / ga);
-      const double c = (a.Gradient[0] * b.Gradient[0] + a.Gradient[1] * b.Gradient[1] + a.Gradient[2] * b.Gradient[2]) / (ga * gb);
+      const double c = (a.Gradient[0] * b.Gradient[0] + a.Gradient[1] * b.Gradient[1] +
+                         a.Gradient[2] * b.Gradient[2]) /
+        (ga * gb);
       out.MaxGradientAngle =
         std::max(out.MaxGradientAngle, std::acos(std::min(1.0, c)) * 180.0 / M_PI);
     }
@@ -110,14 +158,15 @@ TEST_F(PartitionedFitTest, PiecesWithAHaloReproduceTheSerialFit)
   ASSERT_TRUE(serial.Levels.back().InputPoints);
   ASSERT_EQ(serial.FinestPointIds.size(), n);
 
-  // The error decays with the halo; the default (3 support radii) is at the solver's tolerance.
+  // The error decays with the halo; at the default (2 support radii) it is ~1e-6 of the size.
   double previous = 1e300;
   for (double halo : { 1.0, 2.0, 3.0 })
   {
     const PieceComparison c = ComparePieces(points, normals, serial.Model, 2, halo);
-    std::printf("2 pieces, halo %.0f sigma_n: max |dF|/|grad F| %.3g (diagonal %.3g), max normal "
-                "angle %.3g deg, %zu halo points\n",
-      halo, c.MaxValueError, serial.Cube.Diagonal(), c.MaxGradientAngle, c.HaloPoints);
+    std::printf("2 pieces, halo %.0f sigma_k: max |dF|/|grad F| %.3g (diagonal %.3g), max normal "
+                "angle %.3g deg, %zu rows solved (serial %zu)\n",
+      halo, c.MaxValueError, serial.Cube.Diagonal(), c.MaxGradientAngle, c.SolvedCenters,
+      serial.Model.GetNumberOfCenters());
     EXPECT_LT(c.MaxValueError, previous * 1.01);
     previous = c.MaxValueError;
   }
@@ -127,11 +176,11 @@ TEST_F(PartitionedFitTest, PiecesWithAHaloReproduceTheSerialFit)
     const PieceComparison c = ComparePieces(points, normals, serial.Model, pieces, defaultHalo);
     EXPECT_LT(c.MaxValueError, 1e-5 * serial.Cube.Diagonal()) << pieces << " pieces";
     EXPECT_LT(c.MaxGradientAngle, 1e-3) << pieces << " pieces";
-    EXPECT_GT(c.HaloPoints, 0u);
+    EXPECT_GT(c.SolvedCenters, serial.Model.GetNumberOfCenters()) << "no halo";
   }
 }
 
-TEST_F(PartitionedFitTest, APieceWithoutPointsHasAnEmptyFinestLevel)
+TEST_F(PartitionedFitTest, APieceWithoutPointsSolvesNothingAndGetsTheWholeFit)
 {
   auto mesh = rvtest::MakeEllipsoid(1.0, 0.7, 0.5, 3);
   const std::vector<double> points = vtkRidgeValleyMesh::GetPoints(mesh);
@@ -140,14 +189,40 @@ TEST_F(PartitionedFitTest, APieceWithoutPointsHasAnEmptyFinestLevel)
   std::vector<unsigned char> valid;
   rv::ComputeAreaWeightedNormals(points.data(), points.size() / 3, triangles, normals, valid);
   const std::size_t n = points.size() / 3;
+  // Piece 1 owns no point: it solves nothing, and still ends with piece 0's complete model.
   std::vector<int> owner(n, 0);
-  rv::CSRBFPartition partition;
-  partition.Owner = owner.data();
-  partition.Piece = 1;
-  const rv::CSRBFFitResult fit =
-    rv::FitCSRBF(points.data(), normals.data(), n, rv::CSRBFFitParameters(), rv::ExecutionContext(),
-      &partition);
-  ASSERT_TRUE(fit.Success);
-  EXPECT_EQ(fit.Model.Levels.back().GetNumberOfCenters(), 0u);
-  EXPECT_GT(fit.Model.Levels.front().GetNumberOfCenters(), 0u);
+  ThreadAllGather gather(2);
+  std::vector<rv::CSRBFFitResult> fits(2);
+  std::vector<std::thread> threads;
+  for (int p = 0; p < 2; ++p)
+  {
+    threads.emplace_back(
+      [&, p]()
+      {
+        rv::CSRBFPartition partition;
+        partition.Owner = owner.data();
+        partition.Piece = p;
+        partition.NumberOfPieces = 2;
+        partition.AllGather = [&gather, p](const std::vector<double>& own) { return gather(p, own); };
+        fits[p] = rv::FitCSRBF(points.data(), normals.data(), n, rv::CSRBFFitParameters(),
+          rv::ExecutionContext(), &partition);
+      });
+  }
+  for (auto& t : threads)
+  {
+    t.join();
+  }
+  ASSERT_TRUE(fits[1].Success) << fits[1].Error;
+  const rv::CSRBFFitResult serial =
+    rv::FitCSRBF(points.data(), normals.data(), n, rv::CSRBFFitParameters(), rv::ExecutionContext());
+  for (int k = 0; k < serial.Model.GetNumberOfLevels(); ++k)
+  {
+    std::size_t inPiece = 0;
+    for (unsigned char c : fits[1].CenterInPiece[k])
+    {
+      inPiece += c;
+    }
+    EXPECT_EQ(inPiece, 0u) << "level " << k + 1;
+    EXPECT_EQ(fits[1].Model.Levels[k].Coefficients, serial.Model.Levels[k].Coefficients);
+  }
 }
