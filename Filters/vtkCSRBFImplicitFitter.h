@@ -41,6 +41,16 @@
  * points; all points coincident. Points with non-finite coordinates or without a usable normal are left
  * out of the fit with one summary warning; a level whose solver does not converge gives one warning.
  *
+ * Distributed runs (SetController with several processes, each input one piece of a partitioned mesh,
+ * a vtkPolyData or the vtkUnstructuredGrid of RedistributeDataSet): the fit is one global F. The
+ * pieces' oriented points are gathered on every process (points shared by pieces merged by their
+ * coordinates, their area-weighted normal sums added, so they get the serial normals); every process
+ * builds the same hierarchy, solves each level for the centres its piece owns plus a halo of two
+ * support radii (rv::CSRBFPartition), and the owners' coefficients are exchanged level by level.
+ * Each process outputs the centres its piece needs (own and halo) with a vtkGhostType point array
+ * marking the ones another process owns (DUPLICATEPOINT), so the union of the outputs holds every
+ * centre of F once. Inconsistent triangle orientation is repaired within each piece only.
+ *
  * @warning Threaded with vtkSMPTools (neighbour search, assembly, the solver's products, evaluation);
  * results are identical for any number of threads. This VTK's default SMP backend is Sequential.
  * @sa vtkCSRBFImplicitFunction vtkImplicitCurvature

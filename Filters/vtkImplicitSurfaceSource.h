@@ -14,6 +14,9 @@
  *
  * Used for the analytic test surfaces, the built-in demo (the paper's Fig. 5 surface) and the
  * benchmark's scale series.
+ *
+ * Pieces: asked for piece p > 0 of several (a distributed pipeline), the output is empty; piece 0 is
+ * the whole mesh.
  */
 #ifndef vtkImplicitSurfaceSource_h
 #define vtkImplicitSurfaceSource_h

@@ -299,10 +299,18 @@ int vtkRidgeValleyExtractor::RequestData(
   // counted over the whole mesh (a piece border is not a mesh boundary).
   std::unique_ptr<vtkRidgeValleyDistributed::SharedPoints> shared;
   std::vector<unsigned char> nearBoundary;
+  rv::MeshEdges edges;
   if (controller)
   {
-    const std::vector<unsigned char> border = rv::MarkNearBoundary(
-      triangles.data(), triangles.size() / 3, static_cast<std::size_t>(n), 1);
+    edges = rv::BuildEdges(triangles.data(), triangles.size() / 3, static_cast<std::size_t>(n));
+    std::vector<unsigned char> border(static_cast<std::size_t>(n), 0);
+    for (std::size_t e = 0; e < edges.A.size(); ++e)
+    {
+      if (edges.TriangleCount[e] != 2)
+      {
+        border[edges.A[e]] = border[edges.B[e]] = 1;
+      }
+    }
     std::vector<std::int64_t> candidates;
     for (vtkIdType p = 0; p < n; ++p)
     {
@@ -322,8 +330,8 @@ int vtkRidgeValleyExtractor::RequestData(
     { return shared->EdgesElsewhere(a, b); };
     exchange.CombineShared = [&shared](std::vector<unsigned char>& flags)
     { shared->CombineOr(flags); };
-    nearBoundary = rv::MarkNearBoundary(triangles.data(), triangles.size() / 3,
-      static_cast<std::size_t>(n), params.BoundaryRings, &exchange);
+    nearBoundary =
+      rv::MarkNearBoundary(edges, static_cast<std::size_t>(n), params.BoundaryRings, &exchange);
   }
 
   std::vector<unsigned char> valid(static_cast<std::size_t>(n)); // no validity array: all valid
@@ -346,6 +354,7 @@ int vtkRidgeValleyExtractor::RequestData(
   in.DEMax = analytic ? data[7].data() : nullptr; // checked present above
   in.DEMin = analytic ? data[8].data() : nullptr;
   in.NearBoundary = controller ? nearBoundary.data() : nullptr;
+  in.Edges = controller ? &edges : nullptr;
   const rv::RidgeLines lines = rv::TraceRidges(in, params, vtkRidgeValleyExecution::Make(this));
   this->UpdateProgress(0.9);
 

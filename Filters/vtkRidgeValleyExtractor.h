@@ -41,6 +41,15 @@
  * Errors (empty output): no triangles; a required array missing or of the wrong size; the analytic test
  * without second-derivative arrays.
  *
+ * Distributed runs (SetController with several processes; the input one piece of a partitioned mesh,
+ * a vtkPolyData or the vtkUnstructuredGrid of RedistributeDataSet, duplicate ghost cells skipped):
+ * points on piece borders are matched across processes by their coordinates and take the lowest
+ * rank's curvature data, so both sides decide alike on a shared edge; boundary rings count the whole
+ * mesh (a piece border is not a boundary); every process's lines are gathered and joined
+ * (rv::JoinPieces), and each connected line is output whole by one process (the lowest rank holding
+ * one of its crossings). The union of the outputs is the serial result: no seam, no duplicate point.
+ * MeshEdge then holds vertex ids of the piece given by the extra point array MeshEdgePiece.
+ *
  * @sa vtkImplicitCurvature vtkRidgeStrengthFilter
  */
 #ifndef vtkRidgeValleyExtractor_h

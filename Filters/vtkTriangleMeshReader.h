@@ -10,6 +10,9 @@
  *
  * Unreadable, unknown or malformed files give a vtkErrorMacro naming the file and the problem, and an
  * empty output.
+ *
+ * Pieces: asked for piece p > 0 of several (a distributed pipeline), the output is empty; piece 0 is
+ * the whole mesh, for a downstream vtkRedistributeDataSetFilter to spread.
  */
 #ifndef vtkTriangleMeshReader_h
 #define vtkTriangleMeshReader_h

@@ -10,58 +10,9 @@ namespace rv
 
 namespace
 {
-/// Unique undirected edges of a triangle list, and for each triangle its three edge ids
-/// (edge q of triangle t joins corners q and (q + 1) % 3).
-struct EdgeTable
-{
-  std::vector<std::int64_t> A, B;       ///< end points, A < B
-  std::vector<std::int64_t> TriangleEdges; ///< 3 per triangle
-  std::vector<std::uint32_t> TriangleCount; ///< number of triangles per edge
-};
-
-EdgeTable BuildEdges(const std::int64_t* tris, std::size_t numTriangles)
-{
-  EdgeTable t;
-  const std::size_t m = 3 * numTriangles;
-  // One record per triangle corner edge, sorted by the undirected edge (a, b), a < b.
-  struct Record
-  {
-    std::int64_t A, B;
-    std::size_t Slot;
-  };
-  std::vector<Record> records(m);
-  for (std::size_t i = 0; i < numTriangles; ++i)
-  {
-    for (int q = 0; q < 3; ++q)
-    {
-      std::int64_t a = tris[3 * i + q], b = tris[3 * i + (q + 1) % 3];
-      if (a > b)
-      {
-        std::swap(a, b);
-      }
-      records[3 * i + q] = { a, b, 3 * i + q };
-    }
-  }
-  std::sort(records.begin(), records.end(), [](const Record& x, const Record& y)
-    { return x.A != y.A ? x.A < y.A : (x.B != y.B ? x.B < y.B : x.Slot < y.Slot); });
-  t.TriangleEdges.assign(m, -1);
-  for (std::size_t j = 0; j < m; ++j)
-  {
-    if (j == 0 || records[j].A != records[j - 1].A || records[j].B != records[j - 1].B)
-    {
-      t.A.push_back(records[j].A);
-      t.B.push_back(records[j].B);
-      t.TriangleCount.push_back(0);
-    }
-    t.TriangleEdges[records[j].Slot] = static_cast<std::int64_t>(t.A.size() - 1);
-    ++t.TriangleCount.back();
-  }
-  return t;
-}
-
 /// Vertices within `rings` edge rings of a boundary (or non-manifold) edge of `edges` (see the header).
-std::vector<unsigned char> MarkNearBoundary(
-  const EdgeTable& edges, std::size_t numPoints, int rings, const BoundaryExchange* exchange)
+std::vector<unsigned char> MarkNearBoundaryOnEdges(
+  const MeshEdges& edges, std::size_t numPoints, int rings, const BoundaryExchange* exchange)
 {
   std::vector<unsigned char> near(numPoints, 0);
   if (rings <= 0)
@@ -205,14 +156,19 @@ RidgeLines TraceRidges(const RidgeInput& in, const RidgeParameters& params, cons
 {
   RidgeLines out;
   const std::size_t n = in.NumberOfPoints;
-  const EdgeTable edges = BuildEdges(in.Triangles, in.NumberOfTriangles);
+  MeshEdges built;
+  if (!in.Edges)
+  {
+    built = BuildEdges(in.Triangles, in.NumberOfTriangles, n);
+  }
+  const MeshEdges& edges = in.Edges ? *in.Edges : built;
   const std::size_t numEdges = edges.A.size();
 
   // Vertices usable for crossings: valid, away from umbilics and from boundaries.
   std::vector<unsigned char> computedNear;
   if (!in.NearBoundary)
   {
-    computedNear = MarkNearBoundary(edges, n, params.BoundaryRings, nullptr);
+    computedNear = MarkNearBoundaryOnEdges(edges, n, params.BoundaryRings, nullptr);
   }
   const unsigned char* nearBoundary = in.NearBoundary ? in.NearBoundary : computedNear.data();
   std::vector<unsigned char> usable(n, 0);
@@ -318,10 +274,68 @@ RidgeLines TraceRidges(const RidgeInput& in, const RidgeParameters& params, cons
   return out;
 }
 
+MeshEdges BuildEdges(const std::int64_t* tris, std::size_t numTriangles, std::size_t numPoints)
+{
+  MeshEdges t;
+  const std::size_t m = 3 * numTriangles;
+  // Counting sort of the triangle corner edges by their smaller end point, then each (short) bucket by
+  // (larger end point, slot): the order of a full sort by (a, b, slot), in linear time.
+  std::vector<std::size_t> start(numPoints + 1, 0);
+  for (std::size_t j = 0; j < m; ++j)
+  {
+    const std::int64_t a = tris[j], b = tris[j - j % 3 + (j % 3 + 1) % 3];
+    ++start[std::min(a, b) + 1];
+  }
+  for (std::size_t v = 0; v < numPoints; ++v)
+  {
+    start[v + 1] += start[v];
+  }
+  struct Record
+  {
+    std::int64_t B;
+    std::size_t Slot;
+  };
+  std::vector<Record> records(m);
+  {
+    std::vector<std::size_t> next(start.begin(), start.end() - 1);
+    for (std::size_t j = 0; j < m; ++j) // slots ascend within each bucket
+    {
+      const std::int64_t a = tris[j], b = tris[j - j % 3 + (j % 3 + 1) % 3];
+      records[next[std::min(a, b)]++] = { std::max(a, b), j };
+    }
+  }
+  t.TriangleEdges.assign(m, -1);
+  for (std::size_t v = 0; v < numPoints; ++v)
+  {
+    Record* begin = records.data() + start[v];
+    Record* end = records.data() + start[v + 1];
+    std::stable_sort(begin, end, [](const Record& x, const Record& y) { return x.B < y.B; });
+    for (Record* r = begin; r != end; ++r)
+    {
+      if (r == begin || r->B != (r - 1)->B)
+      {
+        t.A.push_back(static_cast<std::int64_t>(v));
+        t.B.push_back(r->B);
+        t.TriangleCount.push_back(0);
+      }
+      t.TriangleEdges[r->Slot] = static_cast<std::int64_t>(t.A.size() - 1);
+      ++t.TriangleCount.back();
+    }
+  }
+  return t;
+}
+
+std::vector<unsigned char> MarkNearBoundary(
+  const MeshEdges& edges, std::size_t numPoints, int rings, const BoundaryExchange* exchange)
+{
+  return MarkNearBoundaryOnEdges(edges, numPoints, rings, exchange);
+}
+
 std::vector<unsigned char> MarkNearBoundary(const std::int64_t* triangles, std::size_t numTriangles,
   std::size_t numPoints, int rings, const BoundaryExchange* exchange)
 {
-  return MarkNearBoundary(BuildEdges(triangles, numTriangles), numPoints, rings, exchange);
+  return MarkNearBoundaryOnEdges(
+    BuildEdges(triangles, numTriangles, numPoints), numPoints, rings, exchange);
 }
 
 void ChainSegments(

@@ -14,6 +14,18 @@
 namespace rv
 {
 
+/// Unique undirected edges of a triangle mesh, and for each triangle its three edge ids (edge q of
+/// triangle t joins corners q and (q + 1) % 3). Edges are ordered by (A, B).
+struct MeshEdges
+{
+  std::vector<std::int64_t> A, B;           ///< end points, A < B
+  std::vector<std::int64_t> TriangleEdges;  ///< 3 per triangle
+  std::vector<std::uint32_t> TriangleCount; ///< number of triangles per edge
+};
+
+/// The edges of triangles with vertex ids in [0, numPoints), in linear time.
+MeshEdges BuildEdges(const std::int64_t* triangles, std::size_t numTriangles, std::size_t numPoints);
+
 /// Per-vertex input (arrays of NumberOfPoints entries; directions and points 3 per vertex).
 struct RidgeInput
 {
@@ -32,6 +44,8 @@ struct RidgeInput
   const unsigned char* Valid = nullptr; ///< may be null: all valid
   /// Vertices near a mesh boundary (MarkNearBoundary); null: computed from Triangles.
   const unsigned char* NearBoundary = nullptr;
+  /// The edges of Triangles (BuildEdges), when the caller has them already; null: built here.
+  const MeshEdges* Edges = nullptr;
 };
 
 enum class DerivativeTest
@@ -106,6 +120,8 @@ struct BoundaryExchange
  */
 std::vector<unsigned char> MarkNearBoundary(const std::int64_t* triangles, std::size_t numTriangles,
   std::size_t numPoints, int rings, const BoundaryExchange* exchange = nullptr);
+std::vector<unsigned char> MarkNearBoundary(const MeshEdges& edges, std::size_t numPoints, int rings,
+  const BoundaryExchange* exchange = nullptr);
 
 /**
  * Appends to `out` the polylines of a segment graph over out's points, all of class `cls`: polylines
