@@ -19,6 +19,7 @@ set(core_sources
   Core/rvCSRBFModel.cxx
   Core/rvCurvature.cxx
   Core/rvJet.cxx
+  Core/rvLevelSums.cxx
   Core/rvLineComparison.cxx
   Core/rvMeshNormals.cxx
   Core/rvPointHierarchy.cxx
@@ -35,6 +36,7 @@ set(core_headers
   Core/rvDual.h
   Core/rvExecution.h
   Core/rvJet.h
+  Core/rvLevelSums.h
   Core/rvLineComparison.h
   Core/rvMeshNormals.h
   Core/rvPointHierarchy.h
@@ -53,3 +55,6 @@ vtk_module_add_module(RidgeValley::Filters
 vtk_module_include(RidgeValley::Filters PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Core>")
 vtk_module_link(RidgeValley::Filters PRIVATE Eigen3::Eigen)
+# The kernel sums are compiled for several instruction sets (target_clones); no contraction into FMA,
+# so every clone and every derivative order rounds alike.
+set_source_files_properties(Core/rvLevelSums.cxx PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

@@ -1,0 +1,41 @@
+// RidgeValley numerical core (no VTK): the three kernel sums of one CS-RBF level at a point, with
+// derivatives up to third order, computed over the level's centres in support in blocks of lanes.
+#ifndef rvLevelSums_h
+#define rvLevelSums_h
+
+#include "rvCSRBFModel.h"
+
+namespace rv
+{
+
+/**
+ * The sums of one level k at x (see CSRBFLevel), with s the model's gradient scale:
+ *   blend = sum_i g_i phi_i,  g_i = s n_i . (x - c_i);   density = sum_i phi_i;   rbf = sum_i lambda_i phi_i,
+ * and their gradients, Hessians and third derivatives (Sym2/Sym3 layouts of rvJet.h). The kernel
+ * tensors are written out component by component (phi_a = A u_a, phi_ab = A d_ab + B u_a u_b,
+ * phi_abc = B (d_ab u_c + d_ac u_b + d_bc u_a) + C u_a u_b u_c with u = x - c; rvWendland.h).
+ */
+struct LevelSums
+{
+  double V[3] = { 0.0, 0.0, 0.0 }; ///< blend, density, rbf values
+  double G[3][3] = {};             ///< [sum][a]
+  double H[3][6] = {};
+  double T[3][10] = {};
+};
+
+/**
+ * Adds to `sums` the level's sums at x to `order` (0..3). The centres in support are taken in grid
+ * order and dealt to SumLanes lanes (centre j to lane j mod SumLanes), each lane summed on its own and
+ * the lanes added in order at the end: the loops over lanes are straight-line code the compiler
+ * vectorises (and the function is compiled for AVX-512, AVX2 and baseline x86-64, chosen at run
+ * time). The summation order is the same for every `order`, so values agree bitwise between orders
+ * and with any thread count.
+ */
+void AccumulateLevelSums(
+  const CSRBFLevel& level, double gradientScale, const double x[3], int order, LevelSums& sums);
+
+constexpr int SumLanes = 8;
+
+} // namespace rv
+
+#endif
