@@ -478,6 +478,8 @@ int vtkCSRBFImplicitFitter::RequestData(
     [](const rv::CSRBFLevelReport& l) { return l.RelativeResidual; });
   AddLevelArray(fd, names::FitLevelConverged, fit.Levels,
     [](const rv::CSRBFLevelReport& l) { return l.Converged ? 1.0 : 0.0; });
+  AddLevelArray(fd, names::FitLevelAssemblySeconds, fit.Levels,
+    [](const rv::CSRBFLevelReport& l) { return l.AssemblySeconds; });
   AddLevelArray(fd, names::FitLevelSeconds, fit.Levels,
     [](const rv::CSRBFLevelReport& l) { return l.Seconds; });
   AddLevelArray(fd, names::FitLevelSupportRadius, fit.Levels,

@@ -33,7 +33,8 @@
  *
  * Output: a polydata holding the centres of all levels (see vtkCSRBFImplicitFunction for the arrays
  * that define F) plus field data reporting each level: FitLevelNumberOfCenters, FitLevelNumberOfNonZeros,
- * FitLevelIterations, FitLevelRelativeResidual, FitLevelConverged, FitLevelSeconds,
+ * FitLevelIterations, FitLevelRelativeResidual, FitLevelConverged, FitLevelSeconds (assembly and
+ * solve), FitLevelAssemblySeconds (of which matrix and right-hand side),
  * FitLevelSupportRadius (one tuple per level), and FitBoundingCube (origin, edge).
  * GetImplicitFunction() returns the fitted function, rebuilt from this output after every update.
  *

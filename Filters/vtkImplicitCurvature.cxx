@@ -197,6 +197,11 @@ int vtkImplicitCurvature::RequestData(
   params.MaximumDistance = this->MaximumProjectionDistance * D;
   params.SecondDerivatives = this->ComputeSecondDerivatives;
   params.UmbilicTolerance = 1e-9 / D;
+  // With analytic jets, a first Newton step within 10 tolerances takes the start's jet Taylor-shifted
+  // (rv::ProjectOntoSurface): one evaluation per vertex instead of two on a fitted mesh, with the
+  // derivative error of evaluating anywhere within the tolerance band (see the README for the
+  // measured effect). Finite-difference jets keep evaluating (their start is first order only).
+  params.TaylorRadius = (csrbf && csrbf->GetModel()) || differentiable ? 10.0 * params.Tolerance : 0.0;
 
   auto normals = MakeArray(names::Normals, 3, n);
   auto kmax = MakeArray(names::MaxCurvature, 1, n);

@@ -66,6 +66,7 @@ constexpr const char* FitLevelNonZeros = "FitLevelNumberOfNonZeros";
 constexpr const char* FitLevelIterations = "FitLevelIterations";
 constexpr const char* FitLevelResidual = "FitLevelRelativeResidual";
 constexpr const char* FitLevelSeconds = "FitLevelSeconds";
+constexpr const char* FitLevelAssemblySeconds = "FitLevelAssemblySeconds"; ///< part of FitLevelSeconds
 constexpr const char* FitLevelSupportRadius = "FitLevelSupportRadius";
 constexpr const char* FitLevelConverged = "FitLevelConverged";
 constexpr const char* FitBoundingCube = "FitBoundingCube"; ///< origin x, y, z and edge

@@ -323,7 +323,9 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
 
     SparseSymmetricMatrix A;
     std::vector<double> rhs;
+    const auto tAssemble = Clock::now();
     AssembleLevel(ctx, model, k, params.Regularization, partitioned ? &rows : nullptr, A, rhs);
+    report.AssemblySeconds = SecondsSince(tAssemble);
     report.NumberOfNonZeros = A.GetNumberOfNonZeros();
     report.MatrixBytes = A.GetMemorySize();
     if (ctx.Aborted())

@@ -70,7 +70,8 @@ struct CSRBFLevelReport
   int Iterations = 0;
   double RelativeResidual = 0.0;
   bool Converged = false;
-  double Seconds = 0.0;
+  double Seconds = 0.0;             ///< assembly and solve
+  double AssemblySeconds = 0.0;     ///< of which the matrix and the right-hand side -F_{k-1} - Q_k
   std::size_t MatrixBytes = 0;
 };
 

@@ -206,7 +206,7 @@ SurfacePoint EvaluateSurfacePoint(
   const int order = params.SecondDerivatives ? 4 : 3;
   Jet jet;
   p.Projection = ProjectOntoSurface(f, x, params.Tolerance, params.MaximumIterations,
-    params.MaximumStep, params.MaximumDistance, order, jet);
+    params.MaximumStep, params.MaximumDistance, order, jet, params.TaylorRadius);
   p.Curvature = ComputeCurvature(jet, params.SecondDerivatives, params.UmbilicTolerance);
   return p;
 }

@@ -57,6 +57,9 @@ struct SurfacePointParameters
   int MaximumIterations = 20;
   double MaximumStep = 0.0;       ///< clamp of one Newton step (<= 0: none)
   double MaximumDistance = 0.0;   ///< projections farther than this are failures (<= 0: none)
+  /// A first Newton step up to this long takes its jet by Taylor expansion (ProjectOntoSurface;
+  /// <= 0: always evaluate).
+  double TaylorRadius = 0.0;
   bool SecondDerivatives = false;
   double UmbilicTolerance = 0.0;
 };

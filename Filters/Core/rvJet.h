@@ -97,6 +97,15 @@ struct Jet
   void Unpack(int order, const double* in);
 };
 
+/**
+ * The jet at x + d from the jet at x (up to `order`, 1..4), by Taylor expansion truncated at the
+ * jet's order: F' = F + F_a d_a + F_ab d_a d_b / 2 + F_abc d_a d_b d_c / 6 + F_abcd d^4 / 24,
+ * F'_a = F_a + F_ab d_b + F_abc d_b d_c / 2 + F_abcd d^3 / 6, F'_ab = F_ab + F_abc d_c + F_abcd d^2 / 2,
+ * F'_abc = F_abc + F_abcd d_d, F'_abcd = F_abcd. Exact for polynomials of degree <= order; otherwise
+ * the k-th derivative is off by O(|d|^(order + 1 - k)) times the (order + 1)-th derivatives.
+ */
+void ShiftJet(const Jet& jet, const double d[3], int order, Jet& out);
+
 /// Index triples (a, b, c) of each Sym3 slot and quadruples of each Sym4 slot, for loops over slots.
 extern const std::array<std::array<int, 2>, 6> Sym2Indices;
 extern const std::array<std::array<int, 3>, 10> Sym3Indices;

@@ -13,12 +13,13 @@ ProjectionResult ProjectOntoSurface(const JetFunction& f, const double start[3],
 }
 
 ProjectionResult ProjectOntoSurface(const JetFunction& f, const double start[3], double tolerance,
-  int maxIterations, double maxStep, double maxDistance, int order, Jet& jet)
+  int maxIterations, double maxStep, double maxDistance, int order, Jet& jet, double taylorRadius)
 {
   ProjectionResult result;
   double x[3] = { start[0], start[1], start[2] };
-  int evaluatedOrder = 1;
-  f(x, 1, jet);
+  const bool taylor = taylorRadius > 0.0 && order >= 2;
+  int evaluatedOrder = taylor ? order : 1;
+  f(x, evaluatedOrder, jet);
   for (int it = 0; it <= maxIterations; ++it)
   {
     const double g2 = jet.Gradient[0] * jet.Gradient[0] + jet.Gradient[1] * jet.Gradient[1] +
@@ -43,11 +44,20 @@ ProjectionResult ProjectOntoSurface(const JetFunction& f, const double start[3],
     {
       scale *= maxStep / step;
     }
+    const double d[3] = { -scale * jet.Gradient[0], -scale * jet.Gradient[1],
+      -scale * jet.Gradient[2] };
     for (int a = 0; a < 3; ++a)
     {
-      x[a] -= scale * jet.Gradient[a];
+      x[a] += d[a];
     }
     result.Iterations = it + 1;
+    if (taylor && it == 0 && std::abs(scale) * gNorm <= taylorRadius)
+    {
+      Jet shifted;
+      ShiftJet(jet, d, order, shifted);
+      jet = shifted;
+      continue;
+    }
     f(x, order, jet);
     evaluatedOrder = order;
   }

@@ -34,9 +34,18 @@ ProjectionResult ProjectOntoSurface(const JetFunction& f, const double start[3],
  * As above, and also returns in `jet` the derivatives up to `order` at the final point. The start is
  * evaluated to first order only; every later iterate to `order`, so the jet the caller needs is the one
  * that confirmed convergence (one evaluation fewer than projecting first and evaluating after).
+ *
+ * With taylorRadius > 0 (and order >= 2) the start is evaluated to `order` instead, and a first Newton
+ * step no longer than taylorRadius takes the jet at its end from the start's by Taylor expansion
+ * (ShiftJet) instead of evaluating F again. A start already within the tolerance, or one such short
+ * step away, then costs one evaluation instead of two. The shifted k-th derivatives are off by
+ * O(step^(order + 1 - k)) times F's (order + 1)-th derivatives: with taylorRadius a small multiple of
+ * the tolerance, the same order as evaluating anywhere within the tolerance of the surface, which
+ * Newton's stopping rule already allows. Later steps evaluate F.
  */
 ProjectionResult ProjectOntoSurface(const JetFunction& f, const double start[3], double tolerance,
-  int maxIterations, double maxStep, double maxDistance, int order, Jet& jet);
+  int maxIterations, double maxStep, double maxDistance, int order, Jet& jet,
+  double taylorRadius = 0.0);
 
 } // namespace rv
 

@@ -6,10 +6,42 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
+#include <utility>
 #include <vector>
 
 namespace rv
 {
+
+/**
+ * An allocator whose value-less construction leaves elements uninitialised: resize() of a vector of
+ * hundreds of millions of matrix entries that are written right after costs no memset (measured 6 %
+ * of the fit at 5e5 vertices, plus the page faults of touching the memory twice).
+ */
+template <typename T>
+struct UninitializedAllocator : std::allocator<T>
+{
+  template <typename U>
+  struct rebind
+  {
+    using other = UninitializedAllocator<U>;
+  };
+  UninitializedAllocator() = default;
+  template <typename U>
+  UninitializedAllocator(const UninitializedAllocator<U>&) noexcept
+  {
+  }
+  template <typename U>
+  void construct(U* p) noexcept
+  {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <typename U, typename... Args>
+  void construct(U* p, Args&&... args)
+  {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
 
 /**
  * A symmetric matrix stored as full CSR rows (both triangles), so rows are independent for threaded
@@ -20,8 +52,8 @@ namespace rv
 struct SparseSymmetricMatrix
 {
   std::vector<std::uint64_t> RowStart; ///< size rows + 1
-  std::vector<std::uint32_t> Columns;
-  std::vector<float> Values;
+  std::vector<std::uint32_t, UninitializedAllocator<std::uint32_t>> Columns;
+  std::vector<float, UninitializedAllocator<float>> Values;
   std::vector<double> Diagonal; ///< A_jj, for the Jacobi preconditioner
 
   std::size_t GetNumberOfRows() const { return this->Diagonal.size(); }

@@ -348,3 +348,54 @@ TEST(CurvatureTest, FiniteDifferenceJetApproximatesTheAnalyticJet)
   for (int i = 0; i < 15; ++i)
     EXPECT_NEAR(fd.Fourth[i], exact.Fourth[i], 1e-4);
 }
+
+// The Taylor-shifted first Newton step (SurfacePointParameters::TaylorRadius) against evaluating at
+// the projected point, from starts within 10 tolerances of the Fig. 5 and the asymmetric surface
+// (non-zero 3rd and 4th derivatives, so the shift is not exact).
+TEST(CurvatureTest, TaylorShiftedStepMatchesEvaluatingAtTheProjection)
+{
+  const rv::Polynomial surfaces[2] = { rv::Polynomial::DodecahedronLike(), Asymmetric() };
+  for (int s = 0; s < 2; ++s)
+  {
+    const rv::Polynomial& p = surfaces[s];
+    rv::SurfacePointParameters exact;
+    exact.Tolerance = 1e-4 * 2.0 / (20.0 * std::sqrt(3.0)); // the filter's default for a unit-ish box
+    exact.SecondDerivatives = true;
+    rv::SurfacePointParameters shifted = exact;
+    shifted.TaylorRadius = 10.0 * exact.Tolerance;
+    std::mt19937 rng(5 + s);
+    std::uniform_real_distribution<double> offset(-8.0, 8.0);
+    double worstK = 0.0, worstE = 0.0, worstDE = 0.0;
+    int compared = 0;
+    for (const auto& x : SurfacePoints(p, 150, 31 + s))
+    {
+      // Start off the surface along the normal by up to 8 tolerances.
+      rv::Jet j;
+      p.EvaluateJet(x.data(), 1, j);
+      const double g = std::sqrt(Dot(j.Gradient.data(), j.Gradient.data()));
+      const double t = offset(rng) * exact.Tolerance;
+      const double start[3] = { x[0] + t * j.Gradient[0] / g, x[1] + t * j.Gradient[1] / g,
+        x[2] + t * j.Gradient[2] / g };
+      const rv::SurfacePoint a = rv::EvaluateSurfacePoint(Eval(p), start, exact);
+      const rv::SurfacePoint b = rv::EvaluateSurfacePoint(Eval(p), start, shifted);
+      ASSERT_TRUE(a.Projection.Converged && b.Projection.Converged);
+      const rv::SurfaceCurvature &ca = a.Curvature, &cb = b.Curvature;
+      if (ca.KMax - ca.KMin < 0.05 * (std::abs(ca.KMax) + std::abs(ca.KMin)))
+        continue; // near umbilics the directions, hence e, are unstable
+      const double k = std::abs(ca.KMax) + std::abs(ca.KMin);
+      worstK = std::max({ worstK, std::abs(ca.KMax - cb.KMax) / k, std::abs(ca.KMin - cb.KMin) / k });
+      const double e = std::abs(ca.EMax) + std::abs(ca.EMin) + k;
+      worstE = std::max({ worstE, std::abs(ca.EMax - cb.EMax) / e, std::abs(ca.EMin - cb.EMin) / e });
+      const double de = std::abs(ca.DEMax) + std::abs(ca.DEMin) + k;
+      worstDE =
+        std::max({ worstDE, std::abs(ca.DEMax - cb.DEMax) / de, std::abs(ca.DEMin - cb.DEMin) / de });
+      ++compared;
+    }
+    std::cout << "surface " << s << ": " << compared << " points, worst relative difference k "
+              << worstK << ", e " << worstE << ", de/dt " << worstDE << "\n";
+    EXPECT_GT(compared, 100);
+    EXPECT_LT(worstK, 1e-5);
+    EXPECT_LT(worstE, 1e-4);
+    EXPECT_LT(worstDE, 1e-3);
+  }
+}

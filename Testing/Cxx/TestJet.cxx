@@ -58,3 +58,38 @@ TEST(JetTest, PackUnpackRoundTrip)
   EXPECT_EQ(k.Q(2, 2, 2, 2), 35.0);
   EXPECT_EQ(k.T(0, 1, 2), j.T(2, 1, 0));
 }
+
+#include "rvPolynomial.h"
+
+#include <random>
+
+// ShiftJet is Taylor's formula: exact for a polynomial of degree <= the jet's order.
+TEST(JetTest, ShiftJetIsExactForPolynomialsOfTheJetsDegree)
+{
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int order = 1; order <= 4; ++order)
+  {
+    rv::Polynomial p;
+    for (int i = 0; i <= order; ++i)
+      for (int j = 0; i + j <= order; ++j)
+        for (int k = 0; i + j + k <= order; ++k)
+          p.AddTerm(u(rng), i, j, k);
+    const double x[3] = { 0.3, -0.2, 0.5 };
+    const double d[3] = { 0.07, 0.11, -0.05 };
+    const double y[3] = { x[0] + d[0], x[1] + d[1], x[2] + d[2] };
+    rv::Jet at, shifted, exact;
+    p.EvaluateJet(x, order, at);
+    rv::ShiftJet(at, d, order, shifted);
+    p.EvaluateJet(y, order, exact);
+    EXPECT_NEAR(shifted.Value, exact.Value, 1e-13) << "order " << order;
+    for (int a = 0; a < 3; ++a)
+      EXPECT_NEAR(shifted.Gradient[a], exact.Gradient[a], 1e-13) << "order " << order;
+    for (int i = 0; order >= 2 && i < 6; ++i)
+      EXPECT_NEAR(shifted.Hessian[i], exact.Hessian[i], 1e-12) << "order " << order;
+    for (int i = 0; order >= 3 && i < 10; ++i)
+      EXPECT_NEAR(shifted.Third[i], exact.Third[i], 1e-12) << "order " << order;
+    for (int i = 0; order >= 4 && i < 15; ++i)
+      EXPECT_NEAR(shifted.Fourth[i], exact.Fourth[i], 1e-12) << "order " << order;
+  }
+}
