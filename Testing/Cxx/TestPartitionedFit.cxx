@@ -62,6 +62,45 @@ private:
   int Count, Arrived = 0, Generation = 0;
 };
 
+/// An ellipsoid mesh's vertices and area-weighted normals.
+void OrientedEllipsoid(int subdivisions, std::vector<double>& points, std::vector<double>& normals)
+{
+  auto mesh = rvtest::MakeEllipsoid(1.0, 0.7, 0.5, subdivisions);
+  points = vtkRidgeValleyMesh::GetPoints(mesh);
+  const std::vector<std::int64_t> triangles = vtkRidgeValleyMesh::ExtractTriangles(mesh);
+  std::vector<unsigned char> valid;
+  rv::ComputeAreaWeightedNormals(points.data(), points.size() / 3, triangles, normals, valid);
+}
+
+/// The fits of all pieces of `owner`, run concurrently (one thread per piece, as ranks would).
+std::vector<rv::CSRBFFitResult> FitPieces(const std::vector<double>& points,
+  const std::vector<double>& normals, const std::vector<int>& owner, int pieces, double haloFactor)
+{
+  std::vector<rv::CSRBFFitResult> fits(pieces);
+  ThreadAllGather gather(pieces);
+  std::vector<std::thread> threads;
+  for (int p = 0; p < pieces; ++p)
+  {
+    threads.emplace_back(
+      [&, p]()
+      {
+        rv::CSRBFPartition partition;
+        partition.Owner = owner.data();
+        partition.Piece = p;
+        partition.NumberOfPieces = pieces;
+        partition.HaloFactor = haloFactor;
+        partition.AllGather = [&gather, p](const std::vector<double>& own) { return gather(p, own); };
+        fits[p] = rv::FitCSRBF(points.data(), normals.data(), points.size() / 3,
+          rv::CSRBFFitParameters(), rv::ExecutionContext(), &partition);
+      });
+  }
+  for (auto& t : threads)
+  {
+    t.join();
+  }
+  return fits;
+}
+
 /**
  * Fits `pieces` pieces concurrently (owner of a point = the slab of x it lies in) with the given halo
  * and compares each piece's own part of F with the serial fit.
@@ -83,28 +122,7 @@ PieceComparison ComparePieces(const std::vector<double>& points, const std::vect
     const double f = (points[3 * i] - lo) / (hi - lo);
     owner[i] = pieces == 2 ? (f < 0.43 ? 0 : 1) : (f < 0.37 ? 0 : (f < 0.71 ? 1 : 2));
   }
-  std::vector<rv::CSRBFFitResult> fits(pieces);
-  ThreadAllGather gather(pieces);
-  std::vector<std::thread> threads;
-  for (int p = 0; p < pieces; ++p)
-  {
-    threads.emplace_back(
-      [&, p]()
-      {
-        rv::CSRBFPartition partition;
-        partition.Owner = owner.data();
-        partition.Piece = p;
-        partition.NumberOfPieces = pieces;
-        partition.HaloFactor = haloFactor;
-        partition.AllGather = [&gather, p](const std::vector<double>& own) { return gather(p, own); };
-        fits[p] = rv::FitCSRBF(points.data(), normals.data(), n, rv::CSRBFFitParameters(),
-          rv::ExecutionContext(), &partition);
-      });
-  }
-  for (auto& t : threads)
-  {
-    t.join();
-  }
+  const std::vector<rv::CSRBFFitResult> fits = FitPieces(points, normals, owner, pieces, haloFactor);
   PieceComparison out;
   for (int p = 0; p < pieces; ++p)
   {
@@ -145,12 +163,8 @@ PieceComparison ComparePieces(const std::vector<double>& points, const std::vect
 
 TEST_F(PartitionedFitTest, PiecesWithAHaloReproduceTheSerialFit)
 {
-  auto mesh = rvtest::MakeEllipsoid(1.0, 0.7, 0.5, 5); // 10,242 vertices
-  const std::vector<double> points = vtkRidgeValleyMesh::GetPoints(mesh);
-  const std::vector<std::int64_t> triangles = vtkRidgeValleyMesh::ExtractTriangles(mesh);
-  std::vector<double> normals;
-  std::vector<unsigned char> valid;
-  rv::ComputeAreaWeightedNormals(points.data(), points.size() / 3, triangles, normals, valid);
+  std::vector<double> points, normals;
+  OrientedEllipsoid(5, points, normals); // 10,242 vertices
   const std::size_t n = points.size() / 3;
   const rv::CSRBFFitResult serial =
     rv::FitCSRBF(points.data(), normals.data(), n, rv::CSRBFFitParameters(), rv::ExecutionContext());
@@ -182,36 +196,12 @@ TEST_F(PartitionedFitTest, PiecesWithAHaloReproduceTheSerialFit)
 
 TEST_F(PartitionedFitTest, APieceWithoutPointsSolvesNothingAndGetsTheWholeFit)
 {
-  auto mesh = rvtest::MakeEllipsoid(1.0, 0.7, 0.5, 3);
-  const std::vector<double> points = vtkRidgeValleyMesh::GetPoints(mesh);
-  const std::vector<std::int64_t> triangles = vtkRidgeValleyMesh::ExtractTriangles(mesh);
-  std::vector<double> normals;
-  std::vector<unsigned char> valid;
-  rv::ComputeAreaWeightedNormals(points.data(), points.size() / 3, triangles, normals, valid);
+  std::vector<double> points, normals;
+  OrientedEllipsoid(3, points, normals);
   const std::size_t n = points.size() / 3;
   // Piece 1 owns no point: it solves nothing, and still ends with piece 0's complete model.
-  std::vector<int> owner(n, 0);
-  ThreadAllGather gather(2);
-  std::vector<rv::CSRBFFitResult> fits(2);
-  std::vector<std::thread> threads;
-  for (int p = 0; p < 2; ++p)
-  {
-    threads.emplace_back(
-      [&, p]()
-      {
-        rv::CSRBFPartition partition;
-        partition.Owner = owner.data();
-        partition.Piece = p;
-        partition.NumberOfPieces = 2;
-        partition.AllGather = [&gather, p](const std::vector<double>& own) { return gather(p, own); };
-        fits[p] = rv::FitCSRBF(points.data(), normals.data(), n, rv::CSRBFFitParameters(),
-          rv::ExecutionContext(), &partition);
-      });
-  }
-  for (auto& t : threads)
-  {
-    t.join();
-  }
+  const std::vector<rv::CSRBFFitResult> fits =
+    FitPieces(points, normals, std::vector<int>(n, 0), 2, rv::CSRBFPartition().HaloFactor);
   ASSERT_TRUE(fits[1].Success) << fits[1].Error;
   const rv::CSRBFFitResult serial =
     rv::FitCSRBF(points.data(), normals.data(), n, rv::CSRBFFitParameters(), rv::ExecutionContext());

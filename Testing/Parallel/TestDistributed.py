@@ -52,11 +52,15 @@ result = sm.Fetch(lines)
 print(f"{ranks} rank(s): {result.GetNumberOfCells()} polylines, {result.GetNumberOfPoints()} points "
       f"in {seconds:.1f} s")
 
-if args.write_reference:
+def write(data, path):
     w = vtkXMLPolyDataWriter()
-    w.SetFileName(args.write_reference)
-    w.SetInputData(result)
+    w.SetFileName(path)
+    w.SetInputData(data)
     w.Write()
+
+
+if args.write_reference:
+    write(result, args.write_reference)
     print("reference written")
     sys.exit(0)
 
@@ -131,10 +135,7 @@ check(top > 0 and worst < 0.01,
       f"max relative difference {worst:.2e}")
 
 if args.output:
-    w = vtkXMLPolyDataWriter()
-    w.SetFileName(args.output)
-    w.SetInputData(result)
-    w.Write()
+    write(result, args.output)
 if args.server:
     Disconnect()  # noqa: F405
 if failures:
