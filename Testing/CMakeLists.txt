@@ -70,6 +70,14 @@ if(RIDGEVALLEY_WRAP_PYTHON AND RIDGEVALLEY_PVPYTHON AND RIDGEVALLEY_PVBATCH AND 
         PASS_REGULAR_EXPRESSION "distributed test OK" FAIL_REGULAR_EXPRESSION "ERROR|Traceback|FAIL")
     endforeach()
   endforeach()
+  # The four stage proxies one after the other, each distributed (fit output per rank -> curvature).
+  add_test(NAME Distributed.MPI2Stages.fig5
+    COMMAND "${RIDGEVALLEY_MPIEXEC}" --oversubscribe -np 2 "${RIDGEVALLEY_PVBATCH}"
+            "${distributed_script}" "$<TARGET_FILE:RidgeValley>" "${PROJECT_SOURCE_DIR}/Data/fig5-10k.ply"
+            --reference "${CMAKE_CURRENT_BINARY_DIR}/distributed-reference-fig5.vtp" --stages)
+  set_tests_properties(Distributed.MPI2Stages.fig5 PROPERTIES TIMEOUT 600 PROCESSORS 2
+    FIXTURES_REQUIRED dist_fig5 ENVIRONMENT "${distributed_env}"
+    PASS_REGULAR_EXPRESSION "distributed test OK" FAIL_REGULAR_EXPRESSION "ERROR|Traceback|FAIL")
   if(RIDGEVALLEY_PVSERVER)
     add_test(NAME Distributed.ClientServer.fig5
       COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/Parallel/run-pvserver-test.sh" "${RIDGEVALLEY_MPIEXEC}"

@@ -7,11 +7,12 @@ Distributed run and comparison (N ranks):
 Client/server (a pvserver running under MPI, this script as the client):
     pvpython TestDistributed.py PLUGIN MESH.ply --reference REF.vtp --server localhost:PORT
 
-The distributed pipeline is reader (OpenDataFile) -> RedistributeDataSet -> RidgeValleyLines (all defaults, as a
-ParaView user would apply them). Checks: the mesh really is split (every rank holds cells), ridges and
-valleys agree with the serial ones (precision and recall within 0.5 % of the diagonal), the same number
-of polylines, connected lines and dangling line ends (a seam at a piece border would add ends), no
-duplicated points, and whole-line strengths (the strongest lines' T) equal to the serial ones.
+The distributed pipeline is reader (OpenDataFile) -> RedistributeDataSet -> RidgeValleyLines (all
+defaults, as a ParaView user would apply them), or with --stages the four stage proxies. Checks: the
+mesh really is split (every rank holds cells), ridges and valleys agree with the serial ones
+(precision and recall within 0.5 % of the diagonal), the same number of polylines, connected lines
+and dangling line ends (a seam at a piece border would add ends), no duplicated points, and
+whole-line strengths (the strongest lines' T) equal to the serial ones.
 """
 import argparse
 import sys
@@ -30,6 +31,9 @@ parser.add_argument("--write-reference")
 parser.add_argument("--reference")
 parser.add_argument("--output")
 parser.add_argument("--server", help="host:port of a pvserver to connect to")
+parser.add_argument("--stages", action="store_true",
+                    help="the four stage proxies (fit -> curvature -> extractor -> strength) "
+                         "instead of RidgeValleyLines")
 parser.add_argument("--tolerance", type=float, default=0.005, help="fraction of the diagonal")
 args = parser.parse_args()
 
@@ -45,7 +49,12 @@ else:
 reader = OpenDataFile(args.mesh)  # noqa: F405 (ParaView picks the reader: PLY, OBJ, STL, VTP)
 source = RedistributeDataSet(Input=reader) if ranks > 1 else reader
 t0 = time.time()
-lines = RidgeValleyLines(Input=source)  # noqa: F821 (from the plugin)
+if args.stages:  # the proxies from the plugin, with their defaults (those of RidgeValleyLines)
+    fit = CSRBFImplicitFitter(Input=source)  # noqa: F821
+    curvature = ImplicitCurvature(Input=source, Fit=fit)  # noqa: F821
+    lines = RidgeStrengthFilter(Input=RidgeValleyExtractor(Input=curvature))  # noqa: F821
+else:
+    lines = RidgeValleyLines(Input=source)  # noqa: F821
 lines.UpdatePipeline()
 seconds = time.time() - t0
 result = sm.Fetch(lines)
