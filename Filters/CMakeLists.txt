@@ -21,6 +21,7 @@ set(core_sources
   Core/rvJet.cxx
   Core/rvLevelSums.cxx
   Core/rvLineComparison.cxx
+  Core/rvMeshEdges.cxx
   Core/rvMeshNormals.cxx
   Core/rvPointHierarchy.cxx
   Core/rvPolynomial.cxx
@@ -38,6 +39,7 @@ set(core_headers
   Core/rvJet.h
   Core/rvLevelSums.h
   Core/rvLineComparison.h
+  Core/rvMeshEdges.h
   Core/rvMeshNormals.h
   Core/rvPointHierarchy.h
   Core/rvPolynomial.h

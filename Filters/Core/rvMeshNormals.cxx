@@ -1,5 +1,7 @@
 #include "rvMeshNormals.h"
 
+#include "rvMeshEdges.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -69,41 +71,41 @@ void ComputeAreaWeightedNormals(const double* points, std::size_t numPoints,
 std::size_t OrientConsistently(std::vector<std::int64_t>& triangles)
 {
   const std::size_t nt = triangles.size() / 3;
-  // Half-edges (a, b) of every triangle, sorted by undirected edge to find neighbours.
-  struct HalfEdge
+  std::int64_t maxId = -1;
+  for (std::int64_t v : triangles)
   {
-    std::int64_t Lo, Hi;
-    std::size_t Triangle;
-    bool Forward; // traversed Lo -> Hi
-  };
-  std::vector<HalfEdge> half;
-  half.reserve(3 * nt);
-  for (std::size_t t = 0; t < nt; ++t)
+    maxId = std::max(maxId, v);
+  }
+  const MeshEdges edges =
+    BuildEdges(triangles.data(), nt, static_cast<std::size_t>(maxId + 1));
+  // The two triangle corners (slots 3 t + q) of every manifold edge.
+  const std::size_t ne = edges.A.size();
+  std::vector<std::int64_t> slotsOfEdge(2 * ne, -1);
+  for (std::size_t slot = 0; slot < 3 * nt; ++slot)
   {
-    for (int q = 0; q < 3; ++q)
+    const std::int64_t e = edges.TriangleEdges[slot];
+    if (edges.TriangleCount[e] == 2)
     {
-      const std::int64_t a = triangles[3 * t + q], b = triangles[3 * t + (q + 1) % 3];
-      half.push_back({ std::min(a, b), std::max(a, b), t, a < b });
+      slotsOfEdge[2 * e + (slotsOfEdge[2 * e] < 0 ? 0 : 1)] = static_cast<std::int64_t>(slot);
     }
   }
-  std::sort(half.begin(), half.end(), [](const HalfEdge& x, const HalfEdge& y)
-    { return x.Lo != y.Lo ? x.Lo < y.Lo : (x.Hi != y.Hi ? x.Hi < y.Hi : x.Triangle < y.Triangle); });
-  // Manifold neighbours: (triangle, neighbour, same direction on the shared edge?).
-  std::vector<std::vector<std::pair<std::size_t, bool>>> neighbours(nt);
-  for (std::size_t i = 0; i < half.size();)
+  // Manifold neighbour across each corner edge (-1: none), and whether both triangles traverse the
+  // shared edge in the same direction (an inconsistent pair).
+  auto forward = [&triangles](std::size_t slot)
+  { return triangles[slot] < triangles[slot - slot % 3 + (slot % 3 + 1) % 3]; };
+  std::vector<std::int64_t> neighbour(3 * nt, -1);
+  std::vector<unsigned char> sameDirection(3 * nt, 0);
+  for (std::size_t e = 0; e < ne; ++e)
   {
-    std::size_t j = i + 1;
-    while (j < half.size() && half[j].Lo == half[i].Lo && half[j].Hi == half[i].Hi)
+    const std::int64_t s0 = slotsOfEdge[2 * e], s1 = slotsOfEdge[2 * e + 1];
+    if (s0 < 0 || s1 < 0)
     {
-      ++j;
+      continue;
     }
-    if (j - i == 2)
-    {
-      const bool same = half[i].Forward == half[i + 1].Forward; // inconsistent pair
-      neighbours[half[i].Triangle].push_back({ half[i + 1].Triangle, same });
-      neighbours[half[i + 1].Triangle].push_back({ half[i].Triangle, same });
-    }
-    i = j;
+    const bool same = forward(s0) == forward(s1);
+    neighbour[s0] = s1 / 3;
+    neighbour[s1] = s0 / 3;
+    sameDirection[s0] = sameDirection[s1] = same ? 1 : 0;
   }
   std::vector<signed char> flip(nt, -1); // -1 unvisited, 0 keep, 1 flip
   std::size_t flipped = 0;
@@ -121,12 +123,13 @@ std::size_t OrientConsistently(std::vector<std::int64_t>& triangles)
     {
       const std::size_t t = queue[head];
       component.push_back(t);
-      for (const auto& nb : neighbours[t])
+      for (std::size_t slot = 3 * t; slot < 3 * t + 3; ++slot)
       {
-        if (flip[nb.first] < 0)
+        const std::int64_t nb = neighbour[slot];
+        if (nb >= 0 && flip[nb] < 0)
         {
-          flip[nb.first] = static_cast<signed char>(flip[t] ^ (nb.second ? 1 : 0));
-          queue.push_back(nb.first);
+          flip[nb] = static_cast<signed char>(flip[t] ^ sameDirection[slot]);
+          queue.push_back(static_cast<std::size_t>(nb));
         }
       }
     }

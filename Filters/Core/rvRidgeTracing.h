@@ -4,6 +4,7 @@
 #define rvRidgeTracing_h
 
 #include "rvExecution.h"
+#include "rvMeshEdges.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -13,18 +14,6 @@
 
 namespace rv
 {
-
-/// Unique undirected edges of a triangle mesh, and for each triangle its three edge ids (edge q of
-/// triangle t joins corners q and (q + 1) % 3). Edges are ordered by (A, B).
-struct MeshEdges
-{
-  std::vector<std::int64_t> A, B;           ///< end points, A < B
-  std::vector<std::int64_t> TriangleEdges;  ///< 3 per triangle
-  std::vector<std::uint32_t> TriangleCount; ///< number of triangles per edge
-};
-
-/// The edges of triangles with vertex ids in [0, numPoints), in linear time.
-MeshEdges BuildEdges(const std::int64_t* triangles, std::size_t numTriangles, std::size_t numPoints);
 
 /// Per-vertex input (arrays of NumberOfPoints entries; directions and points 3 per vertex).
 struct RidgeInput

@@ -1,0 +1,26 @@
+// RidgeValley numerical core (no VTK): the edges of a triangle mesh and the triangles around them.
+#ifndef rvMeshEdges_h
+#define rvMeshEdges_h
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace rv
+{
+
+/// Unique undirected edges of a triangle mesh, and for each triangle its three edge ids (edge q of
+/// triangle t joins corners q and (q + 1) % 3). Edges are ordered by (A, B).
+struct MeshEdges
+{
+  std::vector<std::int64_t> A, B;           ///< end points, A < B
+  std::vector<std::int64_t> TriangleEdges;  ///< 3 per triangle
+  std::vector<std::uint32_t> TriangleCount; ///< number of triangles per edge
+};
+
+/// The edges of triangles with vertex ids in [0, numPoints), in linear time (a counting sort).
+MeshEdges BuildEdges(const std::int64_t* triangles, std::size_t numTriangles, std::size_t numPoints);
+
+} // namespace rv
+
+#endif
