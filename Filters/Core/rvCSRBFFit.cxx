@@ -27,7 +27,8 @@ double SecondsSince(Clock::time_point t0)
  * the matrix itself; rows are independent, so threads write disjoint ranges.
  */
 void AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, double rho,
-  const std::vector<std::size_t>* rows, SparseSymmetricMatrix& A, std::vector<double>& rhs)
+  const std::vector<std::size_t>* rows, const double* previousSums, SparseSymmetricMatrix& A,
+  std::vector<double>& rhs)
 {
   const CSRBFLevel& level = model.Levels[k];
   const std::size_t n = rows ? rows->size() : level.GetNumberOfCenters();
@@ -118,7 +119,10 @@ void AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, 
             }
           });
         // F_{k-1}: levels 1..k-1 only (this level's coefficients are still zero, but its g_i are not).
-        const double previous = k == 0 ? model.BaseValue : model.EvaluateValue(x, k);
+        // (previousSums[j]: the same sum of levels 1..k-1, kept up to date by the caller)
+        const double previous = k == 0 ? model.BaseValue
+                                       : (previousSums ? previousSums[j] + model.BaseValue
+                                                       : model.EvaluateValue(x, k));
         rhs[s] = -previous - blend / (density + model.BlendFloor);
       }
     });
@@ -262,6 +266,11 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
     representatives[k] = inputIds;
   }
   const bool partitioned = partition && partition->Owner && partition->AllGather;
+  // Serial fits keep sum_{l<k} O_l at every input point, adding each level once it is solved: every
+  // level's centres are input points, so the right-hand sides need no evaluation of the coarser
+  // levels (bitwise the same sums as EvaluateValue, added in the same order). A piece of a
+  // partitioned fit evaluates instead, at its rows only.
+  std::vector<double> sumAtPoint(partitioned ? 0 : n, 0.0);
   std::vector<double> ownPoints; // a piece's points: it needs every level near them
   for (std::size_t i = 0; partitioned && i < n; ++i)
   {
@@ -317,6 +326,15 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
       result.CenterOwner.push_back(owner);
       result.CenterInPiece.push_back(std::move(inPiece));
     }
+    std::vector<double> previousAtCenter;
+    if (!partitioned && k > 0)
+    {
+      previousAtCenter.resize(order.size());
+      for (std::size_t j = 0; j < order.size(); ++j)
+      {
+        previousAtCenter[j] = sumAtPoint[representatives[k][order[j]]];
+      }
+    }
     representatives[k].clear();
     representatives[k].shrink_to_fit();
     report.SolvedCenters = partitioned ? rows.size() : report.NumberOfCenters;
@@ -324,7 +342,9 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
     SparseSymmetricMatrix A;
     std::vector<double> rhs;
     const auto tAssemble = Clock::now();
-    AssembleLevel(ctx, model, k, params.Regularization, partitioned ? &rows : nullptr, A, rhs);
+    AssembleLevel(ctx, model, k, params.Regularization, partitioned ? &rows : nullptr,
+      previousAtCenter.empty() ? nullptr : previousAtCenter.data(), A, rhs);
+    previousAtCenter = std::vector<double>();
     report.AssemblySeconds = SecondsSince(tAssemble);
     report.NumberOfNonZeros = A.GetNumberOfNonZeros();
     report.MatrixBytes = A.GetMemorySize();
@@ -382,6 +402,17 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
       {
         coefficients[j] = all[next[owner[j]]++];
       }
+    }
+    if (!partitioned && k + 1 < numLevels)
+    {
+      ctx.For(0, n, 256,
+        [&](std::size_t i0, std::size_t i1)
+        {
+          for (std::size_t i = i0; i < i1; ++i)
+          {
+            sumAtPoint[i] += model.EvaluateLevelValue(k, points + 3 * i);
+          }
+        });
     }
     report.Iterations = cg.Iterations;
     report.RelativeResidual = cg.RelativeResidual;

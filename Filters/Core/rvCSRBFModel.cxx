@@ -46,11 +46,16 @@ double CSRBFModel::EvaluateValue(const double x[3], int numLevels) const
   double value = 0.0;
   for (int k = 0; k < numLevels; ++k)
   {
-    LevelSums sums;
-    AccumulateLevelSums(this->Levels[k], this->GradientScale, x, 0, sums);
-    value += sums.V[0] * (1.0 / (sums.V[1] + this->BlendFloor)) + sums.V[2];
+    value += this->EvaluateLevelValue(k, x);
   }
   return value + this->BaseValue;
+}
+
+double CSRBFModel::EvaluateLevelValue(int k, const double x[3]) const
+{
+  LevelSums sums;
+  AccumulateLevelSums(this->Levels[k], this->GradientScale, x, 0, sums);
+  return sums.V[0] * (1.0 / (sums.V[1] + this->BlendFloor)) + sums.V[2];
 }
 
 namespace

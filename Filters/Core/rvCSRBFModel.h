@@ -78,6 +78,9 @@ public:
   /// F_numLevels(x) (numLevels <= 0: all levels).
   double EvaluateValue(const double x[3], int numLevels = 0) const;
 
+  /// O_k(x) alone (k 0-based); EvaluateValue is BaseValue plus these, summed from k = 0 up.
+  double EvaluateLevelValue(int k, const double x[3]) const;
+
   /// Value and derivatives up to `order` (0..4) of F_numLevels at x.
   void EvaluateJet(const double x[3], int order, Jet& jet, int numLevels = 0) const;
 
