@@ -172,30 +172,23 @@ rv::CSRBFModel PieceOfModel(const rv::CSRBFFitResult& fit, int rank, std::vector
   for (int k = 0; k < fit.Model.GetNumberOfLevels(); ++k)
   {
     const rv::CSRBFLevel& level = fit.Model.Levels[k];
-    std::vector<double> centers, normals, coefficients;
-    for (std::size_t j = 0; j < level.GetNumberOfCenters(); ++j)
-    {
-      if (!fit.CenterInPiece[k][j])
-      {
-        continue;
-      }
-      centers.insert(centers.end(), &level.Centers[3 * j], &level.Centers[3 * j] + 3);
-      normals.insert(normals.end(), &level.Normals[3 * j], &level.Normals[3 * j] + 3);
-      coefficients.push_back(level.Coefficients[j]);
-    }
-    const std::vector<std::size_t> order = piece.AddLevel(level.SupportRadius, centers, normals);
-    std::vector<std::size_t> inPiece;
+    std::vector<double> centers, normals;
+    std::vector<std::size_t> inPiece; // the level's centre of each kept one
     for (std::size_t j = 0; j < level.GetNumberOfCenters(); ++j)
     {
       if (fit.CenterInPiece[k][j])
       {
+        centers.insert(centers.end(), &level.Centers[3 * j], &level.Centers[3 * j] + 3);
+        normals.insert(normals.end(), &level.Normals[3 * j], &level.Normals[3 * j] + 3);
         inPiece.push_back(j);
       }
     }
+    const std::vector<std::size_t> order = piece.AddLevel(level.SupportRadius, centers, normals);
     for (std::size_t j = 0; j < order.size(); ++j)
     {
-      piece.Levels[k].Coefficients[j] = coefficients[order[j]];
-      duplicate.push_back(fit.CenterOwner[k][inPiece[order[j]]] != rank ? 1 : 0);
+      const std::size_t c = inPiece[order[j]];
+      piece.Levels[k].Coefficients[j] = level.Coefficients[c];
+      duplicate.push_back(fit.CenterOwner[k][c] != rank ? 1 : 0);
     }
   }
   return piece;

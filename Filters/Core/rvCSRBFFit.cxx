@@ -232,7 +232,6 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
     }
   }
   // The input level's support radius (see CSRBFFitParameters).
-  std::vector<std::size_t> inputIds;
   double inputSupport = 0.0;
   if (!capped)
   {
@@ -246,24 +245,14 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
         k > 0 ? params.SupportFactor * std::sqrt(3.0) * cube.CellSize(k) : inputSupport;
       inputSupport = std::min(params.FinestSupportFactor * result.PointSpacing, 0.9 * coarser);
     }
-    inputIds.resize(n);
+    levels[k].Points.assign(points, points + 3 * n);
+    levels[k].Normals.assign(normals, normals + 3 * n);
+    totalWork += static_cast<double>(n);
+    representatives[k].resize(n); // the input points themselves
     for (std::size_t i = 0; i < n; ++i)
     {
-      inputIds[i] = i;
+      representatives[k][i] = i;
     }
-    OrientedPoints& level = levels[k];
-    level.Points.resize(3 * inputIds.size());
-    level.Normals.resize(3 * inputIds.size());
-    for (std::size_t j = 0; j < inputIds.size(); ++j)
-    {
-      for (int a = 0; a < 3; ++a)
-      {
-        level.Points[3 * j + a] = points[3 * inputIds[j] + a];
-        level.Normals[3 * j + a] = normals[3 * inputIds[j] + a];
-      }
-    }
-    totalWork += static_cast<double>(inputIds.size());
-    representatives[k] = inputIds;
   }
   const bool partitioned = partition && partition->Owner && partition->AllGather;
   // Serial fits keep sum_{l<k} O_l at every input point, adding each level once it is solved: every
@@ -297,11 +286,7 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
       model.AddLevel(report.SupportRadius, levels[k].Points, levels[k].Normals);
     if (report.InputPoints)
     {
-      result.FinestPointIds.resize(order.size());
-      for (std::size_t j = 0; j < order.size(); ++j)
-      {
-        result.FinestPointIds[j] = inputIds[order[j]];
-      }
+      result.FinestPointIds = order;
     }
     levels[k] = OrientedPoints(); // the model holds the (sorted) copy now
     report.NumberOfCenters = model.Levels[k].GetNumberOfCenters();
