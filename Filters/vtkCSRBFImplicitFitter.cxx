@@ -101,15 +101,7 @@ void GatherOrientedPoints(vtkMultiProcessController* controller, std::vector<dou
   local.clear();
   local.shrink_to_fit();
   const std::size_t m = all.size() / 7;
-  std::vector<int> rankOf(m);
-  std::size_t e = 0;
-  for (int r = 0; r < static_cast<int>(counts.size()); ++r)
-  {
-    for (vtkIdType i = 0; i < counts[r] / 7; ++i)
-    {
-      rankOf[e++] = r;
-    }
-  }
+  const std::vector<int> rankOf = vtkRidgeValleyDistributed::RanksOfRecords(counts, 7);
   std::vector<double> xyz(3 * m);
   for (std::size_t i = 0; i < m; ++i)
   {

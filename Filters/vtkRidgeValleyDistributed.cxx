@@ -62,6 +62,16 @@ std::vector<long long> AllGather(vtkMultiProcessController* controller,
   return AllGatherImpl(controller, local, counts);
 }
 
+std::vector<int> RanksOfRecords(const std::vector<vtkIdType>& counts, int recordSize)
+{
+  std::vector<int> ranks;
+  for (int r = 0; r < static_cast<int>(counts.size()); ++r)
+  {
+    ranks.insert(ranks.end(), static_cast<std::size_t>(counts[r] / recordSize), r);
+  }
+  return ranks;
+}
+
 double AllSum(vtkMultiProcessController* controller, double value)
 {
   double sum = value;
@@ -117,19 +127,11 @@ SharedPoints::SharedPoints(vtkMultiProcessController* controller, const std::vec
   std::vector<vtkIdType> counts;
   const std::vector<double> all = AllGather(this->Controller, coordinates, &counts);
   const std::size_t numEntries = all.size() / 3;
-  this->RankOfEntry.resize(numEntries);
-  std::size_t e = 0;
+  const std::vector<int> rankOfEntry = RanksOfRecords(counts, 3);
   const int rank = this->Controller->GetLocalProcessId();
-  for (int r = 0; r < static_cast<int>(counts.size()); ++r)
+  for (int r = 0; r < rank; ++r)
   {
-    if (r == rank)
-    {
-      this->FirstOwnEntry = static_cast<std::int64_t>(e);
-    }
-    for (vtkIdType i = 0; i < counts[r] / 3; ++i)
-    {
-      this->RankOfEntry[e++] = r;
-    }
+    this->FirstOwnEntry += counts[r] / 3;
   }
   const std::vector<std::int64_t> first = FirstCopies(all);
   // A group is shared when its entries come from more than one rank.
@@ -138,20 +140,16 @@ SharedPoints::SharedPoints(vtkMultiProcessController* controller, const std::vec
   for (std::size_t i = 0; i < numEntries; ++i)
   {
     const std::int64_t g = first[i];
-    if (lastRank[g] >= 0 && lastRank[g] != this->RankOfEntry[i])
+    if (lastRank[g] >= 0 && lastRank[g] != rankOfEntry[i])
     {
       shared[g] = 1;
     }
-    lastRank[g] = this->RankOfEntry[i];
+    lastRank[g] = rankOfEntry[i];
   }
   this->GroupOfEntry.resize(numEntries);
   for (std::size_t i = 0; i < numEntries; ++i)
   {
     this->GroupOfEntry[i] = shared[first[i]] ? first[i] : -1;
-  }
-  for (std::size_t c = 0; c < candidates.size(); ++c)
-  {
-    this->NumberOfShared += this->GroupOfEntry[this->FirstOwnEntry + c] >= 0 ? 1 : 0;
   }
 }
 
@@ -241,16 +239,13 @@ std::vector<int> SharedPoints::EdgesElsewhere(
   std::vector<vtkIdType> lengths;
   const std::vector<long long> all = AllGather(this->Controller, local, &lengths);
   const int rank = this->Controller->GetLocalProcessId();
+  const std::vector<int> rankOfEdge = RanksOfRecords(lengths, 2);
   std::vector<std::tuple<long long, long long, int>> edges;
-  std::size_t e = 0;
-  for (int r = 0; r < static_cast<int>(lengths.size()); ++r)
+  for (std::size_t e = 0; e < rankOfEdge.size(); ++e)
   {
-    for (vtkIdType i = 0; i < lengths[r] / 2; ++i, ++e)
+    if (rankOfEdge[e] != rank)
     {
-      if (r != rank)
-      {
-        edges.emplace_back(all[2 * e], all[2 * e + 1], r);
-      }
+      edges.emplace_back(all[2 * e], all[2 * e + 1], rankOfEdge[e]);
     }
   }
   std::sort(edges.begin(), edges.end());

@@ -31,6 +31,9 @@ std::vector<double> AllGather(vtkMultiProcessController* controller, const std::
 std::vector<long long> AllGather(vtkMultiProcessController* controller,
   const std::vector<long long>& local, std::vector<vtkIdType>* counts = nullptr);
 
+/// The rank that sent each record of an AllGather result, from its counts (recordSize values each).
+std::vector<int> RanksOfRecords(const std::vector<vtkIdType>& counts, int recordSize);
+
 /// Sum over ranks.
 double AllSum(vtkMultiProcessController* controller, double value);
 
@@ -68,8 +71,6 @@ public:
   std::vector<int> EdgesElsewhere(
     const std::vector<std::int64_t>& a, const std::vector<std::int64_t>& b) const;
 
-  std::size_t GetNumberOfShared() const { return this->NumberOfShared; }
-
 private:
   vtkMultiProcessController* Controller;
   std::vector<std::int64_t> Candidates;
@@ -77,9 +78,7 @@ private:
   /// Per gathered entry (every rank's candidates in rank order): its group, the entry of the group's
   /// first copy, which is the lowest rank's; -1 for a group held by one rank only.
   std::vector<long long> GroupOfEntry;
-  std::vector<int> RankOfEntry;
   std::int64_t FirstOwnEntry = 0;
-  std::size_t NumberOfShared = 0;
 };
 } // namespace vtkRidgeValleyDistributed
 
