@@ -109,6 +109,7 @@ struct Result
 {
   double Vertices = 0, Fit = 0, Curvature = 0, Extract = 0, Strength = 0, Lines = 0;
   double Levels = 0, Centers = 0, NonZeros = 0, Iterations = 0;
+  std::string LevelsJson; ///< per fitted level: centres, entries, CG iterations, assembly and total time
 };
 
 Result RunPipeline(vtkPolyData* mesh)
@@ -127,6 +128,20 @@ Result RunPipeline(vtkPolyData* mesh)
   {
     r.NonZeros += fd->GetArray(vtkRidgeValleyArrayNames::FitLevelNonZeros)->GetComponent(k, 0);
     r.Iterations += fd->GetArray(vtkRidgeValleyArrayNames::FitLevelIterations)->GetComponent(k, 0);
+  }
+  auto level = [fd](const char* name, vtkIdType k)
+  { return fd->GetArray(name)->GetComponent(k, 0); };
+  for (vtkIdType k = 0; k < r.Levels; ++k)
+  {
+    namespace names = vtkRidgeValleyArrayNames;
+    char buffer[256];
+    std::snprintf(buffer, sizeof(buffer),
+      "%s{\"centers\": %.0f, \"nonzeros\": %.0f, \"iterations\": %.0f, \"assembly_seconds\": %.3f, "
+      "\"seconds\": %.3f}",
+      k ? ", " : "", level(names::FitLevelCenters, k), level(names::FitLevelNonZeros, k),
+      level(names::FitLevelIterations, k), level(names::FitLevelAssemblySeconds, k),
+      level(names::FitLevelSeconds, k));
+    r.LevelsJson += buffer;
   }
   vtkNew<vtkImplicitCurvature> curvature;
   curvature->SetInputData(mesh);
@@ -228,7 +243,9 @@ int main(int argc, char** argv)
           "\"nonzeros\": %.0f, \"cg_iterations\": %.0f, \"lines\": %.0f",
           r.Vertices, nt, make, r.Fit, r.Curvature, r.Extract, r.Strength, total, r.Vertices / total,
           r.Levels, r.Centers, r.NonZeros, r.Iterations, r.Lines);
-        if (write(pipefd[1], buffer, n) != n)
+        const std::string levels = ", \"fit_levels\": [" + r.LevelsJson + "]";
+        if (write(pipefd[1], buffer, n) != n ||
+          write(pipefd[1], levels.data(), levels.size()) != static_cast<ssize_t>(levels.size()))
           _exit(3);
         _exit(0);
       }
