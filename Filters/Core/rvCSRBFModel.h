@@ -33,7 +33,7 @@ struct CSRBFLevel
   std::vector<double> Centers;      ///< 3 per centre
   std::vector<double> Normals;      ///< 3 per centre, unit length
   std::vector<double> Coefficients; ///< lambda_i, one per centre
-  CellGrid Grid;                    ///< buckets of edge SupportRadius over Centers
+  CellGrid Grid;                    ///< neighbour grid of radius SupportRadius over Centers
 
   std::size_t GetNumberOfCenters() const { return this->Coefficients.size(); }
 };

@@ -9,12 +9,12 @@
 namespace rv
 {
 
-std::vector<std::size_t> CellGrid::Build(const double* points, std::size_t n, double cellSize)
+std::vector<std::size_t> CellGrid::Build(const double* points, std::size_t n, double radius)
 {
   *this = CellGrid();
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), std::size_t(0));
-  if (n == 0 || !(cellSize > 0.0))
+  if (n == 0 || !(radius > 0.0))
   {
     return order;
   }
@@ -32,72 +32,81 @@ std::vector<std::size_t> CellGrid::Build(const double* points, std::size_t n, do
       hi[a] = std::max(hi[a], points[3 * p + a]);
     }
   }
-  this->CellSize = cellSize;
-  this->InverseCellSize = 1.0 / cellSize;
+  this->Radius = radius;
+  this->InverseBucketSize = Subdivision / radius;
   for (int a = 0; a < 3; ++a)
   {
     this->Origin[a] = lo[a];
-    const double cells = std::floor((hi[a] - lo[a]) * this->InverseCellSize) + 1.0;
-    if (!(cells < 2097152.0)) // 2^21 per axis keeps the 63-bit key exact
+    const double cells = std::floor((hi[a] - lo[a]) * this->InverseBucketSize) + 1.0;
+    if (!(cells < 2097152.0)) // 2^21 per axis keeps the 63-bit bucket key and the int32 columns exact
     {
       throw std::invalid_argument("rv::CellGrid: too many cells for the point extent");
     }
     this->Dims[a] = static_cast<long long>(cells);
   }
 
+  // Bucket key, row-major over z, y, x: a row of buckets along x is a run of consecutive keys.
   std::vector<std::uint64_t> keys(n);
   for (std::size_t p = 0; p < n; ++p)
   {
     long long c[3];
     for (int a = 0; a < 3; ++a)
     {
-      c[a] = static_cast<long long>((points[3 * p + a] - this->Origin[a]) * this->InverseCellSize);
+      c[a] = static_cast<long long>((points[3 * p + a] - this->Origin[a]) * this->InverseBucketSize);
       c[a] = std::min(std::max(c[a], 0LL), this->Dims[a] - 1);
     }
-    keys[p] = this->Key(c[0], c[1], c[2]);
+    keys[p] = this->RowKey(c[1], c[2]) * static_cast<std::uint64_t>(this->Dims[0]) +
+      static_cast<std::uint64_t>(c[0]);
   }
   std::stable_sort(order.begin(), order.end(),
     [&keys](std::size_t a, std::size_t b) { return keys[a] < keys[b]; });
 
-  std::size_t occupied = 0;
+  const std::uint64_t dx = static_cast<std::uint64_t>(this->Dims[0]);
+  std::size_t rows = 0;
   for (std::size_t j = 0; j < n; ++j)
   {
     if (j == 0 || keys[order[j]] != keys[order[j - 1]])
     {
-      ++occupied;
+      this->BucketColumn.push_back(static_cast<std::int32_t>(keys[order[j]] % dx));
+      this->BucketStart.push_back(j);
+      if (j == 0 || keys[order[j]] / dx != keys[order[j - 1]] / dx)
+      {
+        ++rows;
+      }
     }
   }
+  this->BucketStart.push_back(n);
   std::size_t capacity = 16;
-  while (capacity < 2 * occupied)
+  while (capacity < 2 * rows)
   {
     capacity *= 2;
   }
   this->Slots.assign(capacity, Slot());
   this->Mask = capacity - 1;
-  this->NumberOfOccupied = occupied;
+  const std::size_t buckets = this->BucketColumn.size();
   std::size_t begin = 0;
-  for (std::size_t j = 1; j <= n; ++j)
+  for (std::size_t b = 1; b <= buckets; ++b)
   {
-    if (j == n || keys[order[j]] != keys[order[begin]])
+    const std::uint64_t row = keys[order[this->BucketStart[begin]]] / dx;
+    if (b == buckets || keys[order[this->BucketStart[b]]] / dx != row)
     {
-      const std::uint64_t key = keys[order[begin]];
-      std::size_t h = static_cast<std::size_t>(Hash(key)) & this->Mask;
+      std::size_t h = static_cast<std::size_t>(Hash(row)) & this->Mask;
       while (this->Slots[h].Key != EmptyKey)
       {
         h = (h + 1) & this->Mask;
       }
-      this->Slots[h].Key = key;
+      this->Slots[h].Key = row;
       this->Slots[h].Begin = begin;
-      this->Slots[h].End = j;
-      begin = j;
+      this->Slots[h].End = b;
+      begin = b;
     }
   }
   return order;
 }
 
-std::vector<double> CellGrid::BuildSorted(const double* points, std::size_t n, double cellSize)
+std::vector<double> CellGrid::BuildSorted(const double* points, std::size_t n, double radius)
 {
-  const std::vector<std::size_t> order = this->Build(points, n, cellSize);
+  const std::vector<std::size_t> order = this->Build(points, n, radius);
   std::vector<double> sorted(3 * n);
   for (std::size_t j = 0; j < n; ++j)
   {

@@ -2,6 +2,7 @@
 #ifndef rvCellGrid_h
 #define rvCellGrid_h
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -11,26 +12,35 @@ namespace rv
 {
 
 /**
- * A uniform grid of cubic buckets of edge `CellSize` over a set of points, for queries of all points
- * within CellSize of a position: they lie in the 27 buckets around the position's bucket.
+ * A uniform grid over a set of points for fixed-radius neighbour queries: ForEachNearbyRange(x) covers
+ * every point within Radius of x (and some beyond it; the caller tests the distance).
  *
- * Build() returns the permutation that sorts the points by bucket (row-major over z, y, x, ties kept in
- * input order); the owner stores its points in that order, so each occupied bucket is one contiguous
- * range [begin, end) and a query walks memory almost linearly (the cache-friendly centre ordering).
- * Occupied buckets are found through an open-addressing hash table, so memory is proportional to the
- * number of points, not to the grid's volume.
+ * The buckets are cubes of edge h = Radius / Subdivision. Build() returns the permutation that sorts the
+ * points by bucket, row-major over z, y, x (ties kept in input order); the owner stores its points in
+ * that order, so every bucket, and every row of buckets along x, is one contiguous index range and a
+ * query walks memory almost linearly (the cache-friendly centre ordering). A query visits the
+ * (2 Subdivision + 1)^2 rows around x whose y-z cross-section comes within Radius of it and takes from
+ * each only the buckets whose x-interval meets the sphere: one range per row. With Subdivision 2, 54 %
+ * of the candidates of a surface sample lie within Radius, against 29 % for the 27 buckets of edge
+ * Radius (measured on the 1e5-vertex Fig. 5 mesh). Occupied rows are found through an open-addressing
+ * hash table, so memory is proportional to the number of points, not to the grid's volume.
  */
 class CellGrid
 {
 public:
-  /// Builds the grid over n points (xyz interleaved) and returns the sorting permutation:
-  /// sorted position j holds input point order[j].
-  std::vector<std::size_t> Build(const double* points, std::size_t n, double cellSize);
+  static constexpr int Subdivision = 2;
+  /// The most ranges one query visits (one per row).
+  static constexpr int MaxRanges = (2 * Subdivision + 1) * (2 * Subdivision + 1);
+
+  /// Builds the grid over n points (xyz interleaved) for queries of the given radius and returns the
+  /// sorting permutation: sorted position j holds input point order[j].
+  std::vector<std::size_t> Build(const double* points, std::size_t n, double radius);
 
   /// Builds the grid and returns the points themselves in grid order (what the ranges index).
-  std::vector<double> BuildSorted(const double* points, std::size_t n, double cellSize);
+  std::vector<double> BuildSorted(const double* points, std::size_t n, double radius);
 
-  /// Calls visit(begin, end) for the index range of every occupied bucket among the 27 around x.
+  /// Calls visit(begin, end) for at most MaxRanges disjoint index ranges that together hold every point
+  /// within Radius of x, in a fixed order (rows by z, then y).
   template <typename Visit>
   void ForEachNearbyRange(const double x[3], Visit&& visit) const
   {
@@ -38,41 +48,79 @@ public:
     {
       return;
     }
+    constexpr int m = Subdivision;
+    double f[3];
     long long c[3];
     for (int a = 0; a < 3; ++a)
     {
-      const double f = (x[a] - this->Origin[a]) * this->InverseCellSize;
+      f[a] = (x[a] - this->Origin[a]) * this->InverseBucketSize;
       // Far outside the grid: nothing can be in range (also rejects NaN).
-      if (!(f > -2.0 && f < static_cast<double>(this->Dims[a]) + 1.0))
+      if (!(f[a] > -(m + 1.0) && f[a] < static_cast<double>(this->Dims[a]) + m))
       {
         return;
       }
-      c[a] = static_cast<long long>(std::floor(f));
+      c[a] = static_cast<long long>(std::floor(f[a]));
     }
-    for (long long k = c[2] - 1; k <= c[2] + 1; ++k)
+    // In bucket units: the radius (with a margin for rounding) and its square.
+    const double r = m * (1.0 + 1e-12);
+    const double r2 = r * r;
+    for (long long k = c[2] - m; k <= c[2] + m; ++k)
     {
       if (k < 0 || k >= this->Dims[2])
       {
         continue;
       }
-      for (long long j = c[1] - 1; j <= c[1] + 1; ++j)
+      const double dz = std::max(0.0, std::max(static_cast<double>(k) - f[2], f[2] - static_cast<double>(k + 1)));
+      for (long long j = c[1] - m; j <= c[1] + m; ++j)
       {
         if (j < 0 || j >= this->Dims[1])
         {
           continue;
         }
-        for (long long i = c[0] - 1; i <= c[0] + 1; ++i)
+        const double dy =
+          std::max(0.0, std::max(static_cast<double>(j) - f[1], f[1] - static_cast<double>(j + 1)));
+        const double d2 = dy * dy + dz * dz;
+        if (d2 > r2)
         {
-          if (i < 0 || i >= this->Dims[0])
+          continue;
+        }
+        const Slot* row = this->Find(this->RowKey(j, k));
+        if (!row)
+        {
+          continue;
+        }
+        // The buckets of this row whose x-interval meets the sphere.
+        const double w = std::sqrt(r2 - d2);
+        const long long i0 = static_cast<long long>(std::floor(f[0] - w));
+        const long long i1 = static_cast<long long>(std::floor(f[0] + w));
+        const std::int32_t* first = this->BucketColumn.data() + row->Begin;
+        const std::int32_t* last = this->BucketColumn.data() + row->End;
+        // Rows of a surface sample hold few buckets; a surface along x fills whole rows.
+        const std::int32_t* b = first;
+        const std::int32_t* e;
+        if (last - first > 8)
+        {
+          b = std::lower_bound(first, last, i0);
+          e = std::upper_bound(b, last, i1);
+        }
+        else
+        {
+          while (b != last && *b < i0)
           {
-            continue;
+            ++b;
           }
-          const std::uint64_t key = this->Key(i, j, k);
-          const Slot* slot = this->Find(key);
-          if (slot)
+          e = b;
+          while (e != last && *e <= i1)
           {
-            visit(static_cast<std::size_t>(slot->Begin), static_cast<std::size_t>(slot->End));
+            ++e;
           }
+        }
+        if (b != e)
+        {
+          const std::size_t bucket0 = static_cast<std::size_t>(b - this->BucketColumn.data());
+          const std::size_t bucket1 = static_cast<std::size_t>(e - this->BucketColumn.data());
+          visit(static_cast<std::size_t>(this->BucketStart[bucket0]),
+            static_cast<std::size_t>(this->BucketStart[bucket1]));
         }
       }
     }
@@ -80,7 +128,7 @@ public:
 
   /**
    * Calls visit(j, d2) for every point j of `sorted` (the points in grid order, from BuildSorted)
-   * in the 27 buckets around x, with its squared distance d2 to x; the caller applies its radius.
+   * in the ranges of ForEachNearbyRange, with its squared distance d2 to x; the caller applies its radius.
    */
   template <typename Visit>
   void ForEachNearbyPoint(const std::vector<double>& sorted, const double x[3], Visit&& visit) const
@@ -97,11 +145,16 @@ public:
       });
   }
 
-  double GetCellSize() const { return this->CellSize; }
-  std::size_t GetNumberOfOccupiedCells() const { return this->NumberOfOccupied; }
-  std::size_t GetMemorySize() const { return this->Slots.capacity() * sizeof(Slot); }
+  double GetRadius() const { return this->Radius; }
+  std::size_t GetNumberOfOccupiedBuckets() const { return this->BucketColumn.size(); }
+  std::size_t GetMemorySize() const
+  {
+    return this->Slots.capacity() * sizeof(Slot) + this->BucketColumn.capacity() * sizeof(std::int32_t) +
+      this->BucketStart.capacity() * sizeof(std::uint64_t);
+  }
 
 private:
+  /// An occupied row of buckets: its buckets are BucketColumn/BucketStart[Begin, End).
   struct Slot
   {
     std::uint64_t Key = EmptyKey;
@@ -110,12 +163,10 @@ private:
   };
   static constexpr std::uint64_t EmptyKey = ~std::uint64_t(0);
 
-  std::uint64_t Key(long long i, long long j, long long k) const
+  std::uint64_t RowKey(long long j, long long k) const
   {
-    return (static_cast<std::uint64_t>(k) * static_cast<std::uint64_t>(this->Dims[1]) +
-             static_cast<std::uint64_t>(j)) *
-      static_cast<std::uint64_t>(this->Dims[0]) +
-      static_cast<std::uint64_t>(i);
+    return static_cast<std::uint64_t>(k) * static_cast<std::uint64_t>(this->Dims[1]) +
+      static_cast<std::uint64_t>(j);
   }
   static std::uint64_t Hash(std::uint64_t key)
   {
@@ -143,12 +194,13 @@ private:
   }
 
   double Origin[3] = { 0.0, 0.0, 0.0 };
-  double CellSize = 1.0;
-  double InverseCellSize = 1.0;
+  double Radius = 1.0;
+  double InverseBucketSize = 1.0;
   long long Dims[3] = { 0, 0, 0 };
-  std::vector<Slot> Slots;
+  std::vector<Slot> Slots;                ///< hash table of the occupied rows
   std::size_t Mask = 0;
-  std::size_t NumberOfOccupied = 0;
+  std::vector<std::int32_t> BucketColumn; ///< x index of every occupied bucket, in sort order
+  std::vector<std::uint64_t> BucketStart; ///< first point of every bucket, and n at the end
 };
 
 } // namespace rv

@@ -173,9 +173,9 @@ inline __attribute__((always_inline)) void Accumulate(
   Block block;
   LaneSums lanes;
   Clear<Order>(lanes);
-  // The bucket ranges first (at most 27), so that the loops below are compiled in this function, for
-  // its instruction set, rather than in the grid's (generic) traversal.
-  std::size_t ranges[27][2];
+  // The bucket ranges first (at most CellGrid::MaxRanges), so that the loops below are compiled in
+  // this function, for its instruction set, rather than in the grid's (generic) traversal.
+  std::size_t ranges[CellGrid::MaxRanges][2];
   int numRanges = 0;
   level.Grid.ForEachNearbyRange(x,
     [&](std::size_t begin, std::size_t end)
