@@ -58,5 +58,6 @@ vtk_module_include(RidgeValley::Filters PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Core>")
 vtk_module_link(RidgeValley::Filters PRIVATE Eigen3::Eigen)
 # The kernel sums are compiled for several instruction sets (target_clones); no contraction into FMA,
-# so every clone and every derivative order rounds alike.
-set_source_files_properties(Core/rvLevelSums.cxx PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+# so every clone and every derivative order rounds alike. -fno-math-errno lets sqrt vectorise (its
+# arguments are sums of squares; errno is never read).
+set_source_files_properties(Core/rvLevelSums.cxx PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno")
