@@ -124,10 +124,12 @@ public:
 
   ///@{
   /**
-   * Relative residual at which each level's CG stops (default 1e-5) and its iteration cap (2000).
-   * Measured: 1e-5 and 1e-7 give the same ridge lines and curvatures to 5 digits on the Fig. 5 and
-   * ellipsoid tests, and 1e-5 needs 127 instead of 178 iterations on the finest level of a
-   * 6.8e5-vertex mesh.
+   * Relative residual at which each level's CG stops (default 1e-4) and its iteration cap (2000).
+   * Measured (TestRidgeAccuracy, TestImplicitCurvature), 1e-5 / 1e-4 / 1e-3: Fig. 5 at 1e5 vertices
+   * valley precision 0.958 / 0.960 / 0.952, ridges 0.988 / 0.988 / 0.988; fitted 1.6e5-vertex
+   * ellipsoid e_max error 1.39 % / 1.45 % / 2.96 % of mean |e_max|, k error 2.0e-4 / 2.0e-4 / 4.0e-4.
+   * 1e-4 cuts the CG iterations of a 5e5-vertex fit from 417 to 299 (finest level 78 to 58);
+   * 1e-7 gave the same results as 1e-5 to 5 digits.
    */
   vtkSetClampMacro(SolverTolerance, double, 1e-14, 1e-1);
   vtkGetMacro(SolverTolerance, double);
@@ -164,7 +166,7 @@ protected:
   double SupportFactor = 4.0;
   double FinestSupportFactor = 8.0;
   double Regularization = 0.1;
-  double SolverTolerance = 1e-5;
+  double SolverTolerance = 1e-4;
   int MaximumIterations = 2000;
   vtkCSRBFImplicitFunction* ImplicitFunction;
 

@@ -52,9 +52,9 @@
         <Documentation>Regularisation rho of the systems (Phi + rho I), relative to the kernel peak (default 0.1, the paper's). Larger values smooth more.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="SolverTolerance" command="SetSolverTolerance"
-                            number_of_elements="1" default_values="1e-5" panel_visibility="advanced">
+                            number_of_elements="1" default_values="1e-4" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="1e-14" max="0.1"/>
-        <Documentation>Relative residual at which each level's conjugate-gradient solve stops (default 1e-5).</Documentation>
+        <Documentation>Relative residual at which each level's conjugate-gradient solve stops (default 1e-4).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="MaximumIterations" command="SetMaximumIterations"
                          number_of_elements="1" default_values="2000" panel_visibility="advanced">

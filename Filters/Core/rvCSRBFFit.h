@@ -33,7 +33,7 @@ struct CSRBFFitParameters
   double Regularization = 0.1;
   int MaximumLevel = 16;
   double FinestLevelOccupancy = 0.5;
-  double SolverTolerance = 1e-5;
+  double SolverTolerance = 1e-4;
   int MaximumIterations = 2000;
   double BaseValue = 1.0;
 };

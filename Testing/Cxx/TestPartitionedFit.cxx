@@ -72,6 +72,14 @@ void OrientedEllipsoid(int subdivisions, std::vector<double>& points, std::vecto
   rv::ComputeAreaWeightedNormals(points.data(), points.size() / 3, triangles, normals, valid);
 }
 
+/// Parameters whose CG error (1e-8) lies far below the halo's effect, which the tests measure.
+rv::CSRBFFitParameters TightParameters()
+{
+  rv::CSRBFFitParameters params;
+  params.SolverTolerance = 1e-8;
+  return params;
+}
+
 /// The fits of all pieces of `owner`, run concurrently (one thread per piece, as ranks would).
 std::vector<rv::CSRBFFitResult> FitPieces(const std::vector<double>& points,
   const std::vector<double>& normals, const std::vector<int>& owner, int pieces, double haloFactor)
@@ -91,7 +99,7 @@ std::vector<rv::CSRBFFitResult> FitPieces(const std::vector<double>& points,
         partition.HaloFactor = haloFactor;
         partition.AllGather = [&gather, p](const std::vector<double>& own) { return gather(p, own); };
         fits[p] = rv::FitCSRBF(points.data(), normals.data(), points.size() / 3,
-          rv::CSRBFFitParameters(), rv::ExecutionContext(), &partition);
+          TightParameters(), rv::ExecutionContext(), &partition);
       });
   }
   for (auto& t : threads)
@@ -167,7 +175,7 @@ TEST_F(PartitionedFitTest, PiecesWithAHaloReproduceTheSerialFit)
   OrientedEllipsoid(5, points, normals); // 10,242 vertices
   const std::size_t n = points.size() / 3;
   const rv::CSRBFFitResult serial =
-    rv::FitCSRBF(points.data(), normals.data(), n, rv::CSRBFFitParameters(), rv::ExecutionContext());
+    rv::FitCSRBF(points.data(), normals.data(), n, TightParameters(), rv::ExecutionContext());
   ASSERT_TRUE(serial.Success);
   ASSERT_TRUE(serial.Levels.back().InputPoints);
   ASSERT_EQ(serial.FinestPointIds.size(), n);
@@ -204,7 +212,7 @@ TEST_F(PartitionedFitTest, APieceWithoutPointsSolvesNothingAndGetsTheWholeFit)
     FitPieces(points, normals, std::vector<int>(n, 0), 2, rv::CSRBFPartition().HaloFactor);
   ASSERT_TRUE(fits[1].Success) << fits[1].Error;
   const rv::CSRBFFitResult serial =
-    rv::FitCSRBF(points.data(), normals.data(), n, rv::CSRBFFitParameters(), rv::ExecutionContext());
+    rv::FitCSRBF(points.data(), normals.data(), n, TightParameters(), rv::ExecutionContext());
   for (int k = 0; k < serial.Model.GetNumberOfLevels(); ++k)
   {
     std::size_t inPiece = 0;
