@@ -95,6 +95,7 @@ std::size_t OrientConsistently(std::vector<std::int64_t>& triangles)
   { return triangles[slot] < triangles[slot - slot % 3 + (slot % 3 + 1) % 3]; };
   std::vector<std::int64_t> neighbour(3 * nt, -1);
   std::vector<unsigned char> sameDirection(3 * nt, 0);
+  std::size_t inconsistent = 0;
   for (std::size_t e = 0; e < ne; ++e)
   {
     const std::int64_t s0 = slotsOfEdge[2 * e], s1 = slotsOfEdge[2 * e + 1];
@@ -106,6 +107,12 @@ std::size_t OrientConsistently(std::vector<std::int64_t>& triangles)
     neighbour[s0] = s1 / 3;
     neighbour[s1] = s0 / 3;
     sameDirection[s0] = sameDirection[s1] = same ? 1 : 0;
+    inconsistent += same ? 1 : 0;
+  }
+  // Every manifold pair agrees already (the usual case): the walk below would keep every triangle.
+  if (inconsistent == 0)
+  {
+    return 0;
   }
   std::vector<signed char> flip(nt, -1); // -1 unvisited, 0 keep, 1 flip
   std::size_t flipped = 0;
