@@ -90,7 +90,7 @@ TEST_F(RidgeAccuracyTest, Figure5At1e5VerticesWithDefaults)
   vtkNew<vtkRidgeValleyLines> lines;
   lines->SetInputData(mesh);
   lines->Update();
-  // Measured: ridges precision 0.988 recall 0.999; valleys 0.958 / 0.999. The valleys of this
+  // Measured: ridges precision 0.988 recall 0.999; valleys 0.960 / 0.999. The valleys of this
   // surface are weak (T 0.1-0.3, e_min close to zero along them), and their precision here depends on
   // arbitrary choices: breaking exact ties between equidistant cluster points three different ways
   // gave 0.88, 0.96 and 1.00 (extra short valley pieces beside the true ones). So the 0.98 target
