@@ -23,8 +23,9 @@ double SecondsSince(Clock::time_point t0)
 /**
  * Assembles Phi + rho I for one level (its centres are already in the model, sorted by bucket) and the
  * right-hand side -F_{k-1}(c_j) - Q_k(c_j), Q_k the level's partition-of-unity blend of the g_i
- * (see CSRBFLevel). Two passes (count, fill) keep peak memory at
- * the matrix itself; rows are independent, so threads write disjoint ranges.
+ * (see CSRBFLevel). Only the strict upper triangle is stored (SparseSymmetricMatrix), and
+ * two passes (count, fill) keep peak memory at the matrix itself; rows are independent, so threads
+ * write disjoint ranges.
  */
 void AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, double rho,
   const std::vector<std::size_t>* rows, const double* previousSums, SparseSymmetricMatrix& A,
@@ -61,6 +62,7 @@ void AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, 
       for (std::size_t s = j0; s < j1; ++s)
       {
         const double* x = c + 3 * centerOfRow(s);
+        const std::int64_t row = static_cast<std::int64_t>(s);
         std::uint64_t count = 0;
         level.Grid.ForEachNearbyRange(x,
           [&](std::size_t b, std::size_t e)
@@ -68,7 +70,8 @@ void AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, 
             for (std::size_t i = b; i < e; ++i)
             {
               const double u0 = x[0] - c[3 * i], u1 = x[1] - c[3 * i + 1], u2 = x[2] - c[3 * i + 2];
-              count += (u0 * u0 + u1 * u1 + u2 * u2 < sigma2 && columnOf(i) >= 0) ? 1 : 0;
+              // strict upper triangle: columns after this row
+              count += (u0 * u0 + u1 * u1 + u2 * u2 < sigma2 && columnOf(i) > row) ? 1 : 0;
             }
           });
         counts[s + 1] = count;
@@ -106,10 +109,10 @@ void AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, 
               {
                 const double phi = WendlandC4::Value(std::sqrt(r2) * invSigma);
                 const std::int64_t col = columnOf(i);
-                if (col >= 0)
+                if (col > static_cast<std::int64_t>(s)) // strict upper triangle (diagonal: 1 + rho)
                 {
                   A.Columns[e] = static_cast<std::uint32_t>(col);
-                  A.Values[e] = static_cast<float>(i == j ? phi + rho : phi);
+                  A.Values[e] = static_cast<float>(phi);
                   ++e;
                 }
                 // g_i(c_j) = s n_i . (c_j - c_i), blended with partition-of-unity weights
@@ -126,6 +129,7 @@ void AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, 
         rhs[s] = -previous - blend / (density + model.BlendFloor);
       }
     });
+  A.Finalize(ctx);
 }
 } // namespace
 

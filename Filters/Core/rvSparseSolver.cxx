@@ -1,6 +1,8 @@
 #include "rvSparseSolver.h"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace rv
 {
@@ -14,22 +16,138 @@ std::size_t SparseSymmetricMatrix::GetMemorySize() const
 {
   return this->RowStart.capacity() * sizeof(std::uint64_t) +
     this->Columns.capacity() * sizeof(std::uint32_t) + this->Values.capacity() * sizeof(float) +
-    this->Diagonal.capacity() * sizeof(double);
+    this->Diagonal.capacity() * sizeof(double) + this->Scratch.capacity() * sizeof(double) +
+    (this->WindowEnd.capacity() + this->WindowOffset.capacity() + this->CoverStart.capacity()) *
+    sizeof(std::size_t) + this->Cover.capacity() * sizeof(std::uint32_t);
 }
 
-void SparseSymmetricMatrix::Multiply(const ExecutionContext& ctx, const double* x, double* y) const
+void SparseSymmetricMatrix::Finalize(const ExecutionContext& ctx)
 {
-  ctx.For(0, this->GetNumberOfRows(), RowGrain,
+  const std::size_t n = this->GetNumberOfRows();
+  // One past the largest column of every row (its own index + 1 when empty).
+  std::vector<std::size_t> rowReach(n);
+  ctx.For(0, n, RowGrain,
     [&](std::size_t r0, std::size_t r1)
     {
       for (std::size_t r = r0; r < r1; ++r)
       {
-        double s = 0.0;
+        std::size_t reach = r + 1;
         for (std::uint64_t e = this->RowStart[r]; e < this->RowStart[r + 1]; ++e)
         {
-          s += static_cast<double>(this->Values[e]) * x[this->Columns[e]];
+          reach = std::max<std::size_t>(reach, this->Columns[e] + std::size_t(1));
         }
-        y[r] = s;
+        rowReach[r] = reach;
+      }
+    });
+  this->BlockRows = 16384;
+  std::size_t total = 0;
+  while (true)
+  {
+    const std::size_t blocks = (n + this->BlockRows - 1) / this->BlockRows;
+    this->WindowEnd.assign(blocks, 0);
+    total = 0;
+    for (std::size_t b = 0; b < blocks; ++b)
+    {
+      const std::size_t r0 = b * this->BlockRows, r1 = std::min(n, r0 + this->BlockRows);
+      std::size_t end = r1;
+      for (std::size_t r = r0; r < r1; ++r)
+      {
+        end = std::max(end, rowReach[r]);
+      }
+      this->WindowEnd[b] = end;
+      total += end - r0;
+    }
+    if (total <= 4 * n || this->BlockRows >= n)
+    {
+      break;
+    }
+    this->BlockRows *= 2;
+  }
+  const std::size_t blocks = this->WindowEnd.size();
+  this->WindowOffset.assign(blocks + 1, 0);
+  for (std::size_t b = 0; b < blocks; ++b)
+  {
+    this->WindowOffset[b + 1] = this->WindowOffset[b] + (this->WindowEnd[b] - b * this->BlockRows);
+  }
+  this->CoverStart.assign(blocks + 1, 0);
+  this->Cover.clear();
+  for (std::size_t c = 0; c < blocks; ++c)
+  {
+    for (std::size_t b = 0; b <= c; ++b)
+    {
+      if (this->WindowEnd[b] > c * this->BlockRows)
+      {
+        this->Cover.push_back(static_cast<std::uint32_t>(b));
+      }
+    }
+    this->CoverStart[c + 1] = this->Cover.size();
+  }
+  this->Scratch.assign(total, 0.0);
+}
+
+void SparseSymmetricMatrix::Multiply(const ExecutionContext& ctx, const double* x, double* y) const
+{
+  if (this->BlockRows == 0)
+  {
+    throw std::logic_error("rv::SparseSymmetricMatrix::Multiply before Finalize");
+  }
+  const std::size_t n = this->GetNumberOfRows();
+  const std::size_t blocks = this->WindowEnd.size();
+  // Per block: y_i = D_ii x_i + sum_j U_ij x_j for its rows, and its window w_j = sum_i U_ij x_i.
+  ctx.For(0, blocks, 1,
+    [&](std::size_t b0, std::size_t b1)
+    {
+      for (std::size_t b = b0; b < b1; ++b)
+      {
+        const std::size_t r0 = b * this->BlockRows, r1 = std::min(n, r0 + this->BlockRows);
+        double* w = this->Scratch.data() + this->WindowOffset[b]; // w[j - r0], j in [r0, WindowEnd)
+        std::fill(w, w + (this->WindowEnd[b] - r0), 0.0);
+        for (std::size_t r = r0; r < r1; ++r)
+        {
+          const double xr = x[r];
+          // Four partial sums (entry e to sum e mod 4) break the chain of dependent additions.
+          double s[4] = { 0.0, 0.0, 0.0, 0.0 };
+          const std::uint64_t e0 = this->RowStart[r], e1 = this->RowStart[r + 1];
+          std::uint64_t e = e0;
+          for (; e + 4 <= e1; e += 4)
+          {
+            for (int q = 0; q < 4; ++q)
+            {
+              const std::uint32_t j = this->Columns[e + q];
+              const double v = static_cast<double>(this->Values[e + q]);
+              s[q] += v * x[j];
+              w[j - r0] += v * xr;
+            }
+          }
+          for (int q = 0; e < e1; ++e, ++q)
+          {
+            const std::uint32_t j = this->Columns[e];
+            const double v = static_cast<double>(this->Values[e]);
+            s[q] += v * x[j];
+            w[j - r0] += v * xr;
+          }
+          y[r] = this->Diagonal[r] * xr + ((s[0] + s[1]) + (s[2] + s[3]));
+        }
+      }
+    });
+  // Then y_j += the windows holding j, in block order.
+  ctx.For(0, blocks, 1,
+    [&](std::size_t c0, std::size_t c1)
+    {
+      for (std::size_t c = c0; c < c1; ++c)
+      {
+        const std::size_t r0 = c * this->BlockRows, r1 = std::min(n, r0 + this->BlockRows);
+        for (std::size_t k = this->CoverStart[c]; k < this->CoverStart[c + 1]; ++k)
+        {
+          const std::size_t b = this->Cover[k];
+          const std::size_t wr0 = b * this->BlockRows;
+          const double* w = this->Scratch.data() + this->WindowOffset[b];
+          const std::size_t end = std::min(r1, this->WindowEnd[b]);
+          for (std::size_t j = r0; j < end; ++j)
+          {
+            y[j] += w[j - wr0];
+          }
+        }
       }
     });
 }

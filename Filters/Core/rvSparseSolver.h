@@ -83,24 +83,45 @@ struct UninitializedAllocator : std::allocator<T>
 };
 
 /**
- * A symmetric matrix stored as full CSR rows (both triangles), so rows are independent for threaded
- * products. Values are single precision: an RBF matrix with ~85 non-zeros per row at 2e6 rows takes
- * 1.4 GB this way instead of 2 GB, and the relative rounding (6e-8) is far below the regularisation's
- * effect; products accumulate in double.
+ * A symmetric matrix stored as its strict upper triangle in CSR rows (columns > row, in any order
+ * within a row) plus its diagonal: half the entries of full storage, so half the memory and half the
+ * memory traffic of a product, which is what a CG iteration costs. Values are single precision (the
+ * relative rounding, 6e-8, is far below the regularisation's effect); products accumulate in double.
+ *
+ * y = (D + U + U^T) x gives the same bits for any thread count: the rows are cut into fixed blocks
+ * (BlockRows, doubled until the blocks' column windows total at most 4 n); each block computes its
+ * rows' D x + U x and scatters U^T x into a private window spanning the columns its entries reach;
+ * then every y_j adds, in block order, the windows that hold j. In a spatially sorted centre order a
+ * block's entries reach only a few blocks ahead (the fit's finest level at 2e6 rows: windows of
+ * about 2.7 n in all).
+ *
+ * Fill RowStart, Columns, Values and Diagonal, then call Finalize() once before Multiply().
  */
 struct SparseSymmetricMatrix
 {
   std::vector<std::uint64_t> RowStart; ///< size rows + 1
-  std::vector<std::uint32_t, UninitializedAllocator<std::uint32_t>> Columns;
+  std::vector<std::uint32_t, UninitializedAllocator<std::uint32_t>> Columns; ///< all > their row
   std::vector<float, UninitializedAllocator<float>> Values;
-  std::vector<double> Diagonal; ///< A_jj, for the Jacobi preconditioner
+  std::vector<double> Diagonal; ///< A_jj (also the Jacobi preconditioner)
 
   std::size_t GetNumberOfRows() const { return this->Diagonal.size(); }
-  std::size_t GetNumberOfNonZeros() const { return this->Values.size(); }
+  /// Non-zeros of the whole matrix (both triangles and the diagonal).
+  std::size_t GetNumberOfNonZeros() const { return this->Diagonal.size() + 2 * this->Values.size(); }
   std::size_t GetMemorySize() const;
 
-  /// y = A x.
+  /// Prepares the product's blocks and windows (after the entries are filled).
+  void Finalize(const ExecutionContext& ctx);
+
+  /// y = A x. Uses the matrix's scratch windows: not for concurrent calls on one matrix.
   void Multiply(const ExecutionContext& ctx, const double* x, double* y) const;
+
+private:
+  std::size_t BlockRows = 0;              ///< 0 until Finalize()
+  std::vector<std::size_t> WindowEnd;     ///< per block: one past the last column it reaches
+  std::vector<std::size_t> WindowOffset;  ///< per block: its window's start in Scratch
+  std::vector<std::size_t> CoverStart;    ///< per block c: Cover[CoverStart[c], CoverStart[c + 1])
+  std::vector<std::uint32_t> Cover;       ///< the blocks b <= c whose window reaches block c, ascending
+  mutable std::vector<double> Scratch;
 };
 
 struct ConjugateGradientReport

@@ -3,24 +3,18 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <thread>
 
 namespace
 {
-/// 1-D Laplacian-like SPD tridiagonal matrix (diag 2 + shift, off-diagonal -1).
+/// 1-D Laplacian-like SPD tridiagonal matrix (diag 2 + shift, off-diagonal -1), upper triangle stored.
 rv::SparseSymmetricMatrix Tridiagonal(std::size_t n, double shift)
 {
   rv::SparseSymmetricMatrix A;
   A.RowStart.push_back(0);
   for (std::size_t i = 0; i < n; ++i)
   {
-    if (i > 0)
-    {
-      A.Columns.push_back(static_cast<std::uint32_t>(i - 1));
-      A.Values.push_back(-1.0f);
-    }
-    A.Columns.push_back(static_cast<std::uint32_t>(i));
-    A.Values.push_back(static_cast<float>(2.0 + shift));
     if (i + 1 < n)
     {
       A.Columns.push_back(static_cast<std::uint32_t>(i + 1));
@@ -29,6 +23,7 @@ rv::SparseSymmetricMatrix Tridiagonal(std::size_t n, double shift)
     A.RowStart.push_back(A.Columns.size());
     A.Diagonal.push_back(2.0 + shift);
   }
+  A.Finalize(rv::ExecutionContext());
   return A;
 }
 
@@ -100,4 +95,63 @@ TEST(SparseSolverTest, ReportsNonConvergenceAndAbort)
   const auto aborted = rv::SolveJacobiPCG(abort, A, b, x, 1e-12, 100);
   EXPECT_TRUE(aborted.Aborted);
   EXPECT_FALSE(aborted.Converged);
+}
+
+TEST(SparseSolverTest, HalfStorageProductMatchesTheFullMatrixForAnyThreadCount)
+{
+  // Random symmetric entries with columns reaching far ahead (up to 40,000 rows: several of the
+  // product's blocks and windows), rows in random column order, some rows empty.
+  const std::size_t n = 60000;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::uniform_int_distribution<std::size_t> reach(1, 40000), count(0, 12);
+  std::vector<std::vector<std::pair<std::uint32_t, float>>> upper(n);
+  rv::SparseSymmetricMatrix A;
+  A.RowStart.push_back(0);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const std::size_t m = (i % 97 == 0) ? 0 : count(rng);
+    for (std::size_t k = 0; k < m; ++k)
+    {
+      const std::size_t j = i + reach(rng);
+      if (j < n)
+      {
+        upper[i].emplace_back(static_cast<std::uint32_t>(j), static_cast<float>(u(rng)));
+        A.Columns.push_back(upper[i].back().first);
+        A.Values.push_back(upper[i].back().second);
+      }
+    }
+    A.RowStart.push_back(A.Columns.size());
+    A.Diagonal.push_back(3.0 + u(rng));
+  }
+  A.Finalize(rv::ExecutionContext());
+  EXPECT_EQ(A.GetNumberOfNonZeros(), n + 2 * A.Values.size());
+  std::vector<double> x(n), expected(n, 0.0);
+  for (double& v : x)
+    v = u(rng);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    expected[i] += A.Diagonal[i] * x[i];
+    for (const auto& [j, v] : upper[i])
+    {
+      expected[i] += v * x[j];
+      expected[j] += v * x[i];
+    }
+  }
+  std::vector<double> y1(n), y2(n), y3(n);
+  A.Multiply(rv::ExecutionContext(), x.data(), y1.data());
+  A.Multiply(Threaded(2), x.data(), y2.data());
+  A.Multiply(Threaded(3), x.data(), y3.data());
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    ASSERT_NEAR(y1[i], expected[i], 1e-12 * (1.0 + std::abs(expected[i]))) << i;
+    ASSERT_EQ(y1[i], y2[i]) << i;
+    ASSERT_EQ(y1[i], y3[i]) << i;
+  }
+  // A product before Finalize is refused.
+  rv::SparseSymmetricMatrix unfinished;
+  unfinished.RowStart = { 0, 0 };
+  unfinished.Diagonal = { 1.0 };
+  double one = 1.0, out = 0.0;
+  EXPECT_THROW(unfinished.Multiply(rv::ExecutionContext(), &one, &out), std::logic_error);
 }
