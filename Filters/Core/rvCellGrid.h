@@ -70,7 +70,8 @@ public:
       {
         continue;
       }
-      const double dz = std::max(0.0, std::max(static_cast<double>(k) - f[2], f[2] - static_cast<double>(k + 1)));
+      const double dz =
+        std::max(0.0, std::max(static_cast<double>(k) - f[2], f[2] - static_cast<double>(k + 1)));
       for (long long j = c[1] - m; j <= c[1] + m; ++j)
       {
         if (j < 0 || j >= this->Dims[1])

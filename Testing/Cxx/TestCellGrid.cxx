@@ -6,7 +6,7 @@
 #include <random>
 #include <set>
 
-TEST(CellGridTest, FindsExactlyThePointsWithinTheCellSize)
+TEST(CellGridTest, FindsExactlyThePointsWithinTheRadius)
 {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-3.0, 3.0);
@@ -60,4 +60,34 @@ TEST(CellGridTest, FindsExactlyThePointsWithinTheCellSize)
   grid.ForEachNearbyRange(far, [&](std::size_t, std::size_t) { ++visits; });
   grid.ForEachNearbyRange(nan, [&](std::size_t, std::size_t) { ++visits; });
   EXPECT_EQ(visits, 0);
+}
+
+TEST(CellGridTest, FindsThePointsOfAPlaneAlongTheRows)
+{
+  // A dense sample of the plane z = 0.05 (rows of buckets along x full of points: the binary-search
+  // path of the row clipping), queried on and beside the plane.
+  std::vector<double> pts;
+  for (int i = 0; i < 120; ++i)
+    for (int j = 0; j < 40; ++j)
+      pts.insert(pts.end(), { 0.05 * i, 0.05 * j, 0.05 });
+  const std::size_t n = pts.size() / 3;
+  rv::CellGrid grid;
+  const double radius = 0.21;
+  const std::vector<double> sorted = grid.BuildSorted(pts.data(), n, radius);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> ux(-0.3, 6.3), uy(-0.3, 2.3), uz(-0.2, 0.3);
+  for (int q = 0; q < 300; ++q)
+  {
+    const double x[3] = { ux(rng), uy(rng), uz(rng) };
+    std::size_t found = 0, brute = 0;
+    grid.ForEachNearbyPoint(sorted, x, [&](std::size_t, double d2) { found += d2 < radius * radius; });
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      double d2 = 0;
+      for (int a = 0; a < 3; ++a)
+        d2 += (x[a] - sorted[3 * i + a]) * (x[a] - sorted[3 * i + a]);
+      brute += d2 < radius * radius;
+    }
+    EXPECT_EQ(found, brute) << x[0] << " " << x[1] << " " << x[2];
+  }
 }
