@@ -92,8 +92,8 @@ struct UninitializedAllocator : std::allocator<T>
  * (BlockRows, doubled until the blocks' column windows total at most 4 n); each block computes its
  * rows' D x + U x and scatters U^T x into a private window spanning the columns its entries reach;
  * then every y_j adds, in block order, the windows that hold j. In a spatially sorted centre order a
- * block's entries reach only a few blocks ahead (the fit's finest level at 2e6 rows: windows of
- * about 2.7 n in all).
+ * block's entries reach only a few blocks ahead (measured on the 5e5-vertex benchmark fit: windows of
+ * 1.58 n in all for the finest level, 1.0-1.3 n for the coarser ones).
  *
  * Fill RowStart, Columns, Values and Diagonal, then call Finalize() once before Multiply().
  */
