@@ -105,7 +105,9 @@ void SparseSymmetricMatrix::Multiply(const ExecutionContext& ctx, const double* 
         for (std::size_t r = r0; r < r1; ++r)
         {
           const double xr = x[r];
-          // Four partial sums (entry e to sum e mod 4) break the chain of dependent additions.
+          // Four partial sums (entry e to sum e mod 4) break the chain of dependent additions. The
+          // unrolled main loop matters: one loop indexing s[(e - e0) & 3] made the 5e5 benchmark's
+          // finest level 3.65 s instead of 2.85 s.
           double s[4] = { 0.0, 0.0, 0.0, 0.0 };
           const std::uint64_t e0 = this->RowStart[r], e1 = this->RowStart[r + 1];
           std::uint64_t e = e0;
