@@ -124,16 +124,12 @@ Result RunPipeline(vtkPolyData* mesh)
   vtkFieldData* fd = fitter->GetOutput()->GetFieldData();
   r.Levels = fitter->GetNumberOfLevels();
   r.Centers = static_cast<double>(fitter->GetOutput()->GetNumberOfPoints());
+  namespace names = vtkRidgeValleyArrayNames;
+  auto level = [fd](const char* name, vtkIdType k) { return fd->GetArray(name)->GetComponent(k, 0); };
   for (vtkIdType k = 0; k < r.Levels; ++k)
   {
-    r.NonZeros += fd->GetArray(vtkRidgeValleyArrayNames::FitLevelNonZeros)->GetComponent(k, 0);
-    r.Iterations += fd->GetArray(vtkRidgeValleyArrayNames::FitLevelIterations)->GetComponent(k, 0);
-  }
-  auto level = [fd](const char* name, vtkIdType k)
-  { return fd->GetArray(name)->GetComponent(k, 0); };
-  for (vtkIdType k = 0; k < r.Levels; ++k)
-  {
-    namespace names = vtkRidgeValleyArrayNames;
+    r.NonZeros += level(names::FitLevelNonZeros, k);
+    r.Iterations += level(names::FitLevelIterations, k);
     char buffer[256];
     std::snprintf(buffer, sizeof(buffer),
       "%s{\"centers\": %.0f, \"nonzeros\": %.0f, \"iterations\": %.0f, \"assembly_seconds\": %.3f, "
