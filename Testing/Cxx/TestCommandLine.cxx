@@ -29,16 +29,24 @@ namespace
 const std::string Tool = RIDGEVALLEY_TOOL;
 const std::string Out = RIDGEVALLEY_TEST_OUTPUT_DIR;
 
+// One log per test: ctest runs these tests in parallel processes, and a shared log was overwritten
+// by the neighbouring test between a run and its check (CI failure of 2026-12-13).
+std::string LogFile()
+{
+  const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  return Out + "/cli-" + (info ? info->name() : "none") + ".log";
+}
+
 int RunTool(const std::string& args)
 {
-  const std::string cmd = Tool + " " + args + " > " + Out + "/cli.log 2>&1";
+  const std::string cmd = Tool + " " + args + " > " + LogFile() + " 2>&1";
   const int status = std::system(cmd.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 std::string Log()
 {
-  std::ifstream in(Out + "/cli.log");
+  std::ifstream in(LogFile());
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 } // namespace
