@@ -6,6 +6,7 @@
 // near the requested size with n <= 200; or a mesh file (--input) subdivided until it has at least the
 // requested size (without projection). Each run is a forked child,
 // so its peak resident memory is its own.
+#include "rvLevelSums.h"
 #include "rvProjection.h"
 #include "vtkCSRBFImplicitFitter.h"
 #include "vtkCSRBFImplicitFunction.h"
@@ -165,6 +166,7 @@ int main(int argc, char** argv)
   std::vector<double> sizes = { 1e5, 5e5, 2e6 };
   std::vector<int> threads = { 1, 2 };
   std::string input, writeMesh;
+  bool portableSums = false;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -184,6 +186,11 @@ int main(int argc, char** argv)
       input = argv[++i];
     else if (a == "--write-mesh" && i + 1 < argc)
       writeMesh = argv[++i];
+    else if (a == "--portable-sums")
+    {
+      portableSums = true; // A/B of the AVX-512 candidate gather
+      rv::AllowWideLevelSums(false);
+    }
     else if (a == "--quick")
     {
       sizes = { 2e4 };
@@ -192,6 +199,7 @@ int main(int argc, char** argv)
     else
     {
       std::cerr << "usage: ridgevalley-benchmark [--sizes N,N,...] [--threads T,T] [--input MESH] [--quick]\n"
+                   "                             [--portable-sums]  (no AVX-512 gather in the kernel sums)\n"
                    "       ridgevalley-benchmark --sizes N [--input MESH] --write-mesh OUT.vtp\n"
                    "         (writes the benchmark mesh of size N, e.g. for the distributed benchmark)\n";
       return 1;
@@ -236,9 +244,10 @@ int main(int argc, char** argv)
           "\"vertices\": %.0f, \"threads\": %d, \"mesh_seconds\": %.2f, \"fit_seconds\": %.3f, "
           "\"curvature_seconds\": %.3f, \"extract_seconds\": %.3f, \"strength_seconds\": %.3f, "
           "\"total_seconds\": %.3f, \"vertices_per_second\": %.0f, \"levels\": %.0f, \"centers\": %.0f, "
-          "\"nonzeros\": %.0f, \"cg_iterations\": %.0f, \"lines\": %.0f",
+          "\"nonzeros\": %.0f, \"cg_iterations\": %.0f, \"lines\": %.0f, \"wide_sums\": %s",
           r.Vertices, nt, make, r.Fit, r.Curvature, r.Extract, r.Strength, total, r.Vertices / total,
-          r.Levels, r.Centers, r.NonZeros, r.Iterations, r.Lines);
+          r.Levels, r.Centers, r.NonZeros, r.Iterations, r.Lines,
+          rv::HasWideLevelSums() && !portableSums ? "true" : "false");
         const std::string levels = ", \"fit_levels\": [" + r.LevelsJson + "]";
         if (write(pipefd[1], buffer, n) != n ||
           write(pipefd[1], levels.data(), levels.size()) != static_cast<ssize_t>(levels.size()))

@@ -1,7 +1,13 @@
 #include "rvLevelSums.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#define RV_HAVE_WIDE_GATHER 1
+#endif
 
 namespace rv
 {
@@ -10,10 +16,11 @@ namespace
 {
 constexpr int L = SumLanes;
 
-/// Up to L centres in support: offsets u = x - c, scaled normals m = s n, coefficients w.
+/// Up to L centres in support: offsets u = x - c, scaled normals m = s n, coefficients w. AddBlock
+/// reads the first L; the room for 2 L lets the wide gather append a whole compressed vector at once.
 struct Block
 {
-  alignas(64) double ux[L], uy[L], uz[L], mx[L], my[L], mz[L], w[L];
+  alignas(64) double ux[2 * L], uy[2 * L], uz[2 * L], mx[2 * L], my[2 * L], mz[2 * L], w[2 * L];
 };
 
 /// Lane-wise partial sums (only the first Order's parts are used).
@@ -157,40 +164,100 @@ inline __attribute__((always_inline)) void AddBlock(
   }
 }
 
+/// What every block of one level's query needs.
+struct LevelQuery
+{
+  double Sigma, Sigma2, InvSigma, InvSigma2, InvSigma4, InvSigma5, GradientScale;
+  const double* Centers;
+  const double* Normals;
+  const double* Lambda;
+  std::size_t Ranges[CellGrid::MaxRanges][2];
+  int NumRanges = 0;
+
+  LevelQuery(const CSRBFLevel& level, double gs, const double x[3])
+    : Sigma(level.SupportRadius)
+    , Sigma2(Sigma * Sigma)
+    , InvSigma(1.0 / Sigma)
+    , InvSigma2(InvSigma * InvSigma)
+    , InvSigma4(InvSigma2 * InvSigma2)
+    , InvSigma5(InvSigma4 * InvSigma)
+    , GradientScale(gs)
+    , Centers(level.Centers.data())
+    , Normals(level.Normals.data())
+    , Lambda(level.Coefficients.data())
+  {
+    // The bucket ranges first (at most CellGrid::MaxRanges), so that the loops over them are
+    // compiled in the callers, for their instruction set, rather than in the grid's traversal.
+    level.Grid.ForEachNearbyRange(x,
+      [&](std::size_t begin, std::size_t end)
+      {
+        this->Ranges[this->NumRanges][0] = begin;
+        this->Ranges[this->NumRanges][1] = end;
+        ++this->NumRanges;
+      });
+  }
+
+  template <int Order>
+  inline __attribute__((always_inline)) void Add(const Block& b, LaneSums& lanes) const
+  {
+    AddBlock<Order>(b, this->InvSigma, this->InvSigma2, this->InvSigma4, this->InvSigma5, lanes);
+  }
+};
+
+/// The last, partial block (padded on the support's rim) and the lanes added in order into `out`.
+template <int Order>
+inline __attribute__((always_inline)) void Finish(
+  const LevelQuery& q, Block& block, int count, LaneSums& lanes, LevelSums& out)
+{
+  if (count > 0)
+  {
+    for (int l = count; l < L; ++l)
+    {
+      block.ux[l] = q.Sigma;
+      block.uy[l] = block.uz[l] = 0.0;
+      block.mx[l] = block.my[l] = block.mz[l] = block.w[l] = 0.0;
+    }
+    q.Add<Order>(block, lanes);
+  }
+  auto sum = [](const double* lane)
+  {
+    double s = 0.0;
+    for (int l = 0; l < L; ++l)
+    {
+      s += lane[l];
+    }
+    return s;
+  };
+  for (int k = 0; k < 3; ++k)
+  {
+    out.V[k] += sum(lanes.V[k]);
+    for (int a = 0; Order >= 1 && a < 3; ++a)
+      out.G[k][a] += sum(lanes.G[k][a]);
+    for (int j = 0; Order >= 2 && j < 6; ++j)
+      out.H[k][j] += sum(lanes.H[k][j]);
+    for (int j = 0; Order >= 3 && j < 10; ++j)
+      out.T[k][j] += sum(lanes.T[k][j]);
+  }
+}
+
+/// The portable gather: candidates one at a time, the distance test in scalar code.
 template <int Order>
 inline __attribute__((always_inline)) void Accumulate(
   const CSRBFLevel& level, double gs, const double x[3], LevelSums& out)
 {
-  const double sigma = level.SupportRadius;
-  const double sigma2 = sigma * sigma;
-  const double invSigma = 1.0 / sigma;
-  const double invSigma2 = invSigma * invSigma;
-  const double invSigma4 = invSigma2 * invSigma2;
-  const double invSigma5 = invSigma4 * invSigma;
-  const double* c = level.Centers.data();
-  const double* nrm = level.Normals.data();
-  const double* lambda = level.Coefficients.data();
+  const LevelQuery q(level, gs, x);
+  const double* c = q.Centers;
+  const double* nrm = q.Normals;
   Block block;
   LaneSums lanes;
   Clear<Order>(lanes);
-  // The bucket ranges first (at most CellGrid::MaxRanges), so that the loops below are compiled in
-  // this function, for its instruction set, rather than in the grid's (generic) traversal.
-  std::size_t ranges[CellGrid::MaxRanges][2];
-  int numRanges = 0;
-  level.Grid.ForEachNearbyRange(x,
-    [&](std::size_t begin, std::size_t end)
-    {
-      ranges[numRanges][0] = begin;
-      ranges[numRanges][1] = end;
-      ++numRanges;
-    });
   int count = 0;
-  for (int q = 0; q < numRanges; ++q)
+  for (int r = 0; r < q.NumRanges; ++r)
   {
-    for (std::size_t i = ranges[q][0]; i < ranges[q][1]; ++i)
+    for (std::size_t i = q.Ranges[r][0]; i < q.Ranges[r][1]; ++i)
     {
       const double ux = x[0] - c[3 * i], uy = x[1] - c[3 * i + 1], uz = x[2] - c[3 * i + 2];
-      const bool inside = ux * ux + uy * uy + uz * uz < sigma2;
+      const bool inside = ux * ux + uy * uy + uz * uz < q.Sigma2;
       // Values only: write every candidate and advance past those inside (no mispredicted branch;
       // measured 6 % faster fits at 5e5). Derivatives: skip the writes of the outside ones (their
       // blocks cost more than a branch; 4 % faster curvature). The blocks come out the same.
@@ -204,48 +271,139 @@ inline __attribute__((always_inline)) void Accumulate(
       block.mx[count] = gs * nrm[3 * i];
       block.my[count] = gs * nrm[3 * i + 1];
       block.mz[count] = gs * nrm[3 * i + 2];
-      block.w[count] = lambda[i];
+      block.w[count] = q.Lambda[i];
       count += inside ? 1 : 0;
       if (count == L)
       {
-        AddBlock<Order>(block, invSigma, invSigma2, invSigma4, invSigma5, lanes);
+        q.Add<Order>(block, lanes);
         count = 0;
       }
     }
   }
-  if (count > 0)
+  Finish<Order>(q, block, count, lanes, out);
+}
+
+#ifdef RV_HAVE_WIDE_GATHER
+#define RV_WIDE_TARGET __attribute__((target("avx512f,popcnt")))
+
+/// Three vectors holding eight xyz triples (24 doubles, a = 0..7, b = 8..15, c = 16..23) to x, y, z.
+RV_WIDE_TARGET inline __attribute__((always_inline)) void Deinterleave(
+  __m512d a, __m512d b, __m512d c, __m512d& x, __m512d& y, __m512d& z)
+{
+  // First the elements found in a and b (indices 0..15), then those in c (second operand, 8 + j).
+  const __m512i x1 = _mm512_set_epi64(0, 0, 15, 12, 9, 6, 3, 0);
+  const __m512i x2 = _mm512_set_epi64(8 + 5, 8 + 2, 5, 4, 3, 2, 1, 0);
+  const __m512i y1 = _mm512_set_epi64(0, 0, 0, 13, 10, 7, 4, 1);
+  const __m512i y2 = _mm512_set_epi64(8 + 6, 8 + 3, 8 + 0, 4, 3, 2, 1, 0);
+  const __m512i z1 = _mm512_set_epi64(0, 0, 0, 14, 11, 8, 5, 2);
+  const __m512i z2 = _mm512_set_epi64(8 + 7, 8 + 4, 8 + 1, 4, 3, 2, 1, 0);
+  x = _mm512_permutex2var_pd(_mm512_permutex2var_pd(a, x1, b), x2, c);
+  y = _mm512_permutex2var_pd(_mm512_permutex2var_pd(a, y1, b), y2, c);
+  z = _mm512_permutex2var_pd(_mm512_permutex2var_pd(a, z1, b), z2, c);
+}
+
+/// Loads the xyz triples of n <= 8 consecutive points (masked: nothing past the n-th is read).
+RV_WIDE_TARGET inline __attribute__((always_inline)) void LoadTriples(
+  const double* p, int n, __m512d& x, __m512d& y, __m512d& z)
+{
+  auto mask = [](int k) -> __mmask8
+  { return static_cast<__mmask8>(k >= 8 ? 0xFF : (k <= 0 ? 0 : (1u << k) - 1u)); };
+  const int m = 3 * n;
+  const __m512d a = _mm512_maskz_loadu_pd(mask(m), p);
+  const __m512d b = _mm512_maskz_loadu_pd(mask(m - 8), p + 8);
+  const __m512d c = _mm512_maskz_loadu_pd(mask(m - 16), p + 16);
+  Deinterleave(a, b, c, x, y, z);
+}
+
+/**
+ * The AVX-512 gather: eight candidates per step, the distance test as one vector compare, and those
+ * inside compressed (in order) onto the end of the block. The block receives exactly the values and
+ * the order of the portable gather, so the sums are bitwise the same (tested).
+ */
+template <int Order>
+RV_WIDE_TARGET void AccumulateWide(
+  const CSRBFLevel& level, double gs, const double x[3], LevelSums& out)
+{
+  const LevelQuery q(level, gs, x);
+  Block block;
+  LaneSums lanes;
+  Clear<Order>(lanes);
+  const __m512d x0 = _mm512_set1_pd(x[0]), y0 = _mm512_set1_pd(x[1]), z0 = _mm512_set1_pd(x[2]);
+  const __m512d sigma2 = _mm512_set1_pd(q.Sigma2), scale = _mm512_set1_pd(gs);
+  double* const dst[7] = { block.ux, block.uy, block.uz, block.mx, block.my, block.mz, block.w };
+  int count = 0;
+  for (int r = 0; r < q.NumRanges; ++r)
   {
-    for (int l = count; l < L; ++l)
+    const std::size_t end = q.Ranges[r][1];
+    for (std::size_t i = q.Ranges[r][0]; i < end; i += L)
     {
-      block.ux[l] = sigma;
-      block.uy[l] = block.uz[l] = 0.0;
-      block.mx[l] = block.my[l] = block.mz[l] = block.w[l] = 0.0;
+      const int n = static_cast<int>(std::min<std::size_t>(L, end - i));
+      const __mmask8 valid = static_cast<__mmask8>(n >= 8 ? 0xFF : (1u << n) - 1u);
+      __m512d cx, cy, cz;
+      LoadTriples(q.Centers + 3 * i, n, cx, cy, cz);
+      // u = x - c and |u|^2 as the portable code computes them: (ux ux + uy uy) + uz uz, no FMA.
+      const __m512d ux = _mm512_sub_pd(x0, cx), uy = _mm512_sub_pd(y0, cy), uz = _mm512_sub_pd(z0, cz);
+      const __m512d r2 =
+        _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(ux, ux), _mm512_mul_pd(uy, uy)), _mm512_mul_pd(uz, uz));
+      const __mmask8 inside = _mm512_mask_cmp_pd_mask(valid, r2, sigma2, _CMP_LT_OQ);
+      if (inside == 0)
+      {
+        continue;
+      }
+      __m512d nx, ny, nz;
+      LoadTriples(q.Normals + 3 * i, n, nx, ny, nz);
+      const __m512d w = _mm512_maskz_loadu_pd(valid, q.Lambda + i);
+      const __m512d v[7] = { ux, uy, uz, _mm512_mul_pd(scale, nx), _mm512_mul_pd(scale, ny),
+        _mm512_mul_pd(scale, nz), w };
+      for (int a = 0; a < 7; ++a)
+      {
+        _mm512_storeu_pd(dst[a] + count, _mm512_maskz_compress_pd(inside, v[a]));
+      }
+      count += __builtin_popcount(inside);
+      if (count >= L)
+      {
+        q.Add<Order>(block, lanes);
+        count -= L;
+        for (int a = 0; a < 7; ++a)
+        {
+          _mm512_store_pd(dst[a], _mm512_load_pd(dst[a] + L));
+        }
+      }
     }
-    AddBlock<Order>(block, invSigma, invSigma2, invSigma4, invSigma5, lanes);
   }
-  auto sum = [](const double* lane)
+  Finish<Order>(q, block, count, lanes, out);
+}
+
+RV_WIDE_TARGET void AccumulateLevelSumsWide(
+  const CSRBFLevel& level, double gradientScale, const double x[3], int order, LevelSums& sums)
+{
+  switch (order)
   {
-    double s = 0.0;
-    for (int l = 0; l < L; ++l)
-    {
-      s += lane[l];
-    }
-    return s;
-  };
-  for (int q = 0; q < 3; ++q)
-  {
-    out.V[q] += sum(lanes.V[q]);
-    for (int a = 0; Order >= 1 && a < 3; ++a)
-      out.G[q][a] += sum(lanes.G[q][a]);
-    for (int k = 0; Order >= 2 && k < 6; ++k)
-      out.H[q][k] += sum(lanes.H[q][k]);
-    for (int k = 0; Order >= 3 && k < 10; ++k)
-      out.T[q][k] += sum(lanes.T[q][k]);
+    case 0:
+      AccumulateWide<0>(level, gradientScale, x, sums);
+      break;
+    case 1:
+      AccumulateWide<1>(level, gradientScale, x, sums);
+      break;
+    case 2:
+      AccumulateWide<2>(level, gradientScale, x, sums);
+      break;
+    default:
+      AccumulateWide<3>(level, gradientScale, x, sums);
+      break;
   }
 }
-} // namespace
 
-__attribute__((target_clones("avx512f", "avx2", "default"))) void AccumulateLevelSums(
+bool CPUHasWideGather()
+{
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("popcnt");
+}
+#endif
+
+std::atomic<bool> WideGatherAllowed{ true };
+
+__attribute__((target_clones("avx512f", "avx2", "default"))) void AccumulateLevelSumsPortable(
   const CSRBFLevel& level, double gradientScale, const double x[3], int order, LevelSums& sums)
 {
   switch (order)
@@ -263,6 +421,35 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void AccumulateLeve
       Accumulate<3>(level, gradientScale, x, sums);
       break;
   }
+}
+} // namespace
+
+bool HasWideLevelSums()
+{
+#ifdef RV_HAVE_WIDE_GATHER
+  static const bool cpu = CPUHasWideGather();
+  return cpu;
+#else
+  return false;
+#endif
+}
+
+void AllowWideLevelSums(bool allow)
+{
+  WideGatherAllowed.store(allow, std::memory_order_relaxed);
+}
+
+void AccumulateLevelSums(
+  const CSRBFLevel& level, double gradientScale, const double x[3], int order, LevelSums& sums)
+{
+#ifdef RV_HAVE_WIDE_GATHER
+  if (HasWideLevelSums() && WideGatherAllowed.load(std::memory_order_relaxed))
+  {
+    AccumulateLevelSumsWide(level, gradientScale, x, order, sums);
+    return;
+  }
+#endif
+  AccumulateLevelSumsPortable(level, gradientScale, x, order, sums);
 }
 
 } // namespace rv

@@ -34,6 +34,17 @@ struct LevelSums
 void AccumulateLevelSums(
   const CSRBFLevel& level, double gradientScale, const double x[3], int order, LevelSums& sums);
 
+/**
+ * Whether AccumulateLevelSums gathers its candidates eight at a time with AVX-512 (x86-64 CPUs that have
+ * it, detected at run time): one vector distance test and an in-order compress instead of a scalar
+ * test and an unpredictable branch per candidate. The blocks, hence the sums, are bitwise those of
+ * the portable gather.
+ */
+bool HasWideLevelSums();
+
+/// Tests and benchmarks: allow (default) or forbid the AVX-512 gather, process-wide.
+void AllowWideLevelSums(bool allow);
+
 constexpr int SumLanes = 8;
 
 } // namespace rv

@@ -2,6 +2,7 @@
 #include "rvTestUtilities.h"
 
 #include "rvCSRBFModel.h"
+#include "rvLevelSums.h"
 #include "vtkCSRBFImplicitFitter.h"
 #include "vtkCSRBFImplicitFunction.h"
 #include "vtkRidgeValleyArrayNames.h"
@@ -18,6 +19,8 @@
 #include "vtkXMLPolyDataWriter.h"
 
 #include <cmath>
+#include <array>
+#include <cstring>
 #include <random>
 
 using CSRBFFunctionTest = rvtest::Test;
@@ -188,4 +191,39 @@ TEST_F(CSRBFFunctionTest, InvalidFitDataIsRejectedClearly)
     EXPECT_FALSE(f->SetFitData(noField));
     EXPECT_TRUE(expect.HasError("CSRBFBaseValue")) << expect.All();
   }
+}
+
+TEST_F(CSRBFFunctionTest, WideAndPortableGathersGiveBitwiseTheSameSums)
+{
+  if (!rv::HasWideLevelSums())
+    GTEST_SKIP() << "this CPU has no AVX-512: only the portable gather exists";
+  auto fitter = FitEllipsoid();
+  const std::shared_ptr<const rv::CSRBFModel> model = fitter->GetImplicitFunction()->GetModel();
+  ASSERT_TRUE(model);
+  // Points on, near and away from the surface, and exactly at centres (r = 0), at every level.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.2, 1.2);
+  std::vector<std::array<double, 3>> points;
+  for (int i = 0; i < 300; ++i)
+    points.push_back({ u(rng), u(rng), u(rng) });
+  for (const rv::CSRBFLevel& level : model->Levels)
+    for (std::size_t i = 0; i < level.GetNumberOfCenters(); i += 97)
+      points.push_back({ level.Centers[3 * i], level.Centers[3 * i + 1], level.Centers[3 * i + 2] });
+  std::size_t compared = 0, nonzero = 0;
+  for (const rv::CSRBFLevel& level : model->Levels)
+    for (const auto& p : points)
+      for (int order = 0; order <= 3; ++order)
+      {
+        rv::LevelSums wide, portable;
+        rv::AllowWideLevelSums(true);
+        rv::AccumulateLevelSums(level, model->GradientScale, p.data(), order, wide);
+        rv::AllowWideLevelSums(false);
+        rv::AccumulateLevelSums(level, model->GradientScale, p.data(), order, portable);
+        rv::AllowWideLevelSums(true);
+        ASSERT_EQ(std::memcmp(&wide, &portable, sizeof(rv::LevelSums)), 0)
+          << "order " << order << " at " << p[0] << " " << p[1] << " " << p[2];
+        ++compared;
+        nonzero += wide.V[1] != 0.0 ? 1 : 0;
+      }
+  EXPECT_GT(nonzero, compared / 4); // most points see some centres
 }
