@@ -82,6 +82,11 @@ inline __attribute__((always_inline)) void AddBlock(
   {
     return;
   }
+  // Derivatives: explicit fused multiply-adds (exactly rounded wherever they run: the AVX-512 and
+  // Haswell clones inline them, the baseline clone calls libm), never compiler contraction, so every
+  // instruction set gives the same bits. The values above stay unfused: EvaluateValue's order 0
+  // and the fit's running sums are the same bits as every derivative order's value.
+  using std::fma;
   double p[3][L];
   for (int l = 0; l < L; ++l)
   {
@@ -91,33 +96,39 @@ inline __attribute__((always_inline)) void AddBlock(
     const double m[3] = { b.mx[l], b.my[l], b.mz[l] };
     for (int a = 0; a < 3; ++a)
     {
-      s.G[0][a][l] += m[a] * phi[l] + g[l] * p[a][l];
+      s.G[0][a][l] = fma(g[l], p[a][l], fma(m[a], phi[l], s.G[0][a][l]));
       s.G[1][a][l] += p[a][l];
-      s.G[2][a][l] += b.w[l] * p[a][l];
+      s.G[2][a][l] = fma(b.w[l], p[a][l], s.G[2][a][l]);
     }
   }
   if (Order < 2)
   {
     return;
   }
-  double h[6][L];
+  double h[6][L], Bu[3][L];
   for (int l = 0; l < L; ++l)
   {
     const double ux = b.ux[l], uy = b.uy[l], uz = b.uz[l];
     const double mx = b.mx[l], my = b.my[l], mz = b.mz[l];
-    h[0][l] = A[l] + B[l] * ux * ux;
-    h[1][l] = B[l] * ux * uy;
-    h[2][l] = B[l] * ux * uz;
-    h[3][l] = A[l] + B[l] * uy * uy;
-    h[4][l] = B[l] * uy * uz;
-    h[5][l] = A[l] + B[l] * uz * uz;
-    const double hm[6] = { 2 * mx * p[0][l], mx * p[1][l] + my * p[0][l], mx * p[2][l] + mz * p[0][l],
-      2 * my * p[1][l], my * p[2][l] + mz * p[1][l], 2 * mz * p[2][l] };
+    Bu[0][l] = B[l] * ux;
+    Bu[1][l] = B[l] * uy;
+    Bu[2][l] = B[l] * uz;
+    // phi_ab = A d_ab + B u_a u_b
+    h[0][l] = fma(Bu[0][l], ux, A[l]);
+    h[1][l] = Bu[0][l] * uy;
+    h[2][l] = Bu[0][l] * uz;
+    h[3][l] = fma(Bu[1][l], uy, A[l]);
+    h[4][l] = Bu[1][l] * uz;
+    h[5][l] = fma(Bu[2][l], uz, A[l]);
+    // m_a phi_b + m_b phi_a
+    const double hm[6] = { 2 * mx * p[0][l], fma(mx, p[1][l], my * p[0][l]),
+      fma(mx, p[2][l], mz * p[0][l]), 2 * my * p[1][l], fma(my, p[2][l], mz * p[1][l]),
+      2 * mz * p[2][l] };
     for (int k = 0; k < 6; ++k)
     {
-      s.H[0][k][l] += g[l] * h[k][l] + hm[k];
+      s.H[0][k][l] = fma(g[l], h[k][l], s.H[0][k][l] + hm[k]);
       s.H[1][k][l] += h[k][l];
-      s.H[2][k][l] += b.w[l] * h[k][l];
+      s.H[2][k][l] = fma(b.w[l], h[k][l], s.H[2][k][l]);
     }
   }
   if (Order < 3)
@@ -128,38 +139,39 @@ inline __attribute__((always_inline)) void AddBlock(
   {
     const double ux = b.ux[l], uy = b.uy[l], uz = b.uz[l];
     const double mx = b.mx[l], my = b.my[l], mz = b.mz[l];
-    const double Bl = B[l];
+    const double Bx = Bu[0][l], By = Bu[1][l], Bz = Bu[2][l];
     const double Cx = C[l] * ux, Cy = C[l] * uy, Cz = C[l] * uz;
+    // phi_abc = B (d_ab u_c + d_ac u_b + d_bc u_a) + C u_a u_b u_c
     const double q[10] = {
-      3 * Bl * ux + Cx * ux * ux, // xxx
-      Bl * uy + Cx * ux * uy,     // xxy
-      Bl * uz + Cx * ux * uz,     // xxz
-      Bl * ux + Cx * uy * uy,     // xyy
-      Cx * uy * uz,               // xyz
-      Bl * ux + Cx * uz * uz,     // xzz
-      3 * Bl * uy + Cy * uy * uy, // yyy
-      Bl * uz + Cy * uy * uz,     // yyz
-      Bl * uy + Cy * uz * uz,     // yzz
-      3 * Bl * uz + Cz * uz * uz, // zzz
+      fma(Cx, ux * ux, 3 * Bx), // xxx
+      fma(Cx, ux * uy, By),     // xxy
+      fma(Cx, ux * uz, Bz),     // xxz
+      fma(Cx, uy * uy, Bx),     // xyy
+      Cx * (uy * uz),           // xyz
+      fma(Cx, uz * uz, Bx),     // xzz
+      fma(Cy, uy * uy, 3 * By), // yyy
+      fma(Cy, uy * uz, Bz),     // yyz
+      fma(Cy, uz * uz, By),     // yzz
+      fma(Cz, uz * uz, 3 * Bz), // zzz
     };
     // m_a phi_bc + m_b phi_ac + m_c phi_ab for each sorted (a, b, c); h in Sym2 order.
     const double qm[10] = {
       3 * mx * h[0][l],                               // xxx
-      2 * mx * h[1][l] + my * h[0][l],                // xxy
-      2 * mx * h[2][l] + mz * h[0][l],                // xxz
-      mx * h[3][l] + 2 * my * h[1][l],                // xyy
-      mx * h[4][l] + my * h[2][l] + mz * h[1][l],     // xyz
-      mx * h[5][l] + 2 * mz * h[2][l],                // xzz
+      fma(2 * mx, h[1][l], my * h[0][l]),             // xxy
+      fma(2 * mx, h[2][l], mz * h[0][l]),             // xxz
+      fma(mx, h[3][l], 2 * my * h[1][l]),             // xyy
+      fma(mx, h[4][l], fma(my, h[2][l], mz * h[1][l])), // xyz
+      fma(mx, h[5][l], 2 * mz * h[2][l]),             // xzz
       3 * my * h[3][l],                               // yyy
-      2 * my * h[4][l] + mz * h[3][l],                // yyz
-      my * h[5][l] + 2 * mz * h[4][l],                // yzz
+      fma(2 * my, h[4][l], mz * h[3][l]),             // yyz
+      fma(my, h[5][l], 2 * mz * h[4][l]),             // yzz
       3 * mz * h[5][l],                               // zzz
     };
     for (int k = 0; k < 10; ++k)
     {
-      s.T[0][k][l] += g[l] * q[k] + qm[k];
+      s.T[0][k][l] = fma(g[l], q[k], s.T[0][k][l] + qm[k]);
       s.T[1][k][l] += q[k];
-      s.T[2][k][l] += b.w[l] * q[k];
+      s.T[2][k][l] = fma(b.w[l], q[k], s.T[2][k][l]);
     }
   }
 }
@@ -403,7 +415,7 @@ bool CPUHasWideGather()
 
 std::atomic<bool> WideGatherAllowed{ true };
 
-__attribute__((target_clones("avx512f", "avx2", "default"))) void AccumulateLevelSumsPortable(
+__attribute__((target_clones("avx512f", "arch=haswell", "default"))) void AccumulateLevelSumsPortable(
   const CSRBFLevel& level, double gradientScale, const double x[3], int order, LevelSums& sums)
 {
   switch (order)
