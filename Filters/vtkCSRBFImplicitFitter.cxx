@@ -479,7 +479,21 @@ int vtkCSRBFImplicitFitter::RequestData(
 
   if (output->GetNumberOfPoints() > 0) // (a distributed run's empty piece needs no F)
   {
-    this->ImplicitFunction->SetFitData(output);
+    if (controller)
+    {
+      // This rank's piece of F, shared with the filters given this output.
+      if (this->ImplicitFunction->SetFitData(output))
+      {
+        this->ImplicitFunction->SetFittedModel(this->ImplicitFunction->GetModel(), output);
+      }
+    }
+    else
+    {
+      // The output defines exactly this model (the format round-trips bit for bit; tested), so no
+      // rebuild from it; filters given the output share it through FITTED_FUNCTION.
+      this->ImplicitFunction->SetFittedModel(
+        std::make_shared<const rv::CSRBFModel>(std::move(fit.Model)), output);
+    }
   }
   return 1;
 }

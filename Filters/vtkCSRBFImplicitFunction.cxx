@@ -8,6 +8,8 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkInformationObjectBaseKey.h"
 #include "vtkIntArray.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -20,6 +22,7 @@
 #include <string>
 
 vtkStandardNewMacro(vtkCSRBFImplicitFunction);
+vtkInformationKeyMacro(vtkCSRBFImplicitFunction, FITTED_FUNCTION, ObjectBase);
 
 namespace names = vtkRidgeValleyArrayNames;
 
@@ -110,12 +113,31 @@ vtkSmartPointer<vtkPolyData> vtkCSRBFImplicitFunction::CreateFitData(const rv::C
   return fit;
 }
 
+void vtkCSRBFImplicitFunction::SetFittedModel(
+  std::shared_ptr<const rv::CSRBFModel> model, vtkPolyData* source)
+{
+  this->Model = std::move(model);
+  this->Modified();
+  source->GetInformation()->Set(FITTED_FUNCTION(), this);
+  this->FitSource = source;
+  this->FitSourceTime = source->GetMTime();
+}
+
 bool vtkCSRBFImplicitFunction::SetFitData(vtkPolyData* fit)
 {
   this->Model.reset();
+  this->FitSource = nullptr;
   this->Modified();
   if (!fit)
   {
+    return true;
+  }
+  // The fitter's own output, untouched since it was made: share the fitter's model.
+  auto* fitted = vtkCSRBFImplicitFunction::SafeDownCast(fit->GetInformation()->Get(FITTED_FUNCTION()));
+  if (fitted && fitted != this && fitted->Model && fitted->FitSource == fit &&
+    fitted->FitSourceTime == fit->GetMTime())
+  {
+    this->Model = fitted->Model;
     return true;
   }
   auto fail = [this](const std::string& why)

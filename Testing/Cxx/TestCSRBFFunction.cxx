@@ -227,3 +227,34 @@ TEST_F(CSRBFFunctionTest, WideAndPortableGathersGiveBitwiseTheSameSums)
       }
   EXPECT_GT(nonzero, compared / 4); // most points see some centres
 }
+
+TEST_F(CSRBFFunctionTest, TheFittersOutputSharesItsModelUntilModified)
+{
+  auto fitter = FitEllipsoid();
+  vtkPolyData* output = fitter->GetOutput();
+  const std::shared_ptr<const rv::CSRBFModel> fitted = fitter->GetImplicitFunction()->GetModel();
+  ASSERT_TRUE(fitted);
+  // The fitter's very output, through the pipeline as a downstream filter sees it: shared.
+  vtkNew<vtkCSRBFImplicitFunction> downstream;
+  ASSERT_TRUE(downstream->SetFitData(output));
+  EXPECT_EQ(downstream->GetModel(), fitted);
+  // A copy of it is rebuilt (and is the same function).
+  vtkNew<vtkPolyData> copy;
+  copy->DeepCopy(output);
+  vtkNew<vtkCSRBFImplicitFunction> rebuilt;
+  ASSERT_TRUE(rebuilt->SetFitData(copy));
+  EXPECT_NE(rebuilt->GetModel(), fitted);
+  double x[3] = { 0.3, 0.5, 0.2 };
+  EXPECT_EQ(rebuilt->EvaluateFunction(x), downstream->EvaluateFunction(x));
+  // A modified output is rebuilt from its arrays: the edit takes effect.
+  vtkDataArray* coefficients = output->GetPointData()->GetArray("Coefficient");
+  ASSERT_TRUE(coefficients);
+  const double before = downstream->EvaluateFunction(x);
+  for (vtkIdType i = 0; i < coefficients->GetNumberOfTuples(); ++i)
+    coefficients->SetComponent(i, 0, 0.0);
+  coefficients->Modified();
+  vtkNew<vtkCSRBFImplicitFunction> edited;
+  ASSERT_TRUE(edited->SetFitData(output));
+  EXPECT_NE(edited->GetModel(), fitted);
+  EXPECT_NE(edited->EvaluateFunction(x), before);
+}
