@@ -46,6 +46,7 @@ set(core_headers
   Core/rvProjection.h
   Core/rvRidgeTracing.h
   Core/rvSparseSolver.h
+  Core/rvUninitializedAllocator.h
   Core/rvWendland.h)
 
 vtk_module_add_module(RidgeValley::Filters

@@ -11,7 +11,8 @@ MeshEdges BuildEdges(const std::int64_t* tris, std::size_t numTriangles, std::si
   const std::size_t m = 3 * numTriangles;
   // Counting sort of the triangle corner edges by their smaller end point, then each (short) bucket by
   // (larger end point, slot): the order of a full sort by (a, b, slot), in linear time.
-  std::vector<std::size_t> start(numPoints + 1, 0);
+  BigVector<std::size_t> start(numPoints + 1);
+  std::fill(start.begin(), start.end(), 0);
   for (std::size_t j = 0; j < m; ++j)
   {
     const std::int64_t a = tris[j], b = tris[j - j % 3 + (j % 3 + 1) % 3];
@@ -26,16 +27,21 @@ MeshEdges BuildEdges(const std::int64_t* tris, std::size_t numTriangles, std::si
     std::int64_t B;
     std::size_t Slot;
   };
-  std::vector<Record> records(m);
+  BigVector<Record> records(m);
   {
-    std::vector<std::size_t> next(start.begin(), start.end() - 1);
+    BigVector<std::size_t> next(start.begin(), start.end() - 1);
     for (std::size_t j = 0; j < m; ++j) // slots ascend within each bucket
     {
       const std::int64_t a = tris[j], b = tris[j - j % 3 + (j % 3 + 1) % 3];
       records[next[std::min(a, b)]++] = { std::max(a, b), j };
     }
   }
-  t.TriangleEdges.assign(m, -1);
+  // Every slot is in exactly one record, so every TriangleEdges entry is written below; at most m edges.
+  t.TriangleEdges.resize(m);
+  t.A.resize(m);
+  t.B.resize(m);
+  t.TriangleCount.resize(m);
+  std::size_t numEdges = 0;
   for (std::size_t v = 0; v < numPoints; ++v)
   {
     Record* begin = records.data() + start[v];
@@ -57,14 +63,18 @@ MeshEdges BuildEdges(const std::int64_t* tris, std::size_t numTriangles, std::si
     {
       if (r == begin || r->B != (r - 1)->B)
       {
-        t.A.push_back(static_cast<std::int64_t>(v));
-        t.B.push_back(r->B);
-        t.TriangleCount.push_back(0);
+        t.A[numEdges] = static_cast<std::int64_t>(v);
+        t.B[numEdges] = r->B;
+        t.TriangleCount[numEdges] = 0;
+        ++numEdges;
       }
-      t.TriangleEdges[r->Slot] = static_cast<std::int64_t>(t.A.size() - 1);
-      ++t.TriangleCount.back();
+      t.TriangleEdges[r->Slot] = static_cast<std::int64_t>(numEdges - 1);
+      ++t.TriangleCount[numEdges - 1];
     }
   }
+  t.A.resize(numEdges); // shrinking: no reallocation; the untouched tail never had pages
+  t.B.resize(numEdges);
+  t.TriangleCount.resize(numEdges);
   return t;
 }
 

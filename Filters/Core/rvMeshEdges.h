@@ -2,9 +2,10 @@
 #ifndef rvMeshEdges_h
 #define rvMeshEdges_h
 
+#include "rvUninitializedAllocator.h"
+
 #include <cstddef>
 #include <cstdint>
-#include <vector>
 
 namespace rv
 {
@@ -13,12 +14,14 @@ namespace rv
 /// triangle t joins corners q and (q + 1) % 3). Edges are ordered by (A, B).
 struct MeshEdges
 {
-  std::vector<std::int64_t> A, B;           ///< end points, A < B
-  std::vector<std::int64_t> TriangleEdges;  ///< 3 per triangle
-  std::vector<std::uint32_t> TriangleCount; ///< number of triangles per edge
+  BigVector<std::int64_t> A, B;           ///< end points, A < B
+  BigVector<std::int64_t> TriangleEdges;  ///< 3 per triangle
+  BigVector<std::uint32_t> TriangleCount; ///< number of triangles per edge
 };
 
-/// The edges of triangles with vertex ids in [0, numPoints), in linear time (a counting sort).
+/// The edges of triangles with vertex ids in [0, numPoints), in linear time (a counting sort). The
+/// arrays are BigVectors: on huge pages, and without zero-filling what is written anyway (a 2e6-vertex
+/// mesh's tables are ~400 MB, and their first touch in 4 KiB pages took most of the time).
 MeshEdges BuildEdges(const std::int64_t* triangles, std::size_t numTriangles, std::size_t numPoints);
 
 } // namespace rv

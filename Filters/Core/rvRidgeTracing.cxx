@@ -19,7 +19,7 @@ std::vector<unsigned char> MarkNearBoundaryOnEdges(
   {
     return near;
   }
-  std::vector<std::uint32_t> count(edges.TriangleCount);
+  std::vector<std::uint32_t> count(edges.TriangleCount.begin(), edges.TriangleCount.end());
   if (exchange && exchange->TrianglesElsewhere)
   {
     // Edges with one local triangle may have their second one on another piece.

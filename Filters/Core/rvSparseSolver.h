@@ -3,84 +3,14 @@
 #define rvSparseSolver_h
 
 #include "rvExecution.h"
+#include "rvUninitializedAllocator.h"
 
 #include <cstddef>
 #include <cstdint>
-#include <cstdlib>
-#include <memory>
-#include <new>
-#include <utility>
 #include <vector>
-
-#include <sys/mman.h>
 
 namespace rv
 {
-
-/**
- * An allocator whose value-less construction leaves elements uninitialised: resize() of a vector of
- * hundreds of millions of matrix entries that are written right after costs no memset (measured 6 %
- * of the fit at 5e5 vertices, plus the page faults of touching the memory twice).
- *
- * Blocks of 64 MiB and more are 2 MiB aligned and advised as transparent huge pages (where the kernel
- * offers them on request, as Debian's default "madvise" mode does): one page fault per 2 MiB instead
- * of per 4 KiB, and fewer TLB misses in the matrix products. Measured on the finest level of the
- * 5e5-vertex benchmark (800 MB of entries, 2 threads): first touch of the memory 1.38 -> 0.63 s,
- * assembly 2.4 -> 1.4 s, fit 10.8 -> 9.2 s.
- */
-template <typename T>
-struct UninitializedAllocator : std::allocator<T>
-{
-  template <typename U>
-  struct rebind
-  {
-    using other = UninitializedAllocator<U>;
-  };
-  UninitializedAllocator() = default;
-  template <typename U>
-  UninitializedAllocator(const UninitializedAllocator<U>&) noexcept
-  {
-  }
-  template <typename U>
-  void construct(U* p) noexcept
-  {
-    ::new (static_cast<void*>(p)) U;
-  }
-  static constexpr std::size_t HugePage = std::size_t(2) << 20;
-  static constexpr std::size_t HugeBlock = std::size_t(64) << 20;
-
-  T* allocate(std::size_t n)
-  {
-    if (n * sizeof(T) < HugeBlock)
-    {
-      return std::allocator<T>::allocate(n);
-    }
-    const std::size_t bytes = (n * sizeof(T) + HugePage - 1) / HugePage * HugePage;
-    void* p = nullptr;
-    if (posix_memalign(&p, HugePage, bytes) != 0)
-    {
-      throw std::bad_alloc();
-    }
-    madvise(p, bytes, MADV_HUGEPAGE); // advice only: without huge pages the block still works
-    return static_cast<T*>(p);
-  }
-  void deallocate(T* p, std::size_t n)
-  {
-    if (n * sizeof(T) < HugeBlock)
-    {
-      std::allocator<T>::deallocate(p, n);
-    }
-    else
-    {
-      std::free(p);
-    }
-  }
-  template <typename U, typename... Args>
-  void construct(U* p, Args&&... args)
-  {
-    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
-  }
-};
 
 /**
  * A symmetric matrix stored as its strict upper triangle in CSR rows (columns > row, in any order
