@@ -268,6 +268,11 @@ int vtkRidgeValleyExtractor::RequestData(
       continue;
     }
     data[i].resize(static_cast<std::size_t>(n) * components[i]);
+    if (auto* d = vtkDoubleArray::SafeDownCast(a)) // vtkImplicitCurvature's arrays: one copy
+    {
+      std::copy_n(d->GetPointer(0), data[i].size(), data[i].data());
+      continue;
+    }
     for (vtkIdType p = 0; p < n; ++p)
     {
       for (int c = 0; c < components[i]; ++c)

@@ -186,6 +186,9 @@ RidgeLines TraceRidges(const RidgeInput& in, const RidgeParameters& params, cons
       }
     });
 
+  // Per-edge tables, reused by both classes (BigVectors: huge pages, see BuildEdges).
+  BigVector<Crossing> crossings(numEdges);
+  BigVector<std::int64_t> pointOfEdge(numEdges);
   for (int cls = 1; cls <= 2; ++cls)
   {
     const bool ridge = cls == 1;
@@ -194,7 +197,6 @@ RidgeLines TraceRidges(const RidgeInput& in, const RidgeParameters& params, cons
       continue;
     }
     // Edge tests in parallel, then number the crossings in edge order (deterministic).
-    std::vector<Crossing> crossings(numEdges);
     ctx.For(0, numEdges, 4096,
       [&](std::size_t b, std::size_t e)
       {
@@ -203,9 +205,9 @@ RidgeLines TraceRidges(const RidgeInput& in, const RidgeParameters& params, cons
           crossings[i] = TestEdge(in, params, usable, edges.A[i], edges.B[i], ridge);
         }
       });
-    std::vector<std::int64_t> pointOfEdge(numEdges, -1);
     for (std::size_t i = 0; i < numEdges; ++i)
     {
+      pointOfEdge[i] = -1;
       if (!crossings[i].Found)
       {
         continue;
