@@ -163,7 +163,7 @@ long long SharedPoints::Key(std::int64_t p) const
   return c < 0 ? -1 : this->GroupOfEntry[this->FirstOwnEntry + c];
 }
 
-void SharedPoints::CopyFromOwner(std::vector<double>& values, int components) const
+void SharedPoints::CopyFromOwner(double* values, int components) const
 {
   if (!this->Controller)
   {

@@ -61,7 +61,7 @@ public:
 
   /// Replaces the values (`components` per local point) of shared points by those of the lowest rank
   /// holding the point, so that every rank computes from the same numbers.
-  void CopyFromOwner(std::vector<double>& values, int components) const;
+  void CopyFromOwner(double* values, int components) const;
 
   /// OR of flags (one per local point) over all ranks holding each shared point.
   void CombineOr(std::vector<unsigned char>& flags) const;

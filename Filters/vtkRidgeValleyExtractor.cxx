@@ -239,7 +239,7 @@ int vtkRidgeValleyExtractor::RequestData(
   const char* roles[9] = { "k_max", "k_min", "t_max", "t_min", "e_max", "e_min", "validity",
     "de_max/dt", "de_min/dt" };
   const int components[9] = { 1, 1, 3, 3, 1, 1, 1, 1, 1 };
-  std::vector<double> data[9];
+  rv::BigVector<double> data[9]; // (huge pages: 13 doubles per point)
   bool failed = false;
   for (int i = 0; i < 9 && !failed && !emptyPiece; ++i)
   {
@@ -327,7 +327,7 @@ int vtkRidgeValleyExtractor::RequestData(
     shared = std::make_unique<vtkRidgeValleyDistributed::SharedPoints>(controller, points, candidates);
     for (int i = 0; i < 9; ++i)
     {
-      shared->CopyFromOwner(data[i], components[i]);
+      shared->CopyFromOwner(data[i].data(), components[i]);
     }
     rv::BoundaryExchange exchange;
     exchange.TrianglesElsewhere = [&shared](const std::vector<std::int64_t>& a,
