@@ -121,7 +121,6 @@ private:
   const void* FitSource = nullptr;
   vtkMTimeType FitSourceTime = 0;
 
-private:
   vtkCSRBFImplicitFunction(const vtkCSRBFImplicitFunction&) = delete;
   void operator=(const vtkCSRBFImplicitFunction&) = delete;
 };

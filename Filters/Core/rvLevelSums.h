@@ -27,9 +27,11 @@ struct LevelSums
  * Adds to `sums` the level's sums at x to `order` (0..3). The centres in support are taken in grid
  * order and dealt to SumLanes lanes (centre j to lane j mod SumLanes), each lane summed on its own and
  * the lanes added in order at the end: the loops over lanes are straight-line code the compiler
- * vectorises (and the function is compiled for AVX-512, AVX2 and baseline x86-64, chosen at run
- * time). The summation order is the same for every `order`, so values agree bitwise between orders
- * and with any thread count.
+ * vectorises (the portable version is compiled for AVX-512, Haswell and baseline x86-64, chosen at
+ * run time; see HasWideLevelSums for the AVX-512 gather). The summation order is the same for every
+ * `order`, and the values are computed without fused multiply-adds (the derivative terms use
+ * explicit, exactly rounded std::fma), so values agree bitwise between orders, instruction sets and
+ * thread counts.
  */
 void AccumulateLevelSums(
   const CSRBFLevel& level, double gradientScale, const double x[3], int order, LevelSums& sums);

@@ -30,8 +30,8 @@ namespace rv
 struct SparseSymmetricMatrix
 {
   std::vector<std::uint64_t> RowStart; ///< size rows + 1
-  std::vector<std::uint32_t, UninitializedAllocator<std::uint32_t>> Columns; ///< all > their row
-  std::vector<float, UninitializedAllocator<float>> Values;
+  BigVector<std::uint32_t> Columns; ///< all > their row
+  BigVector<float> Values;
   std::vector<double> Diagonal; ///< A_jj (also the Jacobi preconditioner)
 
   std::size_t GetNumberOfRows() const { return this->Diagonal.size(); }
