@@ -179,21 +179,20 @@ inline __attribute__((always_inline)) void AddBlock(
 /// What every block of one level's query needs.
 struct LevelQuery
 {
-  double Sigma, Sigma2, InvSigma, InvSigma2, InvSigma4, InvSigma5, GradientScale;
+  double Sigma, Sigma2, InvSigma, InvSigma2, InvSigma4, InvSigma5;
   const double* Centers;
   const double* Normals;
   const double* Lambda;
   std::size_t Ranges[CellGrid::MaxRanges][2];
   int NumRanges = 0;
 
-  LevelQuery(const CSRBFLevel& level, double gs, const double x[3])
+  LevelQuery(const CSRBFLevel& level, const double x[3])
     : Sigma(level.SupportRadius)
     , Sigma2(Sigma * Sigma)
     , InvSigma(1.0 / Sigma)
     , InvSigma2(InvSigma * InvSigma)
     , InvSigma4(InvSigma2 * InvSigma2)
     , InvSigma5(InvSigma4 * InvSigma)
-    , GradientScale(gs)
     , Centers(level.Centers.data())
     , Normals(level.Normals.data())
     , Lambda(level.Coefficients.data())
@@ -257,7 +256,7 @@ template <int Order>
 inline __attribute__((always_inline)) void Accumulate(
   const CSRBFLevel& level, double gs, const double x[3], LevelSums& out)
 {
-  const LevelQuery q(level, gs, x);
+  const LevelQuery q(level, x);
   const double* c = q.Centers;
   const double* nrm = q.Normals;
   Block block;
@@ -336,7 +335,7 @@ template <int Order>
 RV_WIDE_TARGET void AccumulateWide(
   const CSRBFLevel& level, double gs, const double x[3], LevelSums& out)
 {
-  const LevelQuery q(level, gs, x);
+  const LevelQuery q(level, x);
   Block block;
   LaneSums lanes;
   Clear<Order>(lanes);
