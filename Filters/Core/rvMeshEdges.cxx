@@ -11,8 +11,7 @@ MeshEdges BuildEdges(const std::int64_t* tris, std::size_t numTriangles, std::si
   const std::size_t m = 3 * numTriangles;
   // Counting sort of the triangle corner edges by their smaller end point, then each (short) bucket by
   // (larger end point, slot): the order of a full sort by (a, b, slot), in linear time.
-  BigVector<std::size_t> start(numPoints + 1);
-  std::fill(start.begin(), start.end(), 0);
+  BigVector<std::size_t> start(numPoints + 1, 0);
   for (std::size_t j = 0; j < m; ++j)
   {
     const std::int64_t a = tris[j], b = tris[j - j % 3 + (j % 3 + 1) % 3];

@@ -80,8 +80,7 @@ std::size_t OrientConsistently(std::vector<std::int64_t>& triangles)
     BuildEdges(triangles.data(), nt, static_cast<std::size_t>(maxId + 1));
   // The two triangle corners (slots 3 t + q) of every manifold edge.
   const std::size_t ne = edges.A.size();
-  BigVector<std::int64_t> slotsOfEdge(2 * ne); // (huge pages: see BuildEdges)
-  std::fill(slotsOfEdge.begin(), slotsOfEdge.end(), -1);
+  BigVector<std::int64_t> slotsOfEdge(2 * ne, -1); // (huge pages: see BuildEdges)
   for (std::size_t slot = 0; slot < 3 * nt; ++slot)
   {
     const std::int64_t e = edges.TriangleEdges[slot];
@@ -94,10 +93,8 @@ std::size_t OrientConsistently(std::vector<std::int64_t>& triangles)
   // shared edge in the same direction (an inconsistent pair).
   auto forward = [&triangles](std::size_t slot)
   { return triangles[slot] < triangles[slot - slot % 3 + (slot % 3 + 1) % 3]; };
-  BigVector<std::int64_t> neighbour(3 * nt);
-  std::fill(neighbour.begin(), neighbour.end(), -1);
-  BigVector<unsigned char> sameDirection(3 * nt);
-  std::fill(sameDirection.begin(), sameDirection.end(), 0);
+  BigVector<std::int64_t> neighbour(3 * nt, -1);
+  BigVector<unsigned char> sameDirection(3 * nt, 0);
   std::size_t inconsistent = 0;
   for (std::size_t e = 0; e < ne; ++e)
   {
