@@ -52,6 +52,7 @@ Options:
   --ridges-only         only ridges
   --valleys-only        only valleys
   --analytic            analytic second-derivative test instead of the paper's test (4)
+  --no-bridge-gaps      do not join line ends across single mesh edges (see vtkRidgeValleyExtractor)
   --threads N           threads (default: all cores)
   --png FILE            render mesh and lines to a PNG (needs an X display: xvfb-run -a ...)
   --view AZ,EL          camera azimuth and elevation for --png in degrees (default 30,20)
@@ -107,7 +108,7 @@ struct Options
   double Threshold = 0.0;
   int Smoothing = 0;
   int MaxLevel = 16;
-  bool Ridges = true, Valleys = true, Analytic = false, Demo = false, Quiet = false;
+  bool Ridges = true, Valleys = true, Analytic = false, Demo = false, Quiet = false, BridgeGaps = true;
   int Threads = 0;
   double Azimuth = 30.0, Elevation = 20.0;
 };
@@ -189,6 +190,8 @@ bool Parse(int argc, char** argv, Options& o, std::string& error)
       o.Ridges = false;
     else if (a == "--analytic")
       o.Analytic = true;
+    else if (a == "--no-bridge-gaps")
+      o.BridgeGaps = false;
     else if (a == "--demo")
       o.Demo = true;
     else if (a == "-q" || a == "--quiet")
@@ -391,6 +394,7 @@ int main(int argc, char** argv)
   lines->SetExtractRidges(o.Ridges);
   lines->SetExtractValleys(o.Valleys);
   lines->SetDerivativeTest(o.Analytic ? 1 : 0);
+  lines->SetBridgeGaps(o.BridgeGaps);
   Progress progress;
   progress.Enabled = !o.Quiet && isatty(STDERR_FILENO);
   vtkNew<vtkCallbackCommand> progressCommand;

@@ -72,6 +72,7 @@ vtkSmartPointer<vtkPolyData> vtkRidgeValleyAccuracy::ComputeReferenceLines(
   vtkNew<vtkRidgeValleyExtractor> extract;
   extract->SetInputConnection(curv->GetOutputPort());
   extract->SetDerivativeTestToAnalytic();
+  extract->BridgeGapsOff(); // the oracle stays independent of the bridging heuristic under test
   vtkNew<vtkRidgeStrengthFilter> strength;
   strength->SetInputConnection(extract->GetOutputPort());
   strength->Update();

@@ -6,7 +6,7 @@
  * ComputeReferenceLines() traces the ridge/valley lines of an analytic surface independently of any
  * fit: the vertices of a (fine) mesh of the surface are projected onto it and evaluated with the exact
  * derivatives of a vtkDifferentiableImplicitFunction up to 4th order, and the lines are traced with the
- * analytic second-derivative test (the paper's Fig. 5 left), strengths attached.
+ * analytic second-derivative test (the paper's Fig. 5 left), without gap bridging, strengths attached.
  *
  * Compare() measures detected lines against reference lines of one class: precision = fraction of the
  * detected length within `tolerance` of the reference, recall = fraction of the reference length within

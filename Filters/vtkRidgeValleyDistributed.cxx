@@ -8,6 +8,7 @@
 #include <array>
 #include <atomic>
 #include <cstring>
+#include <limits>
 #include <numeric>
 #include <tuple>
 
@@ -218,12 +219,18 @@ void SharedPoints::CombineOr(std::vector<unsigned char>& flags) const
 std::vector<int> SharedPoints::EdgesElsewhere(
   const std::vector<std::int64_t>& a, const std::vector<std::int64_t>& b) const
 {
-  std::vector<int> counts(a.size(), 0);
+  return this->SumOnEdgesElsewhere(a, b, std::vector<int>(a.size(), 1));
+}
+
+std::vector<int> SharedPoints::SumOnEdgesElsewhere(const std::vector<std::int64_t>& a,
+  const std::vector<std::int64_t>& b, const std::vector<int>& values) const
+{
+  std::vector<int> sums(a.size(), 0);
   if (!this->Controller)
   {
-    return counts;
+    return sums;
   }
-  // Edges whose both ends are shared, as (smaller key, larger key) pairs.
+  // Edges whose both ends are shared, as (smaller key, larger key, value) records.
   std::vector<long long> local;
   std::vector<std::size_t> which;
   for (std::size_t i = 0; i < a.size(); ++i)
@@ -233,36 +240,36 @@ std::vector<int> SharedPoints::EdgesElsewhere(
     {
       local.push_back(std::min(ka, kb));
       local.push_back(std::max(ka, kb));
+      local.push_back(i < values.size() ? values[i] : 0);
       which.push_back(i);
     }
   }
   std::vector<vtkIdType> lengths;
   const std::vector<long long> all = AllGather(this->Controller, local, &lengths);
   const int rank = this->Controller->GetLocalProcessId();
-  const std::vector<int> rankOfEdge = RanksOfRecords(lengths, 2);
-  std::vector<std::tuple<long long, long long, int>> edges;
+  const std::vector<int> rankOfEdge = RanksOfRecords(lengths, 3);
+  std::vector<std::tuple<long long, long long, long long>> edges; // other ranks' (key, key, value)
   for (std::size_t e = 0; e < rankOfEdge.size(); ++e)
   {
     if (rankOfEdge[e] != rank)
     {
-      edges.emplace_back(all[2 * e], all[2 * e + 1], rankOfEdge[e]);
+      edges.emplace_back(all[3 * e], all[3 * e + 1], all[3 * e + 2]);
     }
   }
   std::sort(edges.begin(), edges.end());
   for (std::size_t j = 0; j < which.size(); ++j)
   {
-    const auto lo = std::lower_bound(
-      edges.begin(), edges.end(), std::make_tuple(local[2 * j], local[2 * j + 1], -1));
-    int c = 0;
-    for (auto it = lo; it != edges.end() && std::get<0>(*it) == local[2 * j] &&
-         std::get<1>(*it) == local[2 * j + 1];
-         ++it)
+    const long long ka = local[3 * j], kb = local[3 * j + 1];
+    const auto lo = std::lower_bound(edges.begin(), edges.end(),
+      std::make_tuple(ka, kb, std::numeric_limits<long long>::min()));
+    long long sum = 0;
+    for (auto it = lo; it != edges.end() && std::get<0>(*it) == ka && std::get<1>(*it) == kb; ++it)
     {
-      ++c;
+      sum += std::get<2>(*it);
     }
-    counts[which[j]] = c;
+    sums[which[j]] = static_cast<int>(sum);
   }
-  return counts;
+  return sums;
 }
 
 } // namespace vtkRidgeValleyDistributed

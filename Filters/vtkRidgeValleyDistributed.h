@@ -71,6 +71,11 @@ public:
   std::vector<int> EdgesElsewhere(
     const std::vector<std::int64_t>& a, const std::vector<std::int64_t>& b) const;
 
+  /// For local edges (a[i], b[i]): the sum of the values the other ranks pass for the same edge in the
+  /// same (collective) call; EdgesElsewhere is this with all values 1.
+  std::vector<int> SumOnEdgesElsewhere(const std::vector<std::int64_t>& a,
+    const std::vector<std::int64_t>& b, const std::vector<int>& values) const;
+
 private:
   vtkMultiProcessController* Controller;
   std::vector<std::int64_t> Candidates;

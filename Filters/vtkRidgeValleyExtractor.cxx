@@ -298,6 +298,7 @@ int vtkRidgeValleyExtractor::RequestData(
   params.Test = analytic ? rv::DerivativeTest::Analytic : rv::DerivativeTest::FiniteDifference;
   params.UmbilicTolerance = this->UmbilicTolerance;
   params.BoundaryRings = this->BoundaryRings;
+  params.BridgeGaps = this->BridgeGaps;
 
   // Distributed: the points on the piece's border are shared with other pieces. They take the lowest
   // rank's values, so that every piece decides the same on a shared edge, and the boundary rings are
@@ -305,6 +306,7 @@ int vtkRidgeValleyExtractor::RequestData(
   std::unique_ptr<vtkRidgeValleyDistributed::SharedPoints> shared;
   std::vector<unsigned char> nearBoundary;
   rv::MeshEdges edges;
+  rv::BoundaryExchange exchange;
   if (controller)
   {
     edges = rv::BuildEdges(triangles.data(), triangles.size() / 3, static_cast<std::size_t>(n));
@@ -329,12 +331,14 @@ int vtkRidgeValleyExtractor::RequestData(
     {
       shared->CopyFromOwner(data[i].data(), components[i]);
     }
-    rv::BoundaryExchange exchange;
     exchange.TrianglesElsewhere = [&shared](const std::vector<std::int64_t>& a,
                                     const std::vector<std::int64_t>& b)
     { return shared->EdgesElsewhere(a, b); };
     exchange.CombineShared = [&shared](std::vector<unsigned char>& flags)
     { shared->CombineOr(flags); };
+    exchange.SumElsewhere = [&shared](const std::vector<std::int64_t>& a, const std::vector<std::int64_t>& b,
+                              const std::vector<int>& values)
+    { return shared->SumOnEdgesElsewhere(a, b, values); };
     nearBoundary =
       rv::MarkNearBoundary(edges, static_cast<std::size_t>(n), params.BoundaryRings, &exchange);
   }
@@ -360,6 +364,7 @@ int vtkRidgeValleyExtractor::RequestData(
   in.DEMin = analytic ? data[8].data() : nullptr;
   in.NearBoundary = controller ? nearBoundary.data() : nullptr;
   in.Edges = controller ? &edges : nullptr;
+  in.Exchange = controller ? &exchange : nullptr;
   const rv::RidgeLines lines = rv::TraceRidges(in, params, vtkRidgeValleyExecution::Make(this));
   this->UpdateProgress(0.9);
 
@@ -386,4 +391,5 @@ void vtkRidgeValleyExtractor::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ExtractValleys: " << (this->ExtractValleys ? "On" : "Off") << "\n";
   os << indent << "UmbilicTolerance: " << this->UmbilicTolerance << "\n";
   os << indent << "BoundaryRings: " << this->BoundaryRings << "\n";
+  os << indent << "BridgeGaps: " << this->BridgeGaps << "\n";
 }

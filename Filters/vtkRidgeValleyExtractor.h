@@ -33,6 +33,14 @@
  *   traced along borders. Measured on the Fig. 5 surface cut open at z = 0.35: with 2 rings 3.8 % of
  *   the ridge length near the cut was not on the closed surface's ridges, with 3 (and 4, 6) none.
  *
+ * - gaps (BridgeGaps, default on): on a mesh only a few edges across a ridge, test (4) fails on
+ *   single edges along a crest (where the edge runs nearly along t, or t turns quickly), cutting it
+ *   into pieces that a strength threshold then drops one by one. An edge with a zero crossing of e
+ *   that satisfies conditions (3) but fails the extremum test becomes a crossing when each of its two
+ *   triangles holds exactly one other crossing, i.e. when two line ends face each other across it.
+ *   Measured on the 18,888-vertex Fig. 5 mesh: 90 ridge polylines with 180 loose ends -> 32 with 64;
+ *   ridge recall of the lines with T >= 1 (both sides) 0.75 -> 0.99, precision 1.00 both ways.
+ *
  * Output polylines with cell array FeatureType (1 ridge, 2 valley) and point arrays Curvature (k_max
  * interpolated as in the paper for ridge points, k_min for valley points; the mean of the three at a
  * junction), MeshEdge (2 ids of the crossed edge, -1 -1 at junctions) and EdgeParameter (s with
@@ -105,6 +113,13 @@ public:
   ///@}
 
   ///@{
+  /// Bridge one-edge gaps between line ends (default on; see the class description).
+  vtkSetMacro(BridgeGaps, bool);
+  vtkGetMacro(BridgeGaps, bool);
+  vtkBooleanMacro(BridgeGaps, bool);
+  ///@}
+
+  ///@{
   /**
    * The controller of a distributed run: ParaView's (pvbatch, pvserver under MPI), by default
    * vtkMultiProcessController::GetGlobalController(). With more than one process the input is one
@@ -127,6 +142,7 @@ protected:
   bool ExtractValleys = true;
   double UmbilicTolerance = 0.01;
   int BoundaryRings = 3;
+  bool BridgeGaps = true;
 
   vtkMultiProcessController* Controller = nullptr;
 

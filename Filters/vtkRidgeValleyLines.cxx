@@ -209,6 +209,7 @@ int vtkRidgeValleyLines::RequestData(
   this->Extractor->SetDerivativeTest(this->DerivativeTest);
   this->Extractor->SetUmbilicTolerance(this->UmbilicTolerance);
   this->Extractor->SetBoundaryRings(this->BoundaryRings);
+  this->Extractor->SetBridgeGaps(this->BridgeGaps);
   timed(2, this->Extractor);
   if (aborted(this->Extractor))
   {
@@ -253,6 +254,7 @@ void vtkRidgeValleyLines::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DerivativeTest: " << this->DerivativeTest << "\n";
   os << indent << "UmbilicTolerance: " << this->UmbilicTolerance << "\n";
   os << indent << "BoundaryRings: " << this->BoundaryRings << "\n";
+  os << indent << "BridgeGaps: " << this->BridgeGaps << "\n";
   os << indent << "Threshold: " << this->Threshold << "\n";
   os << indent << "ThicknessScale: " << this->ThicknessScale << "\n";
 }

@@ -87,13 +87,16 @@ public:
 
   ///@{
   /// Tracing options (see vtkRidgeValleyExtractor): derivative test (0 finite difference, default;
-  /// 1 analytic), umbilic tolerance (0.01), boundary rings (3).
+  /// 1 analytic), umbilic tolerance (0.01), boundary rings (3), gap bridging (on).
   vtkSetClampMacro(DerivativeTest, int, 0, 1);
   vtkGetMacro(DerivativeTest, int);
   vtkSetClampMacro(UmbilicTolerance, double, 0.0, 1.0);
   vtkGetMacro(UmbilicTolerance, double);
   vtkSetClampMacro(BoundaryRings, int, 0, 100);
   vtkGetMacro(BoundaryRings, int);
+  vtkSetMacro(BridgeGaps, bool);
+  vtkGetMacro(BridgeGaps, bool);
+  vtkBooleanMacro(BridgeGaps, bool);
   ///@}
 
   ///@{
@@ -140,6 +143,7 @@ protected:
   int DerivativeTest = 0;
   double UmbilicTolerance = 0.01;
   int BoundaryRings = 3;
+  bool BridgeGaps = true;
   double Threshold = 0.0;
   double ThicknessScale = 0.5;
 

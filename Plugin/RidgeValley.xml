@@ -295,6 +295,11 @@
         <IntRangeDomain name="range" min="0" max="100"/>
         <Documentation>Edge rings next to mesh boundaries where no lines are traced (default 3).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="BridgeGaps" command="SetBridgeGaps"
+                         number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Join two line ends across a single mesh edge whose zero crossing of e fails only the extremum test (default on).</Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Ridge-Valley"/>
       </Hints>
@@ -410,6 +415,11 @@
         <IntRangeDomain name="range" min="0" max="100"/>
         <Documentation>Edge rings next to mesh boundaries without lines (default 3).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="BridgeGaps" command="SetBridgeGaps"
+                         number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Join two line ends across a single mesh edge whose zero crossing of e fails only the extremum test (default on).</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="ThicknessScale" command="SetThicknessScale"
                             number_of_elements="1" default_values="0.5" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
@@ -432,6 +442,7 @@
         <Property name="DerivativeTest"/>
         <Property name="UmbilicTolerance"/>
         <Property name="BoundaryRings"/>
+        <Property name="BridgeGaps"/>
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="Ridge-Valley"/>

@@ -83,6 +83,9 @@ double Dot3(const double* a, const double* b)
 struct Crossing
 {
   bool Found = false;
+  /// A zero crossing of e that passes condition (3) but fails the extremum test: a gap bridge
+  /// candidate (see RidgeParameters::BridgeGaps).
+  bool Weak = false;
   double S = 0.0; ///< parameter from A to B
   double K = 0.0;
 };
@@ -124,11 +127,14 @@ Crossing TestEdge(const RidgeInput& in, const RidgeParameters& p, const std::vec
     return c;
   }
   const double s = std::abs(e1) / (std::abs(e1) + std::abs(e2));
+  c.S = s;
+  c.K = (1.0 - s) * K[v1] + s * K[v2];
   if (p.Test == DerivativeTest::Analytic && DE)
   {
     const double de = (1.0 - s) * DE[v1] + s * DE[v2];
     if (ridge ? !(de < 0.0) : !(de > 0.0))
     {
+      c.Weak = true;
       return c;
     }
   }
@@ -142,13 +148,118 @@ Crossing TestEdge(const RidgeInput& in, const RidgeParameters& p, const std::vec
     const bool extremum = ridge ? (m1 > 0.0 || m2 > 0.0) : (m1 < 0.0 || m2 < 0.0);
     if (!extremum)
     {
+      c.Weak = true;
       return c;
     }
   }
   c.Found = true;
-  c.S = s;
-  c.K = (1.0 - s) * K[v1] + s * K[v2];
   return c;
+}
+
+/**
+ * Gap bridging (RidgeParameters::BridgeGaps): promotes a weak crossing to a crossing when each of the
+ * edge's two triangles holds a line end, i.e. exactly one crossing whose edge carries a segment in the
+ * neighbouring triangle (a lone crossing with no segment is not a line end: bridging two of those would
+ * create a line from nothing). Decided from the crossings before any promotion, so the result does not
+ * depend on the order. An edge with one local triangle is a mesh boundary or, with `exchange`, a piece
+ * border whose other triangle is on another piece, which then contributes its side of the decision.
+ */
+void BridgeGaps(const MeshEdges& edges, std::size_t numTriangles, BigVector<Crossing>& crossings,
+  const BoundaryExchange* exchange)
+{
+  const std::size_t numEdges = edges.A.size();
+  const bool distributed = exchange && exchange->SumElsewhere;
+  auto crossingsIn = [&](std::size_t t)
+  {
+    const std::int64_t* te = &edges.TriangleEdges[3 * t];
+    return crossings[te[0]].Found + crossings[te[1]].Found + crossings[te[2]].Found;
+  };
+  // Edges whose crossing is joined by a segment in some triangle (one with 2 or 3 crossings).
+  std::vector<unsigned char> joined(numEdges, 0);
+  for (std::size_t t = 0; t < numTriangles; ++t)
+  {
+    if (crossingsIn(t) >= 2)
+    {
+      for (int q = 0; q < 3; ++q)
+      {
+        const std::int64_t e = edges.TriangleEdges[3 * t + q];
+        joined[e] = joined[e] || crossings[e].Found;
+      }
+    }
+  }
+  // Across piece borders: the other piece's triangle on the edge may hold the segment.
+  std::vector<std::int64_t> a, b;
+  std::vector<int> values;
+  std::vector<std::size_t> which;
+  auto listBorderEdges = [&](auto&& selected, auto&& value)
+  {
+    a.clear();
+    b.clear();
+    values.clear();
+    which.clear();
+    for (std::size_t e = 0; e < numEdges; ++e)
+    {
+      if (edges.TriangleCount[e] == 1 && selected(e))
+      {
+        a.push_back(edges.A[e]);
+        b.push_back(edges.B[e]);
+        values.push_back(value(e));
+        which.push_back(e);
+      }
+    }
+    return exchange->SumElsewhere(a, b, values);
+  };
+  if (distributed)
+  {
+    const std::vector<int> elsewhere = listBorderEdges(
+      [&](std::size_t e) { return crossings[e].Found; }, [&](std::size_t e) { return int(joined[e]); });
+    for (std::size_t i = 0; i < which.size() && i < elsewhere.size(); ++i)
+    {
+      joined[which[i]] = joined[which[i]] || elsewhere[i] > 0;
+    }
+  }
+  // Per weak edge, the number of its triangles that hold a line end.
+  std::vector<unsigned char> facing(numEdges, 0);
+  for (std::size_t t = 0; t < numTriangles; ++t)
+  {
+    const std::int64_t* te = &edges.TriangleEdges[3 * t];
+    if (crossingsIn(t) != 1)
+    {
+      continue;
+    }
+    const int q0 = crossings[te[0]].Found ? 0 : (crossings[te[1]].Found ? 1 : 2);
+    if (!joined[te[q0]])
+    {
+      continue; // a lone crossing, not a line end
+    }
+    for (int q = 0; q < 3; ++q)
+    {
+      if (crossings[te[q]].Weak)
+      {
+        ++facing[te[q]];
+      }
+    }
+  }
+  std::vector<int> elsewhere;
+  if (distributed)
+  {
+    elsewhere = listBorderEdges(
+      [&](std::size_t e) { return crossings[e].Weak; }, [&](std::size_t e) { return int(facing[e]); });
+  }
+  for (std::size_t e = 0; e < numEdges; ++e)
+  {
+    if (facing[e] == 2 && edges.TriangleCount[e] == 2)
+    {
+      crossings[e].Found = true;
+    }
+  }
+  for (std::size_t i = 0; i < which.size() && i < elsewhere.size(); ++i)
+  {
+    if (facing[which[i]] == 1 && elsewhere[i] == 1)
+    {
+      crossings[which[i]].Found = true;
+    }
+  }
 }
 } // namespace
 
@@ -205,6 +316,10 @@ RidgeLines TraceRidges(const RidgeInput& in, const RidgeParameters& params, cons
           crossings[i] = TestEdge(in, params, usable, edges.A[i], edges.B[i], ridge);
         }
       });
+    if (params.BridgeGaps)
+    {
+      BridgeGaps(edges, in.NumberOfTriangles, crossings, in.Exchange);
+    }
     for (std::size_t i = 0; i < numEdges; ++i)
     {
       pointOfEdge[i] = -1;

@@ -15,6 +15,8 @@
 namespace rv
 {
 
+struct BoundaryExchange;
+
 /// Per-vertex input (arrays of NumberOfPoints entries; directions and points 3 per vertex).
 struct RidgeInput
 {
@@ -35,6 +37,8 @@ struct RidgeInput
   const unsigned char* NearBoundary = nullptr;
   /// The edges of Triangles (BuildEdges), when the caller has them already; null: built here.
   const MeshEdges* Edges = nullptr;
+  /// A piece of a partitioned mesh: how gap bridging sees across piece borders (may be null: serial).
+  const BoundaryExchange* Exchange = nullptr;
 };
 
 enum class DerivativeTest
@@ -54,6 +58,12 @@ struct RidgeParameters
   /// Vertices within this many edge rings of a mesh boundary get no crossing (the implicit surface
   /// extrapolates beyond a border, so curvatures there are one-sided).
   int BoundaryRings = 3;
+  /// Bridge one-edge gaps: a zero crossing of e that satisfies condition (3) but fails the extremum
+  /// test (4) (or the analytic one) becomes a crossing when both triangles of its edge would otherwise
+  /// hold a lone line end, joining the two ends. On a mesh a few edges across a ridge, the discrete
+  /// test (4) fails where the edge runs nearly along t or t turns quickly; such single-edge breaks cut
+  /// long crests into pieces that fall below a strength threshold one by one.
+  bool BridgeGaps = true;
 };
 
 /**
@@ -81,16 +91,20 @@ struct RidgeLines
  *  2. condition (3): k_max > |k_min| at both ends (valleys: k_min < -|k_max|) and e(v1) e(v2) < 0;
  *  3. test (4): e(v_i) [(v_{3-i} - v_i) . t(v_i)] > 0 for i = 1 or 2 (valleys: < 0), or, with the
  *     analytic test, de/dt at the crossing < 0 (valleys: > 0);
- *  4. the crossing p = (|e2| v1 + |e1| v2) / (|e1| + |e2|), with k interpolated by the same weights.
+ *  4. the crossing p = (|e2| v1 + |e1| v2) / (|e1| + |e2|), with k interpolated by the same weights;
+ *  5. with BridgeGaps, an edge passing 1-2 but not 3 gets its crossing when each of its two triangles
+ *     holds a line end: exactly one other crossing, joined by a segment on its other side (a one-edge
+ *     gap between two line ends).
  * In each triangle, two crossings of a class are joined by a segment, three by segments to their
  * centroid (a triple junction, whose curvature is the mean of the three).
  */
 RidgeLines TraceRidges(const RidgeInput& in, const RidgeParameters& params, const ExecutionContext& ctx);
 
 /**
- * What one piece of a partitioned mesh needs from the other pieces to find the whole mesh's boundary.
- * An edge on the border between two pieces has one triangle on each, so locally it looks like a
- * boundary edge; it is not one.
+ * What one piece of a partitioned mesh needs from the other pieces to find the whole mesh's boundary
+ * and to bridge gaps across piece borders. An edge on the border between two pieces has one triangle
+ * on each, so locally it looks like a boundary edge; it is not one. The functions are collective:
+ * every piece calls them at the same points of the computation (also a piece with nothing to send).
  */
 struct BoundaryExchange
 {
@@ -100,6 +114,11 @@ struct BoundaryExchange
     TrianglesElsewhere;
   /// OR of the flags of every vertex shared with other pieces, over all pieces holding it, in place.
   std::function<void(std::vector<unsigned char>& flags)> CombineShared;
+  /// For the piece's edges (a[i], b[i]), the sum of the values that the other pieces pass for the same
+  /// edge in the same call (0 where none does). Used by gap bridging on piece borders.
+  std::function<std::vector<int>(
+    const std::vector<std::int64_t>& a, const std::vector<std::int64_t>& b, const std::vector<int>& values)>
+    SumElsewhere;
 };
 
 /**

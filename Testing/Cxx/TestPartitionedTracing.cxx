@@ -127,16 +127,38 @@ TEST_F(PartitionedTracingTest, PiecesJoinToTheSerialLines)
   inputOf(points, triangles, wholeArrays, whole);
   const rv::RidgeParameters params;
   const rv::RidgeLines serial = rv::TraceRidges(whole, params, rv::ExecutionContext());
+  rv::RidgeParameters unbridged;
+  unbridged.BridgeGaps = false;
+  std::set<std::pair<std::int64_t, std::int64_t>> bridged; // crossings that only gap bridging adds
+  {
+    const rv::RidgeLines plain = rv::TraceRidges(whole, unbridged, rv::ExecutionContext());
+    std::set<std::tuple<std::int64_t, std::int64_t, int>> plainCrossings;
+    for (std::size_t p = 0; p < plain.NumberOfPoints(); ++p)
+      plainCrossings.emplace(plain.EdgeA[p], plain.EdgeB[p], plain.PointType[p]);
+    for (std::size_t p = 0; p < serial.NumberOfPoints(); ++p)
+      if (serial.EdgeA[p] >= 0 && !plainCrossings.count({ serial.EdgeA[p], serial.EdgeB[p], serial.PointType[p] }))
+        bridged.emplace(serial.EdgeA[p], serial.EdgeB[p]);
+    EXPECT_LT(serial.Lines.size(), plain.Lines.size()) << "bridging joins lines";
+  }
+  ASSERT_GT(bridged.size(), 5u);
   const std::vector<unsigned char> serialNear =
     rv::MarkNearBoundary(triangles.data(), nt, n, params.BoundaryRings);
   ASSERT_GT(serial.Lines.size(), 20u);
 
-  for (int numPieces : { 2, 3 })
+  for (int numPieces : { 2, 3, -2 })
   {
-    // Triangles go to pieces by the angle of their centroid about z (pieces meet along the axis).
+    // Triangles go to pieces by the angle of their centroid about z (pieces meet along the axis), or
+    // for -2, to two pieces by the parity of their index: nearly every edge is then on a border.
+    const bool scattered = numPieces < 0;
+    numPieces = std::abs(numPieces);
     std::vector<int> pieceOfTriangle(nt);
     for (std::size_t t = 0; t < nt; ++t)
     {
+      if (scattered)
+      {
+        pieceOfTriangle[t] = static_cast<int>(t % 2);
+        continue;
+      }
       double c[3] = { 0, 0, 0 };
       for (int q = 0; q < 3; ++q)
         for (int a = 0; a < 3; ++a)
@@ -182,6 +204,7 @@ TEST_F(PartitionedTracingTest, PiecesJoinToTheSerialLines)
     }
 
     std::vector<unsigned char> sharedFlags(n, 0);
+    std::vector<std::map<std::pair<std::int64_t, std::int64_t>, int>> posted(numPieces);
     Barrier barrier(numPieces);
     std::vector<rv::RidgeLines> pieceLines(numPieces);
     std::vector<std::vector<std::int64_t>> keys(numPieces);
@@ -221,11 +244,33 @@ TEST_F(PartitionedTracingTest, PiecesJoinToTheSerialLines)
               flags[i] = sharedFlags[globalId[r][i]];
             barrier.Wait();
           };
+          exchange.SumElsewhere = [&](const std::vector<std::int64_t>& a, const std::vector<std::int64_t>& b,
+                                    const std::vector<int>& values)
+          {
+            auto global = [&](std::size_t i)
+            {
+              const std::int64_t ga = globalId[r][a[i]], gb = globalId[r][b[i]];
+              return std::make_pair(std::min(ga, gb), std::max(ga, gb));
+            };
+            barrier.Wait();
+            posted[r].clear();
+            for (std::size_t i = 0; i < a.size(); ++i)
+              posted[r][global(i)] += values[i];
+            barrier.Wait();
+            std::vector<int> sums(a.size(), 0);
+            for (std::size_t i = 0; i < a.size(); ++i)
+              for (int other = 0; other < numPieces; ++other)
+                if (other != r && posted[other].count(global(i)))
+                  sums[i] += posted[other].at(global(i));
+            barrier.Wait();
+            return sums;
+          };
           pieceNear[r] = rv::MarkNearBoundary(localTriangles[r].data(), localTriangles[r].size() / 3,
             globalId[r].size(), params.BoundaryRings, &exchange);
           rv::RidgeInput in;
           inputOf(localPoints[r], localTriangles[r], localArrays[r].data(), in);
           in.NearBoundary = pieceNear[r].data();
+          in.Exchange = &exchange;
           pieceLines[r] = rv::TraceRidges(in, params, rv::ExecutionContext());
           for (std::size_t p = 0; p < pieceLines[r].NumberOfPoints(); ++p)
           {
@@ -249,6 +294,19 @@ TEST_F(PartitionedTracingTest, PiecesJoinToTheSerialLines)
       for (std::size_t i = 0; i < globalId[r].size(); ++i)
         differences += pieceNear[r][i] != serialNear[globalId[r][i]] ? 1 : 0;
     EXPECT_EQ(differences, 0u) << numPieces << " pieces";
+    // Some of the gaps bridged in the serial run lie on piece borders, where each piece sees one side.
+    std::size_t bridgedOnBorders = 0;
+    for (const auto& e : bridged)
+    {
+      const std::vector<int>& holders = edgePieces[{ std::min(e.first, e.second), std::max(e.first, e.second) }];
+      bridgedOnBorders += std::set<int>(holders.begin(), holders.end()).size() > 1 ? 1 : 0;
+    }
+    std::cout << numPieces << " pieces: " << bridged.size() << " bridged gaps, " << bridgedOnBorders
+              << " on piece borders\n";
+    if (scattered)
+    {
+      EXPECT_GT(bridgedOnBorders, bridged.size() / 2);
+    }
 
     const rv::JoinedLines joined = rv::JoinPieces(pieceLines, keys);
     EXPECT_EQ(joined.Lines.NumberOfPoints(), serial.NumberOfPoints()) << numPieces << " pieces";

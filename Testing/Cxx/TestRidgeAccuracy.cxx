@@ -81,6 +81,35 @@ TEST_F(RidgeAccuracyTest, Figure5At2e4VerticesWithDefaults)
     0.98);
 }
 
+TEST_F(RidgeAccuracyTest, GapBridgingKeepsTheSalientCrestsWhole)
+{
+  // The salient lines (T >= 1 on both sides) of the 2e4-vertex mesh: without gap bridging the crests
+  // break into pieces and those below the threshold vanish (measured: 102 polylines, recall 0.753);
+  // with it they stay whole (32 polylines, precision 1.000, recall 0.989).
+  vtkNew<vtkPolynomialImplicitFunction> f;
+  f->SetToDodecahedronLike();
+  vtkSmartPointer<vtkPolyData> mesh = rvtest::MeshImplicit(f, Bounds, 80);
+  const double tol = 0.005 * vtkRidgeValleyAccuracy::Diagonal(mesh);
+  vtkPolyData* reference = Figure5Reference(f);
+  double result[2][5];
+  vtkIdType polylines[2];
+  for (int bridge = 0; bridge < 2; ++bridge)
+  {
+    vtkNew<vtkRidgeValleyLines> lines;
+    lines->SetInputData(mesh);
+    lines->SetBridgeGaps(bridge == 1);
+    lines->Update();
+    polylines[bridge] = lines->GetOutput()->GetNumberOfCells();
+    vtkRidgeValleyAccuracy::Compare(lines->GetOutput(), reference, 1, tol, 1.0, 1.0, result[bridge]);
+    std::cout << (bridge ? "bridged" : "unbridged") << ": " << polylines[bridge] << " polylines, T >= 1 ridges precision "
+              << result[bridge][0] << " recall " << result[bridge][1] << "\n";
+  }
+  EXPECT_LT(result[0][1], 0.9);
+  EXPECT_GE(result[1][0], 0.98);
+  EXPECT_GE(result[1][1], 0.98);
+  EXPECT_LT(polylines[1], polylines[0] / 2);
+}
+
 TEST_F(RidgeAccuracyTest, Figure5At1e5VerticesWithDefaults)
 {
   vtkNew<vtkPolynomialImplicitFunction> f;
@@ -90,7 +119,8 @@ TEST_F(RidgeAccuracyTest, Figure5At1e5VerticesWithDefaults)
   vtkNew<vtkRidgeValleyLines> lines;
   lines->SetInputData(mesh);
   lines->Update();
-  // Measured: ridges precision 0.988 recall 0.999; valleys 0.960 / 0.999. The valleys of this
+  // Measured: ridges precision 0.988 recall 0.999; valleys 0.960 / 0.999 (the same with and without
+  // gap bridging). The valleys of this
   // surface are weak (T 0.1-0.3, e_min close to zero along them), and their precision here depends on
   // arbitrary choices: breaking exact ties between equidistant cluster points three different ways
   // gave 0.88, 0.96 and 1.00 (extra short valley pieces beside the true ones). So the 0.98 target
