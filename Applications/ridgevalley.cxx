@@ -48,6 +48,8 @@ Options:
   -o, --output FILE     write the lines (.vtp)
   --threshold T         drop lines whose strength (integral of |k| ds) is below T (default 0)
   --smoothing N         evaluate curvature on the fit without its N finest levels (default 0)
+  --noisy               noise adaptation: estimate the vertex noise; if noisy, refit smoother and
+                        trace on a coarser level chosen from it (see vtkRidgeValleyLines)
   --max-level N         cap the number of fitted levels (default 16)
   --ridges-only         only ridges
   --valleys-only        only valleys
@@ -108,7 +110,8 @@ struct Options
   double Threshold = 0.0;
   int Smoothing = 0;
   int MaxLevel = 16;
-  bool Ridges = true, Valleys = true, Analytic = false, Demo = false, Quiet = false, BridgeGaps = true;
+  bool Ridges = true, Valleys = true, Analytic = false, Demo = false, Quiet = false, BridgeGaps = true,
+       Noisy = false;
   int Threads = 0;
   double Azimuth = 30.0, Elevation = 20.0;
 };
@@ -192,6 +195,8 @@ bool Parse(int argc, char** argv, Options& o, std::string& error)
       o.Analytic = true;
     else if (a == "--no-bridge-gaps")
       o.BridgeGaps = false;
+    else if (a == "--noisy")
+      o.Noisy = true;
     else if (a == "--demo")
       o.Demo = true;
     else if (a == "-q" || a == "--quiet")
@@ -395,6 +400,7 @@ int main(int argc, char** argv)
   lines->SetExtractValleys(o.Valleys);
   lines->SetDerivativeTest(o.Analytic ? 1 : 0);
   lines->SetBridgeGaps(o.BridgeGaps);
+  lines->SetNoiseAdaptive(o.Noisy);
   Progress progress;
   progress.Enabled = !o.Quiet && isatty(STDERR_FILENO);
   vtkNew<vtkCallbackCommand> progressCommand;
@@ -446,6 +452,15 @@ int main(int argc, char** argv)
               << "  " << ridges << " ridge lines (length " << ridgeLength << "), " << valleys
               << " valley lines (length " << valleyLength << ") with strength >= " << o.Threshold
               << "; " << totalSeconds << " s total (" << readSeconds << " s input)\n";
+    vtkFieldData* out = result->GetFieldData();
+    if (vtkDataArray* noise = out->GetArray(vtkRidgeValleyArrayNames::NoiseEstimate))
+    {
+      const double sigma = noise->GetComponent(0, 0), h = noise->GetComponent(1, 0);
+      std::cout << "  noise estimate " << sigma << " (" << (h > 0.0 ? sigma / h : 0.0)
+                << " of the mean edge length); traced on level "
+                << out->GetArray(vtkRidgeValleyArrayNames::EvaluationLevel)->GetComponent(0, 0) << " of "
+                << f->GetNumberOfLevels() << " (0: all)\n";
+    }
     if (!o.Output.empty())
       std::cout << "  lines written to " << o.Output << "\n";
   }

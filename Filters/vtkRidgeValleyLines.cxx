@@ -6,21 +6,27 @@
 #include "vtkRidgeValleyMesh.h"
 
 #include "vtkCSRBFImplicitFitter.h"
+#include "vtkCSRBFImplicitFunction.h"
 #include "vtkImplicitCurvature.h"
 #include "vtkRidgeStrengthFilter.h"
 #include "vtkRidgeValleyExtractor.h"
 
 #include "vtkCallbackCommand.h"
+#include "vtkCellArray.h"
 #include "vtkCommand.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMath.h"
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <vector>
 
 vtkStandardNewMacro(vtkRidgeValleyLines);
 
@@ -28,6 +34,16 @@ namespace names = vtkRidgeValleyArrayNames;
 
 namespace
 {
+/// Noise adaptation (see the header): the noisy-mesh threshold on sigma / h, the fit settings for a
+/// noisy mesh, the largest sigma / (octree cell edge) of the level traced, and the coarsest level
+/// that noise adaptation may choose (cells of 1/32 of the bounding cube).
+constexpr double NoisySigma = 0.04;
+constexpr double NoisyRegularization = 2.0;
+constexpr double NoisySupportFactor = 8.0;
+constexpr double SigmaPerCell = 0.05;
+constexpr int CoarsestAdaptiveLevel = 5;
+constexpr vtkIdType NoiseSamples = 4000;
+
 /// Progress range of each stage within the one-step filter.
 struct StageRange
 {
@@ -178,25 +194,70 @@ int vtkRidgeValleyLines::RequestData(
     seconds[stage] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
 
-  this->Fitter->SetMaximumLevel(this->MaximumLevel);
-  this->Fitter->SetSupportFactor(this->SupportFactor);
-  this->Fitter->SetRegularization(this->Regularization);
-  timed(0, this->Fitter);
-  if (aborted(this->Fitter))
+  // Fit with the user's settings, or with the noisy-mesh ones when the (still valid) last noise
+  // decision said so; a new decision may then refit once.
+  const double fitProperties[3] = { static_cast<double>(this->MaximumLevel), this->SupportFactor,
+    this->Regularization };
+  const bool decided = this->NoiseAdaptive && this->Noise.InputTime == this->InputTime &&
+    std::equal(fitProperties, fitProperties + 3, this->Noise.FitProperties);
+  auto configureFit = [this](bool noisy)
   {
-    return 1;
-  }
-  const int levels = this->Fitter->GetNumberOfLevels();
+    this->Fitter->SetMaximumLevel(this->MaximumLevel);
+    this->Fitter->SetSupportFactor(noisy ? std::max(this->SupportFactor, NoisySupportFactor) : this->SupportFactor);
+    this->Fitter->SetRegularization(
+      noisy ? std::max(this->Regularization, NoisyRegularization) : this->Regularization);
+  };
+  configureFit(decided && this->Noise.Noisy);
+  vtkMultiProcessController* controller = vtkRidgeValleyDistributed::Active(this->Controller);
   // The fit failed (the fitter reported why). Distributed, the fit is global, but a rank with an
   // empty piece has no part of F: the ranks decide together, so that all run the next stages.
-  vtkMultiProcessController* controller = vtkRidgeValleyDistributed::Active(this->Controller);
-  if (controller ? vtkRidgeValleyDistributed::AllSum(controller, levels > 0 ? 1.0 : 0.0) == 0.0
-                 : levels == 0)
+  auto fitFailed = [this, controller]()
+  {
+    const int levels = this->Fitter->GetNumberOfLevels();
+    return controller ? vtkRidgeValleyDistributed::AllSum(controller, levels > 0 ? 1.0 : 0.0) == 0.0
+                      : levels == 0;
+  };
+  timed(0, this->Fitter);
+  if (aborted(this->Fitter) || fitFailed())
   {
     return 1;
   }
-  this->CurvatureStage->SetEvaluationLevel(
-    this->SmoothingLevels > 0 ? std::max(1, levels - this->SmoothingLevels) : 0);
+  if (this->NoiseAdaptive && !decided)
+  {
+    this->Noise = NoiseDecision();
+    this->Noise.InputTime = this->InputTime;
+    std::copy(fitProperties, fitProperties + 3, this->Noise.FitProperties);
+    this->EstimateNoise(this->Noise.Sigma, this->Noise.Spacing);
+    this->Noise.Noisy = this->Noise.Sigma > NoisySigma * this->Noise.Spacing;
+    if (this->Noise.Noisy)
+    {
+      const double first = seconds[0];
+      configureFit(true);
+      timed(0, this->Fitter);
+      seconds[0] += first;
+      if (aborted(this->Fitter) || fitFailed())
+      {
+        return 1;
+      }
+    }
+  }
+  const int levels = this->Fitter->GetNumberOfLevels();
+  int evaluationLevel = this->SmoothingLevels > 0 ? std::max(1, levels - this->SmoothingLevels) : 0;
+  if (this->NoiseAdaptive && this->Noise.Noisy && this->SmoothingLevels == 0 && levels >= 2)
+  {
+    // The finest level below n whose cell edge (support radius / (support factor sqrt 3)) is at
+    // least sigma / SigmaPerCell, but none coarser than CoarsestAdaptiveLevel.
+    vtkCSRBFImplicitFunction* f = this->Fitter->GetImplicitFunction();
+    const double toCell = 1.0 / (this->Fitter->GetSupportFactor() * std::sqrt(3.0));
+    int k = levels - 1;
+    while (k > std::max(1, CoarsestAdaptiveLevel) &&
+      this->Noise.Sigma > SigmaPerCell * f->GetLevelSupportRadius(k) * toCell)
+    {
+      --k;
+    }
+    evaluationLevel = k;
+  }
+  this->CurvatureStage->SetEvaluationLevel(evaluationLevel);
   this->CurvatureStage->SetPrecision(this->Precision);
   this->CurvatureStage->SetComputeSecondDerivatives(this->DerivativeTest == 1);
   timed(1, this->CurvatureStage);
@@ -232,6 +293,18 @@ int vtkRidgeValleyLines::RequestData(
     stageSeconds->InsertNextValue(t);
   }
   fd->AddArray(stageSeconds);
+  vtkNew<vtkDoubleArray> level;
+  level->SetName(names::EvaluationLevel);
+  level->InsertNextValue(evaluationLevel);
+  fd->AddArray(level);
+  if (this->NoiseAdaptive)
+  {
+    vtkNew<vtkDoubleArray> noise;
+    noise->SetName(names::NoiseEstimate);
+    noise->InsertNextValue(this->Noise.Sigma);
+    noise->InsertNextValue(this->Noise.Spacing);
+    fd->AddArray(noise);
+  }
   vtkNew<vtkDoubleArray> received;
   received->SetName(names::ReceivedBytes);
   received->InsertNextValue(
@@ -241,6 +314,72 @@ int vtkRidgeValleyLines::RequestData(
   return 1;
 }
 
+void vtkRidgeValleyLines::EstimateNoise(double& sigma, double& spacing)
+{
+  // Distances of sampled vertices to F_{n-1}, and edge lengths of sampled cells, on this piece.
+  std::vector<double> distances;
+  double edgeSum = 0.0, edgeCount = 0.0;
+  vtkNew<vtkCSRBFImplicitFunction> f;
+  const int levels = this->Fitter->GetNumberOfLevels();
+  const vtkIdType n = this->Input->GetNumberOfPoints();
+  if (levels >= 2 && n > 0 && f->SetFitData(this->Fitter->GetOutput()))
+  {
+    f->SetEvaluationLevel(levels - 1);
+    const vtkIdType stride = std::max<vtkIdType>(1, n / NoiseSamples);
+    for (vtkIdType i = 0; i < n; i += stride)
+    {
+      double x[3], g[3];
+      this->Input->GetPoint(i, x);
+      const double value = f->EvaluateFunction(x);
+      f->EvaluateGradient(x, g);
+      const double norm = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+      if (norm > 0.0 && std::isfinite(value) && std::isfinite(norm))
+      {
+        distances.push_back(std::abs(value) / norm);
+      }
+    }
+    for (vtkCellArray* cells : { this->Input->GetPolys(), this->Input->GetStrips() })
+    {
+      const vtkIdType numCells = cells ? cells->GetNumberOfCells() : 0;
+      const vtkIdType cellStride = std::max<vtkIdType>(1, numCells / NoiseSamples);
+      for (vtkIdType c = 0; c < numCells; c += cellStride)
+      {
+        vtkIdType npts = 0;
+        const vtkIdType* pts = nullptr;
+        cells->GetCellAtId(c, npts, pts);
+        for (vtkIdType q = 0; q + 1 < npts && q < 2; ++q)
+        {
+          double a[3], b[3];
+          this->Input->GetPoint(pts[q], a);
+          this->Input->GetPoint(pts[q + 1], b);
+          edgeSum += std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
+          edgeCount += 1.0;
+        }
+      }
+    }
+  }
+  // Median over this piece; distributed, the pieces' medians weighted by their sample counts.
+  double median = 0.0;
+  if (!distances.empty())
+  {
+    auto mid = distances.begin() + distances.size() / 2;
+    std::nth_element(distances.begin(), mid, distances.end());
+    median = *mid;
+  }
+  double weighted = median * static_cast<double>(distances.size());
+  double count = static_cast<double>(distances.size());
+  if (vtkMultiProcessController* controller = vtkRidgeValleyDistributed::Active(this->Controller))
+  {
+    weighted = vtkRidgeValleyDistributed::AllSum(controller, weighted);
+    count = vtkRidgeValleyDistributed::AllSum(controller, count);
+    edgeSum = vtkRidgeValleyDistributed::AllSum(controller, edgeSum);
+    edgeCount = vtkRidgeValleyDistributed::AllSum(controller, edgeCount);
+  }
+  // For Gaussian noise the median of |distance| is 0.6745 sigma.
+  sigma = count > 0.0 ? weighted / count / 0.6745 : 0.0;
+  spacing = edgeCount > 0.0 ? edgeSum / edgeCount : 0.0;
+}
+
 void vtkRidgeValleyLines::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -248,6 +387,7 @@ void vtkRidgeValleyLines::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SupportFactor: " << this->SupportFactor << "\n";
   os << indent << "Regularization: " << this->Regularization << "\n";
   os << indent << "SmoothingLevels: " << this->SmoothingLevels << "\n";
+  os << indent << "NoiseAdaptive: " << this->NoiseAdaptive << "\n";
   os << indent << "Precision: " << this->Precision << "\n";
   os << indent << "ExtractRidges: " << (this->ExtractRidges ? "On" : "Off") << "\n";
   os << indent << "ExtractValleys: " << (this->ExtractValleys ? "On" : "Off") << "\n";

@@ -13,10 +13,26 @@
  * Smoothing (the paper's Section 4): SmoothingLevels = s evaluates the fitted F_{n-s}, i.e. drops the s
  * finest levels of the n fitted ones without refitting; MaximumLevel caps the fit itself.
  *
+ * Noise (NoiseAdaptive): the finest level interpolates every vertex, so vertex noise of even 5 % of the
+ * mesh spacing turns the third derivatives in e into noise (measured on the Fig. 5 mesh: ridge precision
+ * and recall of the T >= 1 lines about 0.2 at the defaults). With NoiseAdaptive on, after the default
+ * fit the noise is estimated as sigma = median |F_{n-1}(v)| / |grad F_{n-1}(v)| / 0.6745 over (up to
+ * 4,000) vertices v: their distances to the fit without its finest level, which follows the shape but
+ * not the noise (measured within 4 % of the true sigma of Gaussian vertex noise of 6-23 % of the
+ * spacing). When sigma > 0.04 h (h: mean edge length) the mesh counts as noisy: the fit is redone with
+ * Regularization and SupportFactor raised to at least 2 and 8 (each level averages over more centres and
+ * fits them loosely), and curvature is evaluated on F_k, k the finest level below n whose octree cells
+ * are at least 20 sigma wide, but none coarser than level 5 (cells of 1/32 of the bounding cube, so that
+ * features of a few percent of the object's size survive). SmoothingLevels > 0 overrides that choice.
+ * Measured sigma / h: the clean Fig. 5 meshes 0.001 (unchanged output), igea 0.023, nefertiti 0.031
+ * (unchanged), bunny 0.044, rocker arm 0.046, fandisk 0.050 (adapted; on the CAD fandisk the estimate
+ * comes from its sharp edges, not from noise). See the README for the accuracy this gives.
+ *
  * Output: the lines of vtkRidgeStrengthFilter (cell arrays FeatureType, Strength, LineId; point arrays
  * Curvature, MeshEdge, EdgeParameter, Thickness; MeshEdgePiece in distributed runs) and field data
  * StageSeconds (4 values: wall seconds of the fit, curvature, tracing and strength stages in the last
- * update, 0 for a stage that did not re-run) and ReceivedBytes (bytes this process received from the
+ * update, 0 for a stage that did not re-run), EvaluationLevel (the F_k traced, 0: all levels),
+ * NoiseEstimate (with NoiseAdaptive: sigma and h, input units) and ReceivedBytes (bytes this process received from the
  * others during the update; 0 serially). The intermediate results are available through
  * GetFitter(), GetCurvature(), GetExtractor() and GetStrengthFilter() after an update.
  *
@@ -67,6 +83,16 @@ public:
   /// Drop this many of the finest fitted levels when evaluating curvature (default 0).
   vtkSetClampMacro(SmoothingLevels, int, 0, 19);
   vtkGetMacro(SmoothingLevels, int);
+  ///@}
+
+  ///@{
+  /**
+   * Noise adaptation (default off; see the class description): estimate the vertex noise after the
+   * fit and, on a noisy mesh, refit smoother and evaluate a coarser level chosen from the estimate.
+   */
+  vtkSetMacro(NoiseAdaptive, bool);
+  vtkGetMacro(NoiseAdaptive, bool);
+  vtkBooleanMacro(NoiseAdaptive, bool);
   ///@}
 
   ///@{
@@ -144,6 +170,7 @@ protected:
   double UmbilicTolerance = 0.01;
   int BoundaryRings = 3;
   bool BridgeGaps = true;
+  bool NoiseAdaptive = false;
   double Threshold = 0.0;
   double ThicknessScale = 0.5;
 
@@ -158,6 +185,18 @@ private:
 
   vtkSmartPointer<vtkPolyData> Input; ///< the stages' input, replaced only when the real input changes
   vtkMTimeType InputTime = 0;
+
+  /// The last noise decision and what it was made for (so that an update refits only when needed).
+  struct NoiseDecision
+  {
+    vtkMTimeType InputTime = 0;
+    double FitProperties[3] = { -1, -1, -1 }; ///< MaximumLevel, SupportFactor, Regularization
+    double Sigma = 0.0, Spacing = 0.0;
+    bool Noisy = false;
+  };
+  NoiseDecision Noise;
+  /// Estimates the vertex noise (sigma, h) of the input against the current fit (collective).
+  void EstimateNoise(double& sigma, double& spacing);
   vtkSmartPointer<vtkCSRBFImplicitFitter> Fitter;
   vtkSmartPointer<vtkImplicitCurvature> CurvatureStage;
   vtkSmartPointer<vtkRidgeValleyExtractor> Extractor;

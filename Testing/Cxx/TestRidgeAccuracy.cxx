@@ -4,12 +4,15 @@
 
 #include "vtkRidgeValleyAccuracy.h"
 
+#include "vtkCSRBFImplicitFitter.h"
 #include "vtkImplicitCurvature.h"
 #include "vtkPolynomialImplicitFunction.h"
 #include "vtkRidgeStrengthFilter.h"
 #include "vtkRidgeValleyExtractor.h"
 #include "vtkRidgeValleyLines.h"
 
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
 #include "vtkPolyData.h"
 
 using RidgeAccuracyTest = rvtest::Test;
@@ -127,4 +130,102 @@ TEST_F(RidgeAccuracyTest, Figure5At1e5VerticesWithDefaults)
   // holds robustly for ridges at this resolution, not yet for these valleys.
   ExpectAccurate(lines->GetOutput(), Figure5Reference(f), vtkRidgeValleyAccuracy::Diagonal(mesh), "fig5-1e5", 0.98,
     0.98, 0.85);
+}
+
+namespace
+{
+struct NoisyRun
+{
+  double Precision = 0.0, Recall = 0.0, SigmaOverTrue = 0.0;
+  int Level = -1;
+};
+
+/// Ridges with T >= 1 on both sides, the paper's Fig. 5 surface with Gaussian vertex noise.
+NoisyRun RunNoisy(int resolution, double noise, bool adaptive)
+{
+  vtkNew<vtkPolynomialImplicitFunction> f;
+  f->SetToDodecahedronLike();
+  vtkSmartPointer<vtkPolyData> mesh = rvtest::MeshImplicit(f, Bounds, resolution, noise);
+  const double diagonal = vtkRidgeValleyAccuracy::Diagonal(mesh);
+  vtkNew<vtkRidgeValleyLines> lines;
+  lines->SetInputData(mesh);
+  lines->SetNoiseAdaptive(adaptive);
+  lines->Update();
+  NoisyRun run;
+  double c[5];
+  vtkRidgeValleyAccuracy::Compare(lines->GetOutput(), Figure5Reference(f), 1, 0.005 * diagonal, 1.0, 1.0, c);
+  run.Precision = c[0];
+  run.Recall = c[1];
+  vtkFieldData* fd = lines->GetOutput()->GetFieldData();
+  run.Level = static_cast<int>(fd->GetArray("EvaluationLevel")->GetTuple1(0));
+  if (vtkDataArray* estimate = fd->GetArray("NoiseEstimate"))
+  {
+    run.SigmaOverTrue = estimate->GetComponent(0, 0) / (noise * diagonal);
+  }
+  if (adaptive)
+  {
+    // Re-running a later stage keeps the noise decision and the (refitted) fit.
+    const vtkMTimeType fitTime = lines->GetFitter()->GetOutput()->GetMTime();
+    lines->SetThreshold(0.01);
+    lines->Update();
+    EXPECT_EQ(lines->GetFitter()->GetOutput()->GetMTime(), fitTime);
+    EXPECT_EQ(lines->GetFitter()->GetRegularization(), 2.0);
+  }
+  std::cout << resolution << "^3 grid, " << mesh->GetNumberOfPoints() << " vertices, noise " << noise
+            << (adaptive ? ", adaptive" : ", defaults") << ": level " << run.Level << " of "
+            << lines->GetFitter()->GetNumberOfLevels() << ", sigma estimate / true " << run.SigmaOverTrue
+            << ", T >= 1 ridges precision " << run.Precision << " recall " << run.Recall << "\n";
+  return run;
+}
+} // namespace
+
+TEST_F(RidgeAccuracyTest, NoiseAdaptationOnA2e4VertexNoisyMesh)
+{
+  // sigma = 0.1 % of the diagonal (0.12 mesh spacings). Measured: defaults precision 0.19 recall 0.15;
+  // adaptive: sigma estimated within 1 %, level 5 of 6, precision 0.894 recall 0.797 (seed 7: 0.918 /
+  // 0.814). Short of the 0.90 / 0.90 target; see the README.
+  const NoisyRun plain = RunNoisy(80, 0.001, false);
+  const NoisyRun adaptive = RunNoisy(80, 0.001, true);
+  EXPECT_LT(plain.Precision, 0.4);
+  EXPECT_EQ(plain.Level, 0);
+  EXPECT_NEAR(adaptive.SigmaOverTrue, 1.0, 0.1);
+  EXPECT_EQ(adaptive.Level, 5);
+  EXPECT_GE(adaptive.Precision, 0.85);
+  EXPECT_GE(adaptive.Recall, 0.75);
+}
+
+TEST_F(RidgeAccuracyTest, NoiseAdaptationOnA1e5VertexNoisyMesh)
+{
+  // sigma = 0.1 % of the diagonal (0.23 spacings). Measured: sigma estimate / true 1.02, level 5 of 7,
+  // precision 0.921 recall 0.777 (seed 7: 0.927 / 0.782); with sigma = 0.05 %: 0.981 / 0.852.
+  const NoisyRun adaptive = RunNoisy(170, 0.001, true);
+  EXPECT_NEAR(adaptive.SigmaOverTrue, 1.0, 0.1);
+  EXPECT_EQ(adaptive.Level, 5);
+  EXPECT_GE(adaptive.Precision, 0.88);
+  EXPECT_GE(adaptive.Recall, 0.74);
+}
+
+TEST_F(RidgeAccuracyTest, NoiseAdaptationLeavesCleanMeshesAlone)
+{
+  vtkNew<vtkPolynomialImplicitFunction> f;
+  f->SetToDodecahedronLike();
+  vtkSmartPointer<vtkPolyData> mesh = rvtest::MeshImplicit(f, Bounds, 60);
+  vtkNew<vtkRidgeValleyLines> plain, adaptive;
+  plain->SetInputData(mesh);
+  adaptive->SetInputData(mesh);
+  adaptive->NoiseAdaptiveOn();
+  plain->Update();
+  adaptive->Update();
+  vtkDataArray* estimate = adaptive->GetOutput()->GetFieldData()->GetArray("NoiseEstimate");
+  ASSERT_NE(estimate, nullptr);
+  EXPECT_LT(estimate->GetComponent(0, 0), 0.01 * estimate->GetComponent(0, 1)); // sigma < 0.01 h
+  EXPECT_EQ(adaptive->GetOutput()->GetFieldData()->GetArray("EvaluationLevel")->GetTuple1(0), 0.0);
+  EXPECT_EQ(adaptive->GetOutput()->GetNumberOfPoints(), plain->GetOutput()->GetNumberOfPoints());
+  EXPECT_EQ(adaptive->GetOutput()->GetNumberOfCells(), plain->GetOutput()->GetNumberOfCells());
+  EXPECT_EQ(adaptive->GetFitter()->GetRegularization(), plain->GetFitter()->GetRegularization());
+  // A second update with nothing changed does not refit (the noise decision is kept).
+  const vtkMTimeType fitTime = adaptive->GetFitter()->GetOutput()->GetMTime();
+  adaptive->SetThreshold(0.5);
+  adaptive->Update();
+  EXPECT_EQ(adaptive->GetFitter()->GetOutput()->GetMTime(), fitTime);
 }
