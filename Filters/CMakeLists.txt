@@ -27,6 +27,7 @@ set(core_sources
   Core/rvPolynomial.cxx
   Core/rvProjection.cxx
   Core/rvRidgeTracing.cxx
+  Core/rvSampledLevels.cxx
   Core/rvSparseSolver.cxx
   Core/rvWendland.cxx)
 set(core_headers
@@ -45,6 +46,7 @@ set(core_headers
   Core/rvPolynomial.h
   Core/rvProjection.h
   Core/rvRidgeTracing.h
+  Core/rvSampledLevels.h
   Core/rvSparseSolver.h
   Core/rvUninitializedAllocator.h
   Core/rvWendland.h)

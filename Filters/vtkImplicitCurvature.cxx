@@ -4,6 +4,7 @@
 #include "rvCSRBFModel.h"
 #include "rvCurvature.h"
 #include "rvPointHierarchy.h"
+#include "rvSampledLevels.h"
 #include "vtkCSRBFImplicitFunction.h"
 #include "vtkDifferentiableImplicitFunction.h"
 #include "vtkRidgeValleyArrayNames.h"
@@ -149,6 +150,7 @@ int vtkImplicitCurvature::RequestData(
 
   // How F is differentiated.
   rv::JetFunction jets;
+  std::shared_ptr<rv::SampledLevels> sampled; // coarse levels sampled (see SampleCoarseLevels)
   auto* differentiable = vtkDifferentiableImplicitFunction::SafeDownCast(function);
   auto* csrbf = vtkCSRBFImplicitFunction::SafeDownCast(function);
   if (csrbf && csrbf->GetModel())
@@ -157,6 +159,16 @@ int vtkImplicitCurvature::RequestData(
     const int level = this->EvaluationLevel > 0 ? this->EvaluationLevel : csrbf->GetEvaluationLevel();
     jets = [model, level](const double* x, int order, rv::Jet& jet)
     { model->EvaluateJet(x, order, jet, level); };
+    if (this->SampleCoarseLevels)
+    {
+      sampled = std::make_shared<rv::SampledLevels>();
+      sampled->Build(*model, level, points.data(), static_cast<std::size_t>(n), rv::SampledLevelsParameters(),
+        vtkRidgeValleyExecution::Make(this));
+      if (sampled->GetNumberOfSampledLevels() == 0)
+      {
+        sampled.reset();
+      }
+    }
   }
   else if (differentiable)
   {
@@ -254,7 +266,19 @@ int vtkImplicitCurvature::RequestData(
       }
       else
       {
-        sp = rv::EvaluateSurfacePoint(jets, v, params);
+        if (sampled)
+        {
+          // Every evaluation of this vertex's projection expands the sampled levels from the samples
+          // of the vertex's cells: one smooth function for the whole Newton iteration.
+          const rv::SampledLevels* s = sampled.get();
+          const rv::JetFunction anchored = [s, v](const double* x, int order, rv::Jet& jet)
+          { s->EvaluateJet(x, order, jet, v); };
+          sp = rv::EvaluateSurfacePoint(anchored, v, params);
+        }
+        else
+        {
+          sp = rv::EvaluateSurfacePoint(jets, v, params);
+        }
         failure[i] = !sp.Projection.Converged ? 2 : (!sp.Curvature.Valid ? 3 : 0);
       }
       const rv::SurfaceCurvature& c = sp.Curvature;

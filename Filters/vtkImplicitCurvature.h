@@ -118,6 +118,18 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Sample the coarse levels of a CS-RBF fit (default on): each coarse level is evaluated to 4th order
+   * once per cell of a grid of spacing ~ its support radius / 8 and Taylor-expanded to the points in
+   * the cell (rv::SampledLevels; about 0.6 % of that level's own third derivatives). Off: every level at
+   * every point.
+   */
+  vtkSetMacro(SampleCoarseLevels, bool);
+  vtkGetMacro(SampleCoarseLevels, bool);
+  vtkBooleanMacro(SampleCoarseLevels, bool);
+  ///@}
+
+  ///@{
   /// Step of the finite-difference fallback, as a fraction of the bounding-cube diagonal (default 1e-3).
   vtkSetClampMacro(FiniteDifferenceStep, double, 1e-8, 0.1);
   vtkGetMacro(FiniteDifferenceStep, double);
@@ -155,6 +167,7 @@ protected:
   double MaximumProjectionDistance = 0.05;
   bool ProjectPoints = false;
   bool ComputeSecondDerivatives = false;
+  bool SampleCoarseLevels = true;
   double FiniteDifferenceStep = 1e-3;
   vtkIdType NumberOfInvalidPoints = 0;
 

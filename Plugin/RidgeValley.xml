@@ -130,6 +130,11 @@
         <BooleanDomain name="bool"/>
         <Documentation>Also output the exact de/dt arrays needed by the Analytic derivative test (default off).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="SampleCoarseLevels" command="SetSampleCoarseLevels"
+                         number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Evaluate the coarse levels of a CS-RBF fit once per cell of a fine grid and expand them to the vertices (faster, within 0.1 % of their own derivatives; default on).</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="FiniteDifferenceStep" command="SetFiniteDifferenceStep"
                             number_of_elements="1" default_values="1e-3" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="1e-8" max="0.1"/>

@@ -3,6 +3,7 @@
 
 #include "rvCSRBFModel.h"
 #include "rvLevelSums.h"
+#include "rvSampledLevels.h"
 #include "vtkCSRBFImplicitFitter.h"
 #include "vtkCSRBFImplicitFunction.h"
 #include "vtkRidgeValleyArrayNames.h"
@@ -257,4 +258,93 @@ TEST_F(CSRBFFunctionTest, TheFittersOutputSharesItsModelUntilModified)
   ASSERT_TRUE(edited->SetFitData(output));
   EXPECT_NE(edited->GetModel(), fitted);
   EXPECT_NE(edited->EvaluateFunction(x), before);
+}
+
+TEST_F(CSRBFFunctionTest, SampledCoarseLevelsMatchTheDirectEvaluation)
+{
+  // rv::SampledLevels: the coarse levels' 4th-order expansions from grid cells, against the model's
+  // own evaluation, at the vertices of a finer mesh of the same surface and at points off it.
+  auto fitter = FitEllipsoid();
+  const std::shared_ptr<const rv::CSRBFModel> model = fitter->GetImplicitFunction()->GetModel();
+  ASSERT_TRUE(model);
+  vtkSmartPointer<vtkPolyData> mesh = rvtest::MakeEllipsoid(1.0, 0.7, 0.5, 5);
+  std::vector<double> points(3 * mesh->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+    mesh->GetPoint(i, &points[3 * i]);
+  const std::size_t n = points.size() / 3;
+  double worstThird[2] = { 0.0, 0.0 };
+  for (double samplesPerRadius : { 8.0, 24.0 })
+  {
+    rv::SampledLevelsParameters parameters;
+    parameters.SamplesPerRadius = samplesPerRadius;
+    parameters.MaximumSamplesPerPoint = 0.5;
+    rv::SampledLevels sampled;
+    sampled.Build(*model, 0, points.data(), n, parameters, rv::ExecutionContext());
+    ASSERT_GT(sampled.GetNumberOfSampledLevels(), 1);
+    ASSERT_LT(sampled.GetNumberOfSampledLevels(), model->GetNumberOfLevels());
+    EXPECT_LE(sampled.GetNumberOfSamples(), n / 2);
+    // Worst error of each order over the vertices, relative to the mean magnitude of that order.
+    double err[4] = { 0, 0, 0, 0 }, mag[4] = { 0, 0, 0, 0 };
+    for (std::size_t i = 0; i < n; i += 7)
+    {
+      rv::Jet direct, approx;
+      model->EvaluateJet(&points[3 * i], 3, direct);
+      sampled.EvaluateJet(&points[3 * i], 3, approx);
+      err[0] = std::max(err[0], std::abs(direct.Value - approx.Value));
+      mag[0] += 1.0; // F = 0 on the surface: the value error is measured against 1 (F far away)
+      for (int a = 0; a < 3; ++a)
+      {
+        err[1] = std::max(err[1], std::abs(direct.Gradient[a] - approx.Gradient[a]));
+        mag[1] += std::abs(direct.Gradient[a]) / 3;
+      }
+      for (int a = 0; a < 6; ++a)
+      {
+        err[2] = std::max(err[2], std::abs(direct.Hessian[a] - approx.Hessian[a]));
+        mag[2] += std::abs(direct.Hessian[a]) / 6;
+      }
+      for (int a = 0; a < 10; ++a)
+      {
+        err[3] = std::max(err[3], std::abs(direct.Third[a] - approx.Third[a]));
+        mag[3] += std::abs(direct.Third[a]) / 10;
+      }
+    }
+    const double count = mag[0];
+    for (int k = 1; k < 4; ++k)
+      mag[k] /= count;
+    std::cout << "SamplesPerRadius " << samplesPerRadius << ": " << sampled.GetNumberOfSampledLevels()
+              << " of " << model->GetNumberOfLevels() << " levels sampled, " << sampled.GetNumberOfSamples()
+              << " samples for " << n << " points; worst error / mean magnitude: value " << err[0]
+              << ", gradient " << err[1] / mag[1] << ", Hessian " << err[2] / mag[2] << ", third "
+              << err[3] / mag[3] << "\n";
+    worstThird[samplesPerRadius > 10.0 ? 1 : 0] = err[3] / mag[3];
+    if (samplesPerRadius > 10.0)
+    {
+      // Measured (the default 24): value 1.2e-5 (F's unit: lengths of the normalised frame, where the
+      // projection tolerance is 1e-4), gradient 3.0e-5, Hessian 8.3e-4, third 1.9e-2 of the mean.
+      EXPECT_LT(err[0], 5e-5);
+      EXPECT_LT(err[1] / mag[1], 1e-4);
+      EXPECT_LT(err[2] / mag[2], 3e-3);
+      EXPECT_LT(err[3] / mag[3], 5e-2);
+      // An anchor keeps the expansion of its cell for points around it; far from the points given to
+      // Build, the model is evaluated directly.
+      const double* v = &points[0];
+      const double near[3] = { v[0] + 1e-3, v[1] - 1e-3, v[2] + 2e-3 };
+      rv::Jet anchored, direct;
+      sampled.EvaluateJet(near, 3, anchored, v);
+      model->EvaluateJet(near, 3, direct);
+      EXPECT_NEAR(anchored.Value, direct.Value, 5e-5);
+      const double far[3] = { 5.0, 5.0, 5.0 };
+      sampled.EvaluateJet(far, 2, anchored);
+      model->EvaluateJet(far, 2, direct);
+      EXPECT_EQ(anchored.Value, direct.Value);
+    }
+    const double* v = &points[0];
+    rv::Jet anchored, direct;
+    // 4th derivatives are never approximated.
+    sampled.EvaluateJet(v, 4, anchored);
+    model->EvaluateJet(v, 4, direct);
+    EXPECT_EQ(std::memcmp(&anchored, &direct, sizeof(rv::Jet)), 0);
+  }
+  // The truncation error shrinks as (spacing / radius)^2 for the third derivatives: 3x finer, >= 9x.
+  EXPECT_GT(worstThird[0], 9.0 * worstThird[1]);
 }
