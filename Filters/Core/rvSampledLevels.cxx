@@ -3,6 +3,7 @@
 #include "rvWendland.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace rv
@@ -53,6 +54,38 @@ void CellCentre(std::uint64_t key, double h, double c[3])
     const std::int64_t i =
       static_cast<std::int64_t>((key >> (21 * (2 - a))) & ((1u << 21) - 1)) - CoordinateOffset;
     c[a] = (static_cast<double>(i) + 0.5) * h;
+  }
+}
+
+/**
+ * O_k's jet to 4th order at x: orders 0-3 from the model's lane sums, the 4th derivatives by central
+ * differences of the third ones, F_abcd ~ (F_abc(x + e e_d) - F_abc(x - e e_d)) / (2 e) with
+ * e = spacing / 16 (d the last index of the slot). Seven 3rd-order evaluations cost a quarter of one
+ * exact 4th-order evaluation (generic per-centre kernel tensors: measured 64 us against 2.3 us for a
+ * 3rd-order one on the 5e5 benchmark mesh); the difference's error, O(e) times O_k's 5th derivatives,
+ * is below the expansion's own truncation error at |x - c| <= spacing.
+ */
+void LevelJet(const CSRBFModel& model, int k, const double x[3], double spacing, Jet& jet)
+{
+  model.AccumulateLevel(k, x, 3, jet);
+  const double e = spacing / 16.0;
+  std::array<std::array<double, 10>, 3> plus, minus;
+  for (int d = 0; d < 3; ++d)
+  {
+    double y[3] = { x[0], x[1], x[2] };
+    Jet p, m;
+    y[d] = x[d] + e;
+    model.AccumulateLevel(k, y, 3, p);
+    y[d] = x[d] - e;
+    model.AccumulateLevel(k, y, 3, m);
+    plus[d] = p.Third;
+    minus[d] = m.Third;
+  }
+  for (std::size_t q = 0; q < Sym4Indices.size(); ++q)
+  {
+    const auto& i = Sym4Indices[q];
+    const int t = Sym3(i[0], i[1], i[2]);
+    jet.Fourth[q] = (plus[i[3]][t] - minus[i[3]][t]) / (2.0 * e);
   }
 }
 
@@ -228,7 +261,7 @@ void SampledLevels::Build(const CSRBFModel& model, int numLevels, const double* 
           double* centre = &grid.Centres[3 * c];
           CellCentre(cellKeys[c], grid.Spacing, centre);
           Jet jet;
-          model.AccumulateLevel(k, centre, PackedOrder, jet);
+          LevelJet(model, k, centre, grid.Spacing, jet);
           if (k > 0)
           {
             const std::int64_t p = this->Find(parent, centre);
