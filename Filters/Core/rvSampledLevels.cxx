@@ -60,10 +60,10 @@ void CellCentre(std::uint64_t key, double h, double c[3])
 /**
  * O_k's jet to 4th order at x: orders 0-3 from the model's lane sums, the 4th derivatives by central
  * differences of the third ones, F_abcd ~ (F_abc(x + e e_d) - F_abc(x - e e_d)) / (2 e) with
- * e = spacing / 16 (d the last index of the slot). Seven 3rd-order evaluations cost a quarter of one
- * exact 4th-order evaluation (generic per-centre kernel tensors: measured 64 us against 2.3 us for a
- * 3rd-order one on the 5e5 benchmark mesh); the difference's error, O(e) times O_k's 5th derivatives,
- * is below the expansion's own truncation error at |x - c| <= spacing.
+ * e = spacing / 16 (d the last index of the slot). Seven 3rd-order evaluations cost about a quarter of
+ * one exact 4th-order evaluation (generic per-centre kernel tensors; from perf shares on the 5e5
+ * benchmark mesh, ~64 us against ~2.3 us for a 3rd-order one); the difference's error, O(e) times
+ * O_k's 5th derivatives, is below the expansion's own truncation error at |x - c| <= spacing.
  */
 void LevelJet(const CSRBFModel& model, int k, const double x[3], double spacing, Jet& jet)
 {
@@ -89,20 +89,26 @@ void LevelJet(const CSRBFModel& model, int k, const double x[3], double spacing,
   }
 }
 
+/// Size (a power of two >= 2 expected, at least 16) and hash shift of an open-addressing table.
+std::size_t TableSize(std::size_t expected, int& shift)
+{
+  std::size_t size = 16;
+  shift = 60;
+  while (size < 2 * expected)
+  {
+    size *= 2;
+    --shift;
+  }
+  return size;
+}
+
 /// A set of cell keys by open addressing (load <= 1/2).
 class KeySet
 {
 public:
   explicit KeySet(std::size_t expected)
   {
-    std::size_t size = 16;
-    this->Shift = 60;
-    while (size < 2 * expected)
-    {
-      size *= 2;
-      --this->Shift;
-    }
-    this->Slots.assign(size, ~std::uint64_t(0));
+    this->Slots.assign(TableSize(expected, this->Shift), ~std::uint64_t(0));
   }
   void Insert(std::uint64_t key)
   {
@@ -227,18 +233,11 @@ void SampledLevels::Build(const CSRBFModel& model, int numLevels, const double* 
   {
     const std::vector<std::uint64_t>& cellKeys = levelKeys[k];
     Grid grid;
-    grid.Level = k;
     grid.Spacing = std::ldexp(h0, finestCandidate - k);
     const std::size_t m = cellKeys.size();
     grid.Centres.resize(3 * m);
     grid.Jets.resize(PackedSize * m);
-    std::size_t size = 16;
-    grid.Shift = 60;
-    while (size < 2 * m)
-    {
-      size *= 2;
-      --grid.Shift;
-    }
+    const std::size_t size = TableSize(m, grid.Shift);
     grid.Table.assign(size, Empty);
     grid.Sample.assign(size, 0);
     for (std::size_t c = 0; c < m; ++c)

@@ -70,7 +70,6 @@ public:
 private:
   struct Grid
   {
-    int Level = 0;
     double Spacing = 0.0;
     std::vector<std::uint64_t> Table; ///< open addressing: cell key, or Empty
     std::vector<std::uint32_t> Sample; ///< per table slot, the sample index
