@@ -21,11 +21,13 @@
 #include "vtkMath.h"
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
+#include "vtkOutputWindow.h"
 #include "vtkPolyData.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkRidgeValleyLines);
@@ -208,6 +210,39 @@ int vtkRidgeValleyLines::RequestData(
       noisy ? std::max(this->Regularization, NoisyRegularization) : this->Regularization);
   };
   configureFit(decided && this->Noise.Noisy);
+  // A noise decision may fit twice; the fitter's warnings about the input (points without a usable
+  // normal, ...) would then be printed twice. They are relayed once each for this update.
+  struct WarningRelay
+  {
+    vtkAlgorithm* Stage = nullptr;
+    unsigned long Tag = 0;
+    std::vector<std::string> Shown;
+    vtkNew<vtkCallbackCommand> Command;
+    ~WarningRelay()
+    {
+      if (this->Stage && this->Tag)
+      {
+        this->Stage->RemoveObserver(this->Tag);
+      }
+    }
+  } relay;
+  if (this->NoiseAdaptive && !decided)
+  {
+    relay.Command->SetClientData(&relay.Shown);
+    relay.Command->SetCallback(
+      [](vtkObject*, unsigned long, void* clientData, void* callData)
+      {
+        auto* shown = static_cast<std::vector<std::string>*>(clientData);
+        const std::string text = callData ? static_cast<const char*>(callData) : "";
+        if (std::find(shown->begin(), shown->end(), text) == shown->end())
+        {
+          shown->push_back(text);
+          vtkOutputWindowDisplayWarningText(text.c_str());
+        }
+      });
+    relay.Stage = this->Fitter;
+    relay.Tag = this->Fitter->AddObserver(vtkCommand::WarningEvent, relay.Command);
+  }
   vtkMultiProcessController* controller = vtkRidgeValleyDistributed::Active(this->Controller);
   // The fit failed (the fitter reported why). Distributed, the fit is global, but a rank with an
   // empty piece has no part of F: the ranks decide together, so that all run the next stages.

@@ -13,6 +13,7 @@
 
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 
 using RidgeAccuracyTest = rvtest::Test;
@@ -228,4 +229,28 @@ TEST_F(RidgeAccuracyTest, NoiseAdaptationLeavesCleanMeshesAlone)
   adaptive->SetThreshold(0.5);
   adaptive->Update();
   EXPECT_EQ(adaptive->GetFitter()->GetOutput()->GetMTime(), fitTime);
+}
+
+TEST_F(RidgeAccuracyTest, NoiseAdaptationWarnsOncePerUpdate)
+{
+  // A noisy mesh with an extra vertex in no triangle: both fits of the adaptation warn about it, the
+  // update reports it once (the curvature stage warns separately: that vertex cannot be projected).
+  vtkNew<vtkPolynomialImplicitFunction> f;
+  f->SetToDodecahedronLike();
+  vtkSmartPointer<vtkPolyData> mesh = rvtest::MeshImplicit(f, Bounds, 60, 0.001);
+  mesh->GetPoints()->InsertNextPoint(0.0, 0.0, 0.0);
+  vtkNew<vtkRidgeValleyLines> lines;
+  lines->SetInputData(mesh);
+  lines->NoiseAdaptiveOn();
+  int warnings = 0;
+  {
+    rvtest::ScopedExpectMessages expect;
+    lines->Update();
+    const std::string all = expect.All();
+    for (std::size_t at = all.find("without a usable normal"); at != std::string::npos;
+         at = all.find("without a usable normal", at + 1))
+      ++warnings;
+  }
+  EXPECT_EQ(warnings, 1);
+  EXPECT_GT(lines->GetOutput()->GetFieldData()->GetArray("EvaluationLevel")->GetTuple1(0), 0.0);
 }
