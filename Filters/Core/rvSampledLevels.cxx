@@ -131,7 +131,6 @@ public:
       }
     }
   }
-  std::size_t Size() const { return this->Count; }
   /// The keys, sorted (a deterministic sample order).
   std::vector<std::uint64_t> SortedKeys() const
   {
@@ -168,6 +167,17 @@ private:
   std::size_t Count = 0;
   int Shift = 60;
 };
+
+/// The sorted keys of the cells of twice the spacing that hold the given cells (nested grids).
+std::vector<std::uint64_t> CoarserCells(const std::vector<std::uint64_t>& keys)
+{
+  KeySet coarser(keys.size() / 4 + 16);
+  for (std::uint64_t k : keys)
+  {
+    coarser.Insert(CoarserKey(k, 1));
+  }
+  return coarser.SortedKeys();
+}
 } // namespace
 
 void SampledLevels::Build(const CSRBFModel& model, int numLevels, const double* points, std::size_t n,
@@ -201,12 +211,7 @@ void SampledLevels::Build(const CSRBFModel& model, int numLevels, const double* 
   int finest = finestCandidate;
   for (; finest >= 0 && static_cast<double>(keys.size()) > limit; --finest)
   {
-    KeySet coarser(keys.size() / 4 + 16);
-    for (std::uint64_t k : keys)
-    {
-      coarser.Insert(CoarserKey(k, 1));
-    }
-    keys = coarser.SortedKeys();
+    keys = CoarserCells(keys);
   }
   // Cells of levels finest, finest - 1, ..., 0 (nested grids, spacing h0 * 2^(finestCandidate - k)).
   if (finest < 0)
@@ -217,12 +222,7 @@ void SampledLevels::Build(const CSRBFModel& model, int numLevels, const double* 
   levelKeys[finest] = std::move(keys);
   for (int k = finest - 1; k >= 0; --k)
   {
-    KeySet coarser(levelKeys[k + 1].size() / 4 + 16);
-    for (std::uint64_t key : levelKeys[k + 1])
-    {
-      coarser.Insert(CoarserKey(key, 1));
-    }
-    levelKeys[k] = coarser.SortedKeys();
+    levelKeys[k] = CoarserCells(levelKeys[k + 1]);
   }
   // Coarse to fine: each cell's jet is its level's own jet at the cell centre plus the parent cell's
   // jet (levels 0..k-1) re-expanded about this centre. Re-expanding a 4th-degree Taylor polynomial is
