@@ -55,7 +55,9 @@ void AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, 
   const double* nrm = level.Normals.data();
   constexpr std::size_t grain = 256;
 
-  std::vector<std::uint64_t> counts(n + 1, 0);
+  // Pass 1: entries and reach (one past the largest column) of every row.
+  std::vector<std::uint32_t> counts(n, 0);
+  std::vector<std::size_t> reach(n, 0);
   ctx.For(0, n, grain,
     [&](std::size_t j0, std::size_t j1)
     {
@@ -63,30 +65,30 @@ void AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, 
       {
         const double* x = c + 3 * centerOfRow(s);
         const std::int64_t row = static_cast<std::int64_t>(s);
-        std::uint64_t count = 0;
+        std::uint32_t count = 0;
+        std::int64_t last = row;
         level.Grid.ForEachNearbyRange(x,
           [&](std::size_t b, std::size_t e)
           {
             for (std::size_t i = b; i < e; ++i)
             {
               const double u0 = x[0] - c[3 * i], u1 = x[1] - c[3 * i + 1], u2 = x[2] - c[3 * i + 2];
+              const std::int64_t col = columnOf(i);
               // strict upper triangle: columns after this row
-              count += (u0 * u0 + u1 * u1 + u2 * u2 < sigma2 && columnOf(i) > row) ? 1 : 0;
+              const bool stored = u0 * u0 + u1 * u1 + u2 * u2 < sigma2 && col > row;
+              count += stored ? 1 : 0;
+              last = stored ? std::max(last, col) : last;
             }
           });
-        counts[s + 1] = count;
+        counts[s] = count;
+        reach[s] = static_cast<std::size_t>(last) + 1;
       }
     });
-  A.RowStart.assign(n + 1, 0);
-  for (std::size_t j = 0; j < n; ++j)
-  {
-    A.RowStart[j + 1] = A.RowStart[j] + counts[j + 1];
-  }
-  counts.clear();
-  counts.shrink_to_fit();
-  A.Columns.resize(A.RowStart[n]);
-  A.Values.resize(A.RowStart[n]);
-  A.Diagonal.assign(n, 1.0 + rho);
+  // Off-diagonal entries phi(r) lie in [0, phi(0)] = [0, 1] (WendlandC4 is normalised).
+  A.Allocate(counts, reach, 1.0);
+  counts = std::vector<std::uint32_t>();
+  reach = std::vector<std::size_t>();
+  std::fill(A.Diagonal.begin(), A.Diagonal.end(), 1.0 + rho);
   rhs.assign(n, 0.0);
 
   ctx.For(0, n, grain,
@@ -96,7 +98,7 @@ void AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, 
       {
         const std::size_t j = centerOfRow(s);
         const double* x = c + 3 * j;
-        std::uint64_t e = A.RowStart[s];
+        SparseSymmetricMatrix::RowWriter row = A.GetRowWriter(s);
         double blend = 0.0, density = 0.0;
         level.Grid.ForEachNearbyRange(x,
           [&](std::size_t b, std::size_t end)
@@ -111,9 +113,7 @@ void AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, 
                 const std::int64_t col = columnOf(i);
                 if (col > static_cast<std::int64_t>(s)) // strict upper triangle (diagonal: 1 + rho)
                 {
-                  A.Columns[e] = static_cast<std::uint32_t>(col);
-                  A.Values[e] = static_cast<float>(phi);
-                  ++e;
+                  row.Add(static_cast<std::size_t>(col), phi);
                 }
                 // g_i(c_j) = s n_i . (c_j - c_i), blended with partition-of-unity weights
                 blend += gs * (nrm[3 * i] * u0 + nrm[3 * i + 1] * u1 + nrm[3 * i + 2] * u2) * phi;
@@ -129,7 +129,6 @@ void AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, 
         rhs[s] = -previous - blend / (density + model.BlendFloor);
       }
     });
-  A.Finalize(ctx);
 }
 } // namespace
 

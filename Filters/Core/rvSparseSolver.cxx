@@ -15,30 +15,30 @@ constexpr std::size_t RowGrain = 1024;
 std::size_t SparseSymmetricMatrix::GetMemorySize() const
 {
   return this->RowStart.capacity() * sizeof(std::uint64_t) +
-    this->Columns.capacity() * sizeof(std::uint32_t) + this->Values.capacity() * sizeof(float) +
+    this->Values.capacity() * sizeof(std::int16_t) +
+    this->NarrowColumns.capacity() * sizeof(std::uint16_t) +
+    this->WideColumns.capacity() * sizeof(std::uint32_t) +
     this->Diagonal.capacity() * sizeof(double) + this->Scratch.capacity() * sizeof(double) +
-    (this->WindowEnd.capacity() + this->WindowOffset.capacity() + this->CoverStart.capacity()) *
-    sizeof(std::size_t) + this->Cover.capacity() * sizeof(std::uint32_t);
+    (this->WindowEnd.capacity() + this->WindowOffset.capacity() + this->ColumnStart.capacity() +
+      this->CoverStart.capacity()) * sizeof(std::size_t) +
+    this->Narrow.capacity() + this->Cover.capacity() * sizeof(std::uint32_t);
 }
 
-void SparseSymmetricMatrix::Finalize(const ExecutionContext& ctx)
+void SparseSymmetricMatrix::Allocate(
+  const std::vector<std::uint32_t>& counts, const std::vector<std::size_t>& reach, double maxMagnitude)
 {
-  const std::size_t n = this->GetNumberOfRows();
-  // One past the largest column of every row (its own index + 1 when empty).
-  std::vector<std::size_t> rowReach(n);
-  ctx.For(0, n, RowGrain,
-    [&](std::size_t r0, std::size_t r1)
-    {
-      for (std::size_t r = r0; r < r1; ++r)
-      {
-        std::size_t reach = r + 1;
-        for (std::uint64_t e = this->RowStart[r]; e < this->RowStart[r + 1]; ++e)
-        {
-          reach = std::max<std::size_t>(reach, this->Columns[e] + std::size_t(1));
-        }
-        rowReach[r] = reach;
-      }
-    });
+  const std::size_t n = counts.size();
+  if (reach.size() != n || !(maxMagnitude > 0.0))
+  {
+    throw std::invalid_argument("rv::SparseSymmetricMatrix::Allocate: mismatched rows or bound");
+  }
+  this->MaximumMagnitude = maxMagnitude;
+  this->RowStart.assign(n + 1, 0);
+  for (std::size_t r = 0; r < n; ++r)
+  {
+    this->RowStart[r + 1] = this->RowStart[r] + counts[r];
+  }
+  this->Diagonal.assign(n, 0.0);
   this->BlockRows = 16384;
   std::size_t total = 0;
   while (true)
@@ -52,7 +52,7 @@ void SparseSymmetricMatrix::Finalize(const ExecutionContext& ctx)
       std::size_t end = r1;
       for (std::size_t r = r0; r < r1; ++r)
       {
-        end = std::max(end, rowReach[r]);
+        end = std::max(end, reach[r]);
       }
       this->WindowEnd[b] = end;
       total += end - r0;
@@ -65,10 +65,22 @@ void SparseSymmetricMatrix::Finalize(const ExecutionContext& ctx)
   }
   const std::size_t blocks = this->WindowEnd.size();
   this->WindowOffset.assign(blocks + 1, 0);
+  this->ColumnStart.assign(blocks, 0);
+  this->Narrow.assign(blocks, 0);
+  std::size_t narrowEntries = 0, wideEntries = 0;
   for (std::size_t b = 0; b < blocks; ++b)
   {
-    this->WindowOffset[b + 1] = this->WindowOffset[b] + (this->WindowEnd[b] - b * this->BlockRows);
+    const std::size_t r0 = b * this->BlockRows, r1 = std::min(n, r0 + this->BlockRows);
+    this->WindowOffset[b + 1] = this->WindowOffset[b] + (this->WindowEnd[b] - r0);
+    const std::size_t entries = this->RowStart[r1] - this->RowStart[r0];
+    this->Narrow[b] = this->WindowEnd[b] - r0 <= std::size_t(65536) ? 1 : 0;
+    std::size_t& used = this->Narrow[b] ? narrowEntries : wideEntries;
+    this->ColumnStart[b] = used;
+    used += entries;
   }
+  this->Values.resize(this->RowStart[n]);
+  this->NarrowColumns.resize(narrowEntries);
+  this->WideColumns.resize(wideEntries);
   this->CoverStart.assign(blocks + 1, 0);
   this->Cover.clear();
   for (std::size_t c = 0; c < blocks; ++c)
@@ -85,11 +97,84 @@ void SparseSymmetricMatrix::Finalize(const ExecutionContext& ctx)
   this->Scratch.assign(total, 0.0);
 }
 
+SparseSymmetricMatrix::RowWriter SparseSymmetricMatrix::GetRowWriter(std::size_t r) const
+{
+  RowWriter w;
+  const std::size_t b = r / this->BlockRows;
+  const std::size_t r0 = b * this->BlockRows;
+  const std::uint64_t e = this->RowStart[r];
+  const std::size_t c = this->ColumnStart[b] + (e - this->RowStart[r0]);
+  // The writer writes through its pointers: the entries are the matrix's, the view is const.
+  auto* self = const_cast<SparseSymmetricMatrix*>(this);
+  w.Value = self->Values.data() + e;
+  if (this->Narrow[b])
+  {
+    w.Narrow = self->NarrowColumns.data() + c;
+  }
+  else
+  {
+    w.Wide = self->WideColumns.data() + c;
+  }
+  w.Origin = r0;
+  w.Scale = QuantizationLevels / this->MaximumMagnitude;
+  return w;
+}
+
+double SparseSymmetricMatrix::StoredValue(double a) const
+{
+  return Quantize(a * (QuantizationLevels / this->MaximumMagnitude)) *
+    (this->MaximumMagnitude / QuantizationLevels);
+}
+
+template <typename Offset>
+void SparseSymmetricMatrix::MultiplyBlock(
+  std::size_t b, const Offset* columns, const double* x, double* y) const
+{
+  const std::size_t n = this->GetNumberOfRows();
+  const std::size_t r0 = b * this->BlockRows, r1 = std::min(n, r0 + this->BlockRows);
+  const double step = this->MaximumMagnitude / QuantizationLevels;
+  const double* xb = x + r0; // x_j = xb[j - r0]
+  double* w = this->Scratch.data() + this->WindowOffset[b]; // w[j - r0], j in [r0, WindowEnd)
+  std::fill(w, w + (this->WindowEnd[b] - r0), 0.0);
+  const std::int16_t* v = this->Values.data();
+  const std::uint64_t base = this->RowStart[r0]; // entry e's column offset: columns[e - base]
+  for (std::size_t r = r0; r < r1; ++r)
+  {
+    // Sums in units of the fixed-point step, scaled once per row (x_r scaled once for the scatter).
+    // Four partial sums (entry e to sum e mod 4) break the chain of dependent additions; the
+    // unrolled main loop matters: one loop indexing s[(e - e0) & 3] made the 5e5 benchmark's
+    // finest level 3.65 s instead of 2.85 s. (Fused multiply-adds in FMA clones: 10-20 % faster
+    // products on one thread, none on two, where memory limits; not kept.)
+    const double xr = x[r] * step;
+    double s[4] = { 0.0, 0.0, 0.0, 0.0 };
+    const std::uint64_t e0 = this->RowStart[r], e1 = this->RowStart[r + 1];
+    std::uint64_t e = e0;
+    for (; e + 4 <= e1; e += 4)
+    {
+      for (int q = 0; q < 4; ++q)
+      {
+        const std::size_t j = columns[e + q - base];
+        const double a = static_cast<double>(v[e + q]);
+        s[q] += a * xb[j];
+        w[j] += a * xr;
+      }
+    }
+    for (int q = 0; e < e1; ++e, ++q)
+    {
+      const std::size_t j = columns[e - base];
+      const double a = static_cast<double>(v[e]);
+      s[q] += a * xb[j];
+      w[j] += a * xr;
+    }
+    y[r] = this->Diagonal[r] * x[r] + step * ((s[0] + s[1]) + (s[2] + s[3]));
+  }
+}
+
 void SparseSymmetricMatrix::Multiply(const ExecutionContext& ctx, const double* x, double* y) const
 {
   if (this->BlockRows == 0)
   {
-    throw std::logic_error("rv::SparseSymmetricMatrix::Multiply before Finalize");
+    throw std::logic_error("rv::SparseSymmetricMatrix::Multiply before Allocate");
   }
   const std::size_t n = this->GetNumberOfRows();
   const std::size_t blocks = this->WindowEnd.size();
@@ -99,36 +184,13 @@ void SparseSymmetricMatrix::Multiply(const ExecutionContext& ctx, const double* 
     {
       for (std::size_t b = b0; b < b1; ++b)
       {
-        const std::size_t r0 = b * this->BlockRows, r1 = std::min(n, r0 + this->BlockRows);
-        double* w = this->Scratch.data() + this->WindowOffset[b]; // w[j - r0], j in [r0, WindowEnd)
-        std::fill(w, w + (this->WindowEnd[b] - r0), 0.0);
-        for (std::size_t r = r0; r < r1; ++r)
+        if (this->Narrow[b])
         {
-          const double xr = x[r];
-          // Four partial sums (entry e to sum e mod 4) break the chain of dependent additions. The
-          // unrolled main loop matters: one loop indexing s[(e - e0) & 3] made the 5e5 benchmark's
-          // finest level 3.65 s instead of 2.85 s.
-          double s[4] = { 0.0, 0.0, 0.0, 0.0 };
-          const std::uint64_t e0 = this->RowStart[r], e1 = this->RowStart[r + 1];
-          std::uint64_t e = e0;
-          for (; e + 4 <= e1; e += 4)
-          {
-            for (int q = 0; q < 4; ++q)
-            {
-              const std::uint32_t j = this->Columns[e + q];
-              const double v = static_cast<double>(this->Values[e + q]);
-              s[q] += v * x[j];
-              w[j - r0] += v * xr;
-            }
-          }
-          for (int q = 0; e < e1; ++e, ++q)
-          {
-            const std::uint32_t j = this->Columns[e];
-            const double v = static_cast<double>(this->Values[e]);
-            s[q] += v * x[j];
-            w[j - r0] += v * xr;
-          }
-          y[r] = this->Diagonal[r] * xr + ((s[0] + s[1]) + (s[2] + s[3]));
+          this->MultiplyBlock(b, this->NarrowColumns.data() + this->ColumnStart[b], x, y);
+        }
+        else
+        {
+          this->MultiplyBlock(b, this->WideColumns.data() + this->ColumnStart[b], x, y);
         }
       }
     });

@@ -12,18 +12,19 @@ namespace
 rv::SparseSymmetricMatrix Tridiagonal(std::size_t n, double shift)
 {
   rv::SparseSymmetricMatrix A;
-  A.RowStart.push_back(0);
+  std::vector<std::uint32_t> counts(n, 1);
+  std::vector<std::size_t> reach(n);
+  for (std::size_t i = 0; i < n; ++i)
+    reach[i] = i + 2;
+  counts[n - 1] = 0;
+  reach[n - 1] = n;
+  A.Allocate(counts, reach, 1.0); // -1 is stored exactly (the bound itself)
   for (std::size_t i = 0; i < n; ++i)
   {
     if (i + 1 < n)
-    {
-      A.Columns.push_back(static_cast<std::uint32_t>(i + 1));
-      A.Values.push_back(-1.0f);
-    }
-    A.RowStart.push_back(A.Columns.size());
-    A.Diagonal.push_back(2.0 + shift);
+      A.GetRowWriter(i).Add(i + 1, -1.0);
+    A.Diagonal[i] = 2.0 + shift;
   }
-  A.Finalize(rv::ExecutionContext());
   return A;
 }
 
@@ -99,45 +100,65 @@ TEST(SparseSolverTest, ReportsNonConvergenceAndAbort)
 
 TEST(SparseSolverTest, HalfStorageProductMatchesTheFullMatrixForAnyThreadCount)
 {
-  // Random symmetric entries with columns reaching far ahead (up to 40,000 rows: several of the
-  // product's blocks and windows), rows in random column order, some rows empty.
-  const std::size_t n = 60000;
+  // Random symmetric entries in [-2, 2] with columns reaching far ahead: up to 20,000 rows in the
+  // first half (blocks with 16-bit column offsets), up to 90,000 in the second (32-bit), rows in
+  // random column order, some rows empty. The product must match the full matrix of the stored
+  // (fixed-point) values, and the stored values the given ones to the documented rounding.
+  const std::size_t n = 200000;
+  const double bound = 2.0;
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::uniform_int_distribution<std::size_t> reach(1, 40000), count(0, 12);
-  std::vector<std::vector<std::pair<std::uint32_t, float>>> upper(n);
-  rv::SparseSymmetricMatrix A;
-  A.RowStart.push_back(0);
+  std::uniform_int_distribution<std::size_t> nearReach(1, 20000), farReach(1, 90000), count(0, 12);
+  std::vector<std::vector<std::pair<std::size_t, double>>> upper(n);
+  std::vector<std::uint32_t> counts(n, 0);
+  std::vector<std::size_t> reach(n);
   for (std::size_t i = 0; i < n; ++i)
   {
     const std::size_t m = (i % 97 == 0) ? 0 : count(rng);
+    reach[i] = i + 1;
     for (std::size_t k = 0; k < m; ++k)
     {
-      const std::size_t j = i + reach(rng);
+      const std::size_t j = i + (i < n / 2 ? nearReach(rng) : farReach(rng));
       if (j < n)
       {
-        upper[i].emplace_back(static_cast<std::uint32_t>(j), static_cast<float>(u(rng)));
-        A.Columns.push_back(upper[i].back().first);
-        A.Values.push_back(upper[i].back().second);
+        upper[i].emplace_back(j, bound * u(rng));
+        reach[i] = std::max(reach[i], j + 1);
       }
     }
-    A.RowStart.push_back(A.Columns.size());
-    A.Diagonal.push_back(3.0 + u(rng));
+    counts[i] = static_cast<std::uint32_t>(upper[i].size());
   }
-  A.Finalize(rv::ExecutionContext());
-  EXPECT_EQ(A.GetNumberOfNonZeros(), n + 2 * A.Values.size());
+  rv::SparseSymmetricMatrix A;
+  A.Allocate(counts, reach, bound);
+  std::size_t entries = 0;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    rv::SparseSymmetricMatrix::RowWriter w = A.GetRowWriter(i);
+    for (const auto& [j, v] : upper[i])
+      w.Add(j, v);
+    entries += upper[i].size();
+    A.Diagonal[i] = 3.0 + u(rng);
+  }
+  EXPECT_EQ(A.GetNumberOfNonZeros(), n + 2 * entries);
+  EXPECT_GT(A.GetNumberOfWideEntries(), entries / 4); // both kinds of blocks are exercised
+  EXPECT_LT(A.GetNumberOfWideEntries(), 3 * entries / 4);
   std::vector<double> x(n), expected(n, 0.0);
   for (double& v : x)
     v = u(rng);
+  double worstRounding = 0.0;
   for (std::size_t i = 0; i < n; ++i)
   {
     expected[i] += A.Diagonal[i] * x[i];
     for (const auto& [j, v] : upper[i])
     {
-      expected[i] += v * x[j];
-      expected[j] += v * x[i];
+      const double a = A.StoredValue(v);
+      worstRounding = std::max(worstRounding, std::abs(a - v));
+      expected[i] += a * x[j];
+      expected[j] += a * x[i];
     }
   }
+  EXPECT_LE(worstRounding, bound / 65534.0 * (1.0 + 1e-12));
+  EXPECT_GT(worstRounding, 0.5 * bound / 65534.0); // it is fixed point, not float
+  EXPECT_EQ(A.StoredValue(5.0 * bound), bound);     // clamped to the bound
   std::vector<double> y1(n), y2(n), y3(n);
   A.Multiply(rv::ExecutionContext(), x.data(), y1.data());
   A.Multiply(Threaded(2), x.data(), y2.data());
@@ -148,10 +169,11 @@ TEST(SparseSolverTest, HalfStorageProductMatchesTheFullMatrixForAnyThreadCount)
     ASSERT_EQ(y1[i], y2[i]) << i;
     ASSERT_EQ(y1[i], y3[i]) << i;
   }
-  // A product before Finalize is refused.
+  // A product before Allocate is refused, and so is a structure that does not match.
   rv::SparseSymmetricMatrix unfinished;
-  unfinished.RowStart = { 0, 0 };
   unfinished.Diagonal = { 1.0 };
   double one = 1.0, out = 0.0;
   EXPECT_THROW(unfinished.Multiply(rv::ExecutionContext(), &one, &out), std::logic_error);
+  EXPECT_THROW(unfinished.Allocate({ 0, 0 }, { 1 }, 1.0), std::invalid_argument);
+  EXPECT_THROW(unfinished.Allocate({ 0 }, { 1 }, 0.0), std::invalid_argument);
 }
