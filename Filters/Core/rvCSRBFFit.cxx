@@ -70,7 +70,9 @@ void AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, 
         level.Grid.ForEachNearbyRange(x,
           [&](std::size_t b, std::size_t e)
           {
-            for (std::size_t i = b; i < e; ++i)
+            // A whole level's rows are its centres: only those after this one can be stored, so
+            // the range is clipped there (half the candidates; the test below stays for subsets).
+            for (std::size_t i = rows ? b : std::max(b, s + 1); i < e; ++i)
             {
               const double u0 = x[0] - c[3 * i], u1 = x[1] - c[3 * i + 1], u2 = x[2] - c[3 * i + 2];
               const std::int64_t col = columnOf(i);
