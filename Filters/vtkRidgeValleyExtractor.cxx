@@ -239,7 +239,12 @@ int vtkRidgeValleyExtractor::RequestData(
   const char* roles[9] = { "k_max", "k_min", "t_max", "t_min", "e_max", "e_min", "validity",
     "de_max/dt", "de_min/dt" };
   const int components[9] = { 1, 1, 3, 3, 1, 1, 1, 1, 1 };
-  rv::BigVector<double> data[9]; // (huge pages: 13 doubles per point)
+  // values[i]: what the tracing reads. A double array is read in place (vtkImplicitCurvature's are
+  // doubles: no copy of its 13 values per point, 208 MB at 2e6 vertices); others are converted into
+  // data[i], and so is every array of a distributed run, whose shared points then take their
+  // owners' values (the input is not modified).
+  rv::BigVector<double> data[9]; // (huge pages)
+  const double* values[9] = {};
   bool failed = false;
   for (int i = 0; i < 9 && !failed && !emptyPiece; ++i)
   {
@@ -267,8 +272,14 @@ int vtkRidgeValleyExtractor::RequestData(
       failed = true;
       continue;
     }
+    auto* d = vtkDoubleArray::SafeDownCast(a);
+    if (d && !controller)
+    {
+      values[i] = d->GetPointer(0);
+      continue;
+    }
     data[i].resize(static_cast<std::size_t>(n) * components[i]);
-    if (auto* d = vtkDoubleArray::SafeDownCast(a)) // vtkImplicitCurvature's arrays: one copy
+    if (d)
     {
       std::copy_n(d->GetPointer(0), data[i].size(), data[i].data());
       continue;
@@ -287,7 +298,16 @@ int vtkRidgeValleyExtractor::RequestData(
   }
   for (int i = 0; i < 9; ++i)
   {
-    data[i].resize(static_cast<std::size_t>(n) * components[i], i == 6 ? 1.0 : 0.0);
+    // Absent optional arrays: validity means all valid, the second derivatives are not read by
+    // the FiniteDifference test. Distributed runs give every array storage (exchanged below).
+    if (controller)
+    {
+      data[i].resize(static_cast<std::size_t>(n) * components[i], i == 6 ? 1.0 : 0.0);
+    }
+    if (!values[i] && !data[i].empty())
+    {
+      values[i] = data[i].data();
+    }
   }
   const std::vector<double> points =
     emptyPiece ? std::vector<double>() : vtkRidgeValleyMesh::GetPoints(input);
@@ -346,22 +366,22 @@ int vtkRidgeValleyExtractor::RequestData(
   std::vector<unsigned char> valid(static_cast<std::size_t>(n)); // no validity array: all valid
   for (vtkIdType p = 0; p < n; ++p)
   {
-    valid[p] = data[6][p] != 0.0 ? 1 : 0;
+    valid[p] = !values[6] || values[6][p] != 0.0 ? 1 : 0;
   }
   rv::RidgeInput in;
   in.NumberOfPoints = static_cast<std::size_t>(n);
   in.Points = points.data();
   in.Triangles = triangles.data();
   in.NumberOfTriangles = triangles.size() / 3;
-  in.KMax = data[0].data();
-  in.KMin = data[1].data();
-  in.TMax = data[2].data();
-  in.TMin = data[3].data();
-  in.EMax = data[4].data();
-  in.EMin = data[5].data();
+  in.KMax = values[0];
+  in.KMin = values[1];
+  in.TMax = values[2];
+  in.TMin = values[3];
+  in.EMax = values[4];
+  in.EMin = values[5];
   in.Valid = valid.data();
-  in.DEMax = analytic ? data[7].data() : nullptr; // checked present above
-  in.DEMin = analytic ? data[8].data() : nullptr;
+  in.DEMax = analytic ? values[7] : nullptr; // checked present above
+  in.DEMin = analytic ? values[8] : nullptr;
   in.NearBoundary = controller ? nearBoundary.data() : nullptr;
   in.Edges = controller ? &edges : nullptr;
   in.Exchange = controller ? &exchange : nullptr;

@@ -12,11 +12,16 @@
 #include "vtkRidgeValleyLines.h"
 
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkPointData.h"
+#include "vtkRidgeValleyArrayNames.h"
 #include "vtkFieldData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 
 using RidgeAccuracyTest = rvtest::Test;
+namespace names = vtkRidgeValleyArrayNames;
 
 namespace
 {
@@ -68,6 +73,68 @@ TEST_F(RidgeAccuracyTest, TracingWithExactDerivativesOnACoarseMeshMatchesTheRefe
   strength->Update();
   ExpectAccurate(strength->GetOutput(), Figure5Reference(f), vtkRidgeValleyAccuracy::Diagonal(mesh), "exact-fd-test",
     0.98, 0.98);
+}
+
+TEST_F(RidgeAccuracyTest, ExtractorReadsFloatArraysAndAnAbsentValidityArrayAlike)
+{
+  // The extractor reads double arrays in place and converts others; an absent IsValid array means
+  // every vertex is valid. Curvature values rounded to float precision give the same lines whether
+  // they come as double or as float arrays, with or without an all-valid IsValid array.
+  vtkNew<vtkPolynomialImplicitFunction> f;
+  f->SetToDodecahedronLike();
+  vtkSmartPointer<vtkPolyData> mesh = rvtest::MeshImplicit(f, Bounds, 50);
+  vtkNew<vtkImplicitCurvature> curv;
+  curv->SetInputData(mesh);
+  curv->SetImplicitFunction(f);
+  curv->Update();
+  vtkDataArray* isValid = curv->GetOutput()->GetPointData()->GetArray(names::IsValid);
+  ASSERT_NE(isValid, nullptr);
+  ASSERT_EQ(isValid->GetRange()[0], 1.0); // all valid, so leaving it out must not change anything
+  const char* used[6] = { names::MaxCurvature, names::MinCurvature, names::MaxDirection,
+    names::MinDirection, names::MaxCurvatureDerivative, names::MinCurvatureDerivative };
+  vtkSmartPointer<vtkPolyData> lines[3];
+  for (int variant = 0; variant < 3; ++variant)
+  {
+    vtkNew<vtkPolyData> in;
+    in->CopyStructure(curv->GetOutput());
+    for (const char* name : used)
+    {
+      vtkDataArray* a = curv->GetOutput()->GetPointData()->GetArray(name);
+      ASSERT_NE(a, nullptr) << name;
+      vtkSmartPointer<vtkDataArray> b = variant == 1 ? vtkSmartPointer<vtkDataArray>(vtkSmartPointer<vtkFloatArray>::New())
+                                                     : vtkSmartPointer<vtkDataArray>(vtkSmartPointer<vtkDoubleArray>::New());
+      b->SetName(name);
+      b->SetNumberOfComponents(a->GetNumberOfComponents());
+      b->SetNumberOfTuples(a->GetNumberOfTuples());
+      for (vtkIdType t = 0; t < a->GetNumberOfTuples(); ++t)
+        for (int c = 0; c < a->GetNumberOfComponents(); ++c)
+          b->SetComponent(t, c, static_cast<float>(a->GetComponent(t, c)));
+      in->GetPointData()->AddArray(b);
+    }
+    if (variant == 2)
+    {
+      in->GetPointData()->AddArray(isValid);
+    }
+    vtkNew<vtkRidgeValleyExtractor> extract;
+    extract->SetInputData(in);
+    extract->Update();
+    lines[variant] = extract->GetOutput();
+  }
+  ASSERT_GT(lines[0]->GetNumberOfCells(), 10);
+  for (int variant = 1; variant < 3; ++variant)
+  {
+    ASSERT_EQ(lines[variant]->GetNumberOfPoints(), lines[0]->GetNumberOfPoints()) << variant;
+    ASSERT_EQ(lines[variant]->GetNumberOfCells(), lines[0]->GetNumberOfCells()) << variant;
+    for (vtkIdType p = 0; p < lines[0]->GetNumberOfPoints(); ++p)
+    {
+      double a[3], b[3];
+      lines[0]->GetPoint(p, a);
+      lines[variant]->GetPoint(p, b);
+      ASSERT_EQ(a[0], b[0]) << variant << " " << p;
+      ASSERT_EQ(a[1], b[1]) << variant << " " << p;
+      ASSERT_EQ(a[2], b[2]) << variant << " " << p;
+    }
+  }
 }
 
 TEST_F(RidgeAccuracyTest, Figure5At2e4VerticesWithDefaults)
