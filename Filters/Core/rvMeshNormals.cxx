@@ -78,8 +78,29 @@ std::size_t OrientConsistently(std::vector<std::int64_t>& triangles)
   }
   const MeshEdges edges =
     BuildEdges(triangles.data(), nt, static_cast<std::size_t>(maxId + 1));
-  // The two triangle corners (slots 3 t + q) of every manifold edge.
   const std::size_t ne = edges.A.size();
+  auto forward = [&triangles](std::size_t slot)
+  { return triangles[slot] < triangles[slot - slot % 3 + (slot % 3 + 1) % 3]; };
+  // The usual case first, with one byte per edge: every manifold edge traversed once in each
+  // direction means every manifold pair agrees, and the walk below would keep every triangle.
+  // (The tables of the walk, 200 MB at 4e6 triangles, took most of this function's 1.5 s there.)
+  {
+    BigVector<unsigned char> forwardCount(ne, 0);
+    for (std::size_t slot = 0; slot < 3 * nt; ++slot)
+    {
+      forwardCount[edges.TriangleEdges[slot]] += forward(slot) ? 1 : 0;
+    }
+    bool consistent = true;
+    for (std::size_t e = 0; e < ne && consistent; ++e)
+    {
+      consistent = edges.TriangleCount[e] != 2 || forwardCount[e] == 1;
+    }
+    if (consistent)
+    {
+      return 0;
+    }
+  }
+  // The two triangle corners (slots 3 t + q) of every manifold edge.
   BigVector<std::int64_t> slotsOfEdge(2 * ne, -1); // (huge pages: see BuildEdges)
   for (std::size_t slot = 0; slot < 3 * nt; ++slot)
   {
@@ -91,8 +112,6 @@ std::size_t OrientConsistently(std::vector<std::int64_t>& triangles)
   }
   // Manifold neighbour across each corner edge (-1: none), and whether both triangles traverse the
   // shared edge in the same direction (an inconsistent pair).
-  auto forward = [&triangles](std::size_t slot)
-  { return triangles[slot] < triangles[slot - slot % 3 + (slot % 3 + 1) % 3]; };
   BigVector<std::int64_t> neighbour(3 * nt, -1);
   BigVector<unsigned char> sameDirection(3 * nt, 0);
   std::size_t inconsistent = 0;
@@ -109,10 +128,9 @@ std::size_t OrientConsistently(std::vector<std::int64_t>& triangles)
     sameDirection[s0] = sameDirection[s1] = same ? 1 : 0;
     inconsistent += same ? 1 : 0;
   }
-  // Every manifold pair agrees already (the usual case): the walk below would keep every triangle.
   if (inconsistent == 0)
   {
-    return 0;
+    return 0; // (not reached: the check above found a disagreeing pair)
   }
   std::vector<signed char> flip(nt, -1); // -1 unvisited, 0 keep, 1 flip
   std::size_t flipped = 0;
