@@ -219,22 +219,35 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
   const int autoDepth = ChooseFinestDepth(tree, n, params.FinestLevelOccupancy);
   const int maxLevel = params.MaximumLevel < 1 ? 1 : params.MaximumLevel;
   const bool capped = autoDepth > maxLevel;
-  result.PointSpacing = EstimatePointSpacing(points, n, 4.0 * cube.CellSize(autoDepth));
   const int numLevels = capped ? maxLevel : autoDepth;
 
-  // Progress: each level's share is proportional to its number of centres (its cost).
+  // The clustered levels and the point spacing are independent passes over the points: one task
+  // each (serially 1.3 + 0.7 s at 2e6 vertices; every level's pass costs about the same).
   std::vector<OrientedPoints> levels(numLevels);
   std::vector<std::size_t> dropped(numLevels, 0);
   std::vector<std::vector<std::size_t>> representatives(numLevels); // input point of each centre
-  double totalWork = 0.0;
-  for (int k = 0; k < numLevels; ++k)
-  {
-    const bool inputLevel = (k == numLevels - 1) && !capped;
-    if (!inputLevel)
+  const int numClustered = capped ? numLevels : numLevels - 1;
+  ctx.For(0, static_cast<std::size_t>(numClustered) + 1, 1,
+    [&](std::size_t t0, std::size_t t1)
     {
-      levels[k] = tree.Cluster(points, normals, k + 1, &dropped[k], &representatives[k]);
-      totalWork += static_cast<double>(levels[k].Size());
-    }
+      for (std::size_t t = t0; t < t1; ++t)
+      {
+        const int k = static_cast<int>(t);
+        if (k == numClustered)
+        {
+          result.PointSpacing = EstimatePointSpacing(points, n, 4.0 * cube.CellSize(autoDepth));
+        }
+        else
+        {
+          levels[k] = tree.Cluster(points, normals, k + 1, &dropped[k], &representatives[k]);
+        }
+      }
+    });
+  // Progress: each level's share is proportional to its number of centres (its cost).
+  double totalWork = 0.0;
+  for (int k = 0; k < numClustered; ++k)
+  {
+    totalWork += static_cast<double>(levels[k].Size());
   }
   // The input level's support radius (see CSRBFFitParameters).
   double inputSupport = 0.0;
