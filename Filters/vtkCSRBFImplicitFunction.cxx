@@ -16,9 +16,12 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
+#include "vtkTypeInt64Array.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
+#include <numeric>
 #include <string>
 
 vtkStandardNewMacro(vtkCSRBFImplicitFunction);
@@ -71,29 +74,33 @@ vtkSmartPointer<vtkPolyData> vtkCSRBFImplicitFunction::CreateFitData(const rv::C
   levels->SetName(names::Level);
   levels->SetNumberOfTuples(n);
 
+  // Level by level into the arrays' memory, and the vertex cells as plain offset and connectivity
+  // arrays, instead of per-tuple SetPoint / InsertNextCell calls (at 2e6 vertices, 3.1e6 centres,
+  // the fitter's output step stays ~1.1 s either way: first touch of ~260 MB of new arrays).
+  double* p = vtkDoubleArray::SafeDownCast(points->GetData())->GetPointer(0);
   vtkIdType id = 0;
   for (int k = 0; k < model.GetNumberOfLevels(); ++k)
   {
     const rv::CSRBFLevel& level = model.Levels[k];
-    for (std::size_t i = 0; i < level.GetNumberOfCenters(); ++i, ++id)
-    {
-      points->SetPoint(id, &level.Centers[3 * i]);
-      normals->SetTypedTuple(id, &level.Normals[3 * i]);
-      coefficients->SetValue(id, level.Coefficients[i]);
-      radii->SetValue(id, level.SupportRadius);
-      levels->SetValue(id, k + 1);
-    }
+    const vtkIdType m = static_cast<vtkIdType>(level.GetNumberOfCenters());
+    std::copy_n(level.Centers.data(), 3 * m, p + 3 * id);
+    std::copy_n(level.Normals.data(), 3 * m, normals->GetPointer(3 * id));
+    std::copy_n(level.Coefficients.data(), m, coefficients->GetPointer(id));
+    std::fill_n(radii->GetPointer(id), m, level.SupportRadius);
+    std::fill_n(levels->GetPointer(id), m, k + 1);
+    id += m;
   }
 
   auto fit = vtkSmartPointer<vtkPolyData>::New();
   fit->SetPoints(points);
   // One vertex cell per centre so that the centres render as points.
+  vtkNew<vtkTypeInt64Array> offsets, connectivity;
+  offsets->SetNumberOfValues(n + 1);
+  connectivity->SetNumberOfValues(n);
+  std::iota(offsets->GetPointer(0), offsets->GetPointer(0) + n + 1, vtkTypeInt64(0));
+  std::iota(connectivity->GetPointer(0), connectivity->GetPointer(0) + n, vtkTypeInt64(0));
   vtkNew<vtkCellArray> verts;
-  verts->AllocateExact(n, n);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    verts->InsertNextCell(1, &i);
-  }
+  verts->SetData(offsets, connectivity);
   fit->SetVerts(verts);
   vtkPointData* pd = fit->GetPointData();
   pd->AddArray(normals);
