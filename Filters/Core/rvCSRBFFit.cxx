@@ -127,7 +127,7 @@ void AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, 
         // (previousSums[j]: the same sum of levels 1..k-1, kept up to date by the caller)
         const double previous = k == 0 ? model.BaseValue
                                        : (previousSums ? previousSums[j] + model.BaseValue
-                                                       : model.EvaluateValue(x, k));
+                                                       : model.FitValue(x, k));
         rhs[s] = -previous - blend / (density + model.BlendFloor);
       }
     });
@@ -275,7 +275,7 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
   const bool partitioned = partition && partition->Owner && partition->AllGather;
   // Serial fits keep sum_{l<k} O_l at every input point, adding each level once it is solved: every
   // level's centres are input points, so the right-hand sides need no evaluation of the coarser
-  // levels (bitwise the same sums as EvaluateValue, added in the same order). A piece of a
+  // levels (bitwise the same sums as FitValue, added in the same order). A piece of a
   // partitioned fit evaluates instead, at its rows only.
   std::vector<double> sumAtPoint(partitioned ? 0 : n, 0.0);
   std::vector<double> ownPoints; // a piece's points: it needs every level near them
@@ -413,7 +413,7 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
         {
           for (std::size_t i = i0; i < i1; ++i)
           {
-            sumAtPoint[i] += model.EvaluateLevelValue(k, points + 3 * i);
+            sumAtPoint[i] += model.FitLevelValue(k, points + 3 * i);
           }
         });
     }

@@ -58,6 +58,24 @@ double CSRBFModel::EvaluateLevelValue(int k, const double x[3]) const
   return sums.V[0] * (1.0 / (sums.V[1] + this->BlendFloor)) + sums.V[2];
 }
 
+double CSRBFModel::FitLevelValue(int k, const double x[3]) const
+{
+  LevelSums sums;
+  AccumulateLevelValues(this->Levels[k], this->GradientScale, x, sums);
+  return sums.V[0] * (1.0 / (sums.V[1] + this->BlendFloor)) + sums.V[2];
+}
+
+double CSRBFModel::FitValue(const double x[3], int numLevels) const
+{
+  numLevels = this->ClampLevels(numLevels);
+  double value = 0.0;
+  for (int k = 0; k < numLevels; ++k)
+  {
+    value += this->FitLevelValue(k, x);
+  }
+  return value + this->BaseValue;
+}
+
 namespace
 {
 void ToJet(const LevelSums& sums, int which, int order, Jet& j)

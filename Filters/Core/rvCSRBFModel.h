@@ -81,6 +81,16 @@ public:
   /// O_k(x) alone (k 0-based); EvaluateValue is BaseValue plus these, summed from k = 0 up.
   double EvaluateLevelValue(int k, const double x[3]) const;
 
+  /**
+   * The fit's values (right-hand sides and the running sums of the solved levels): the same O_k and
+   * F_numLevels, from AccumulateLevelValues (faster for values alone, rounded differently from
+   * EvaluateLevelValue / EvaluateValue in the last bits). FitValue sums the levels from k = 0 up and
+   * adds BaseValue last, as the serial fit's running sums do, so partitioned and serial fits agree
+   * bitwise.
+   */
+  double FitLevelValue(int k, const double x[3]) const;
+  double FitValue(const double x[3], int numLevels) const;
+
   /// Value and derivatives up to `order` (0..4) of F_numLevels at x.
   void EvaluateJet(const double x[3], int order, Jet& jet, int numLevels = 0) const;
 

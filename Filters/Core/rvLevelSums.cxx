@@ -294,6 +294,59 @@ inline __attribute__((always_inline)) void Accumulate(
   Finish<Order>(q, block, count, lanes, out);
 }
 
+/// The lane sums of AccumulateLevelValues added in lane order.
+inline __attribute__((always_inline)) void FinishValues(
+  const double (&s)[3][L], LevelSums& out)
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    double sum = 0.0;
+    for (int l = 0; l < L; ++l)
+    {
+      sum += s[k][l];
+    }
+    out.V[k] += sum;
+  }
+}
+
+/// AccumulateLevelValues, portable: candidate b + 8 j + l of a range to lane l, those outside skipped.
+inline __attribute__((always_inline)) void AccumulateValues(
+  const CSRBFLevel& level, double gs, const double x[3], LevelSums& out)
+{
+  const LevelQuery q(level, x);
+  double s[3][L] = {};
+  for (int r = 0; r < q.NumRanges; ++r)
+  {
+    const std::size_t end = q.Ranges[r][1];
+    for (std::size_t i0 = q.Ranges[r][0]; i0 < end; i0 += L)
+    {
+      const int n = static_cast<int>(std::min<std::size_t>(L, end - i0));
+      for (int l = 0; l < n; ++l)
+      {
+        const std::size_t i = i0 + l;
+        const double ux = x[0] - q.Centers[3 * i], uy = x[1] - q.Centers[3 * i + 1],
+                     uz = x[2] - q.Centers[3 * i + 2];
+        const double r2 = ux * ux + uy * uy + uz * uz;
+        if (!(r2 < q.Sigma2))
+        {
+          continue;
+        }
+        const double sr = std::sqrt(r2) * q.InvSigma;
+        const double t = std::max(0.0, 1.0 - sr);
+        const double t2 = t * t;
+        const double t4 = t2 * t2;
+        const double phi = t4 * t2 * (35.0 * sr * sr + 18.0 * sr + 3.0) * (1.0 / 3.0);
+        const double g = gs * q.Normals[3 * i] * ux + gs * q.Normals[3 * i + 1] * uy +
+          gs * q.Normals[3 * i + 2] * uz;
+        s[0][l] += g * phi;
+        s[1][l] += phi;
+        s[2][l] += q.Lambda[i] * phi;
+      }
+    }
+  }
+  FinishValues(s, out);
+}
+
 #ifdef RV_HAVE_WIDE_GATHER
 #define RV_WIDE_TARGET __attribute__((target("avx512f,popcnt")))
 
@@ -385,6 +438,64 @@ RV_WIDE_TARGET void AccumulateWide(
   Finish<Order>(q, block, count, lanes, out);
 }
 
+/**
+ * AccumulateLevelValues with AVX-512: eight consecutive candidates per step, each in its position's
+ * lane (no compaction: for values alone the kernel arithmetic is cheaper than compressing seven
+ * vectors into a block and reloading them), lanes outside the support left unchanged. The same
+ * operations in the same order as the portable version, so the same bits.
+ */
+RV_WIDE_TARGET void AccumulateValuesWide(
+  const CSRBFLevel& level, double gs, const double x[3], LevelSums& out)
+{
+  const LevelQuery q(level, x);
+  const __m512d x0 = _mm512_set1_pd(x[0]), y0 = _mm512_set1_pd(x[1]), z0 = _mm512_set1_pd(x[2]);
+  const __m512d sigma2 = _mm512_set1_pd(q.Sigma2), scale = _mm512_set1_pd(gs);
+  const __m512d invSigma = _mm512_set1_pd(q.InvSigma), zero = _mm512_setzero_pd(),
+                one = _mm512_set1_pd(1.0), c35 = _mm512_set1_pd(35.0), c18 = _mm512_set1_pd(18.0),
+                c3 = _mm512_set1_pd(3.0), third = _mm512_set1_pd(1.0 / 3.0);
+  __m512d s0 = zero, s1 = zero, s2 = zero;
+  for (int r = 0; r < q.NumRanges; ++r)
+  {
+    const std::size_t end = q.Ranges[r][1];
+    for (std::size_t i = q.Ranges[r][0]; i < end; i += L)
+    {
+      const int n = static_cast<int>(std::min<std::size_t>(L, end - i));
+      const __mmask8 valid = static_cast<__mmask8>(n >= 8 ? 0xFF : (1u << n) - 1u);
+      __m512d cx, cy, cz;
+      LoadTriples(q.Centers + 3 * i, n, cx, cy, cz);
+      const __m512d ux = _mm512_sub_pd(x0, cx), uy = _mm512_sub_pd(y0, cy), uz = _mm512_sub_pd(z0, cz);
+      const __m512d r2 =
+        _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(ux, ux), _mm512_mul_pd(uy, uy)), _mm512_mul_pd(uz, uz));
+      const __mmask8 inside = _mm512_mask_cmp_pd_mask(valid, r2, sigma2, _CMP_LT_OQ);
+      if (inside == 0)
+      {
+        continue;
+      }
+      __m512d nx, ny, nz;
+      LoadTriples(q.Normals + 3 * i, n, nx, ny, nz);
+      const __m512d w = _mm512_maskz_loadu_pd(valid, q.Lambda + i);
+      const __m512d sr = _mm512_mul_pd(_mm512_sqrt_pd(r2), invSigma);
+      const __m512d t = _mm512_max_pd(zero, _mm512_sub_pd(one, sr));
+      const __m512d t2 = _mm512_mul_pd(t, t);
+      const __m512d t4 = _mm512_mul_pd(t2, t2);
+      const __m512d poly = _mm512_add_pd(
+        _mm512_add_pd(_mm512_mul_pd(_mm512_mul_pd(c35, sr), sr), _mm512_mul_pd(c18, sr)), c3);
+      const __m512d phi = _mm512_mul_pd(_mm512_mul_pd(_mm512_mul_pd(t4, t2), poly), third);
+      const __m512d g = _mm512_add_pd(
+        _mm512_add_pd(_mm512_mul_pd(_mm512_mul_pd(scale, nx), ux), _mm512_mul_pd(_mm512_mul_pd(scale, ny), uy)),
+        _mm512_mul_pd(_mm512_mul_pd(scale, nz), uz));
+      s0 = _mm512_mask_add_pd(s0, inside, s0, _mm512_mul_pd(g, phi));
+      s1 = _mm512_mask_add_pd(s1, inside, s1, phi);
+      s2 = _mm512_mask_add_pd(s2, inside, s2, _mm512_mul_pd(w, phi));
+    }
+  }
+  alignas(64) double s[3][L];
+  _mm512_store_pd(s[0], s0);
+  _mm512_store_pd(s[1], s1);
+  _mm512_store_pd(s[2], s2);
+  FinishValues(s, out);
+}
+
 RV_WIDE_TARGET void AccumulateLevelSumsWide(
   const CSRBFLevel& level, double gradientScale, const double x[3], int order, LevelSums& sums)
 {
@@ -433,6 +544,12 @@ __attribute__((target_clones("avx512f", "arch=haswell", "default"))) void Accumu
       break;
   }
 }
+
+__attribute__((target_clones("avx512f", "arch=haswell", "default"))) void AccumulateLevelValuesPortable(
+  const CSRBFLevel& level, double gradientScale, const double x[3], LevelSums& sums)
+{
+  AccumulateValues(level, gradientScale, x, sums);
+}
 } // namespace
 
 bool HasWideLevelSums()
@@ -461,6 +578,19 @@ void AccumulateLevelSums(
   }
 #endif
   AccumulateLevelSumsPortable(level, gradientScale, x, order, sums);
+}
+
+void AccumulateLevelValues(
+  const CSRBFLevel& level, double gradientScale, const double x[3], LevelSums& sums)
+{
+#ifdef RV_HAVE_WIDE_GATHER
+  if (HasWideLevelSums() && WideGatherAllowed.load(std::memory_order_relaxed))
+  {
+    AccumulateValuesWide(level, gradientScale, x, sums);
+    return;
+  }
+#endif
+  AccumulateLevelValuesPortable(level, gradientScale, x, sums);
 }
 
 } // namespace rv

@@ -37,6 +37,15 @@ void AccumulateLevelSums(
   const CSRBFLevel& level, double gradientScale, const double x[3], int order, LevelSums& sums);
 
 /**
+ * The value sums alone (sums.V), faster than AccumulateLevelSums at order 0 and summed differently:
+ * candidate b + 8 j + l of each bucket range goes to lane l (no compaction of the centres in
+ * support), so the result differs from AccumulateLevelSums' in the last bits. The fit's running sums
+ * use it (rv::CSRBFModel::FitValue); the AVX-512 and portable versions agree bitwise.
+ */
+void AccumulateLevelValues(
+  const CSRBFLevel& level, double gradientScale, const double x[3], LevelSums& sums);
+
+/**
  * Whether AccumulateLevelSums gathers its candidates eight at a time with AVX-512 (x86-64 CPUs that have
  * it, detected at run time): one vector distance test and an in-order compress instead of a scalar
  * test and an unpredictable branch per candidate. The blocks, hence the sums, are bitwise those of

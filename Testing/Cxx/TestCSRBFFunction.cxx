@@ -210,7 +210,7 @@ TEST_F(CSRBFFunctionTest, WideAndPortableGathersGiveBitwiseTheSameSums)
   for (const rv::CSRBFLevel& level : model->Levels)
     for (std::size_t i = 0; i < level.GetNumberOfCenters(); i += 97)
       points.push_back({ level.Centers[3 * i], level.Centers[3 * i + 1], level.Centers[3 * i + 2] });
-  std::size_t compared = 0, nonzero = 0;
+  std::size_t compared = 0, nonzero = 0, valueSumsDiffer = 0;
   for (const rv::CSRBFLevel& level : model->Levels)
     for (const auto& p : points)
       for (int order = 0; order <= 3; ++order)
@@ -225,8 +225,26 @@ TEST_F(CSRBFFunctionTest, WideAndPortableGathersGiveBitwiseTheSameSums)
           << "order " << order << " at " << p[0] << " " << p[1] << " " << p[2];
         ++compared;
         nonzero += wide.V[1] != 0.0 ? 1 : 0;
+        if (order == 0)
+        {
+          // The fit's value sums: bitwise alike in both gathers, and the same sums up to rounding.
+          rv::LevelSums wideValues, portableValues;
+          rv::AccumulateLevelValues(level, model->GradientScale, p.data(), wideValues);
+          rv::AllowWideLevelSums(false);
+          rv::AccumulateLevelValues(level, model->GradientScale, p.data(), portableValues);
+          rv::AllowWideLevelSums(true);
+          ASSERT_EQ(std::memcmp(&wideValues, &portableValues, sizeof(rv::LevelSums)), 0)
+            << "values at " << p[0] << " " << p[1] << " " << p[2];
+          for (int k = 0; k < 3; ++k)
+          {
+            const double scale = std::abs(wide.V[k]) + wide.V[1] + 1e-300;
+            ASSERT_NEAR(wideValues.V[k], wide.V[k], 1e-13 * scale) << k;
+          }
+          valueSumsDiffer += std::memcmp(&wideValues, &wide, sizeof(rv::LevelSums)) != 0 ? 1 : 0;
+        }
       }
   EXPECT_GT(nonzero, compared / 4); // most points see some centres
+  EXPECT_GT(valueSumsDiffer, 0u);    // a different summation order indeed (else the test proves little)
 }
 
 TEST_F(CSRBFFunctionTest, TheFittersOutputSharesItsModelUntilModified)
