@@ -294,57 +294,57 @@ inline __attribute__((always_inline)) void Accumulate(
   Finish<Order>(q, block, count, lanes, out);
 }
 
-/// The lane sums of AccumulateLevelValues added in lane order.
-inline __attribute__((always_inline)) void FinishValues(
-  const double (&s)[3][L], LevelSums& out)
+/// A lane of AccumulateLevelValues' blocks past the range's end: on the support's rim, as Finish pads.
+inline __attribute__((always_inline)) void PadLane(const LevelQuery& q, Block& block, int l)
 {
-  for (int k = 0; k < 3; ++k)
-  {
-    double sum = 0.0;
-    for (int l = 0; l < L; ++l)
-    {
-      sum += s[k][l];
-    }
-    out.V[k] += sum;
-  }
+  block.ux[l] = q.Sigma;
+  block.uy[l] = block.uz[l] = 0.0;
+  block.mx[l] = block.my[l] = block.mz[l] = block.w[l] = 0.0;
 }
 
-/// AccumulateLevelValues, portable: candidate b + 8 j + l of a range to lane l, those outside skipped.
+/**
+ * AccumulateLevelValues, portable: candidate b + 8 j + l of a range to lane l of block j, every
+ * candidate of the block fed to AddBlock<0> (those outside the support add exact zeros, t clamped to
+ * 0), blocks with no candidate inside skipped (they would add only zeros).
+ */
 inline __attribute__((always_inline)) void AccumulateValues(
   const CSRBFLevel& level, double gs, const double x[3], LevelSums& out)
 {
   const LevelQuery q(level, x);
-  double s[3][L] = {};
+  Block block;
+  LaneSums lanes;
+  Clear<0>(lanes);
   for (int r = 0; r < q.NumRanges; ++r)
   {
     const std::size_t end = q.Ranges[r][1];
     for (std::size_t i0 = q.Ranges[r][0]; i0 < end; i0 += L)
     {
       const int n = static_cast<int>(std::min<std::size_t>(L, end - i0));
+      bool any = false;
       for (int l = 0; l < n; ++l)
       {
         const std::size_t i = i0 + l;
-        const double ux = x[0] - q.Centers[3 * i], uy = x[1] - q.Centers[3 * i + 1],
-                     uz = x[2] - q.Centers[3 * i + 2];
-        const double r2 = ux * ux + uy * uy + uz * uz;
-        if (!(r2 < q.Sigma2))
-        {
-          continue;
-        }
-        const double sr = std::sqrt(r2) * q.InvSigma;
-        const double t = std::max(0.0, 1.0 - sr);
-        const double t2 = t * t;
-        const double t4 = t2 * t2;
-        const double phi = t4 * t2 * (35.0 * sr * sr + 18.0 * sr + 3.0) * (1.0 / 3.0);
-        const double g = gs * q.Normals[3 * i] * ux + gs * q.Normals[3 * i + 1] * uy +
-          gs * q.Normals[3 * i + 2] * uz;
-        s[0][l] += g * phi;
-        s[1][l] += phi;
-        s[2][l] += q.Lambda[i] * phi;
+        block.ux[l] = x[0] - q.Centers[3 * i];
+        block.uy[l] = x[1] - q.Centers[3 * i + 1];
+        block.uz[l] = x[2] - q.Centers[3 * i + 2];
+        any |= block.ux[l] * block.ux[l] + block.uy[l] * block.uy[l] + block.uz[l] * block.uz[l] < q.Sigma2;
+        block.mx[l] = gs * q.Normals[3 * i];
+        block.my[l] = gs * q.Normals[3 * i + 1];
+        block.mz[l] = gs * q.Normals[3 * i + 2];
+        block.w[l] = q.Lambda[i];
       }
+      if (!any)
+      {
+        continue;
+      }
+      for (int l = n; l < L; ++l)
+      {
+        PadLane(q, block, l);
+      }
+      q.Add<0>(block, lanes);
     }
   }
-  FinishValues(s, out);
+  Finish<0>(q, block, 0, lanes, out);
 }
 
 #ifdef RV_HAVE_WIDE_GATHER
@@ -439,21 +439,21 @@ RV_WIDE_TARGET void AccumulateWide(
 }
 
 /**
- * AccumulateLevelValues with AVX-512: eight consecutive candidates per step, each in its position's
- * lane (no compaction: for values alone the kernel arithmetic is cheaper than compressing seven
- * vectors into a block and reloading them), lanes outside the support left unchanged. The same
- * operations in the same order as the portable version, so the same bits.
+ * AccumulateLevelValues with AVX-512: eight consecutive candidates per step stored whole into the
+ * block (lanes past the range's end on the rim, as the portable version pads them) and fed to
+ * AddBlock<0>: for values alone that is cheaper than compressing the centres in support. The blocks
+ * are the portable version's, so the sums are the same bits.
  */
 RV_WIDE_TARGET void AccumulateValuesWide(
   const CSRBFLevel& level, double gs, const double x[3], LevelSums& out)
 {
   const LevelQuery q(level, x);
+  Block block;
+  LaneSums lanes;
+  Clear<0>(lanes);
   const __m512d x0 = _mm512_set1_pd(x[0]), y0 = _mm512_set1_pd(x[1]), z0 = _mm512_set1_pd(x[2]);
   const __m512d sigma2 = _mm512_set1_pd(q.Sigma2), scale = _mm512_set1_pd(gs);
-  const __m512d invSigma = _mm512_set1_pd(q.InvSigma), zero = _mm512_setzero_pd(),
-                one = _mm512_set1_pd(1.0), c35 = _mm512_set1_pd(35.0), c18 = _mm512_set1_pd(18.0),
-                c3 = _mm512_set1_pd(3.0), third = _mm512_set1_pd(1.0 / 3.0);
-  __m512d s0 = zero, s1 = zero, s2 = zero;
+  const __m512d rim = _mm512_set1_pd(q.Sigma);
   for (int r = 0; r < q.NumRanges; ++r)
   {
     const std::size_t end = q.Ranges[r][1];
@@ -463,37 +463,27 @@ RV_WIDE_TARGET void AccumulateValuesWide(
       const __mmask8 valid = static_cast<__mmask8>(n >= 8 ? 0xFF : (1u << n) - 1u);
       __m512d cx, cy, cz;
       LoadTriples(q.Centers + 3 * i, n, cx, cy, cz);
-      const __m512d ux = _mm512_sub_pd(x0, cx), uy = _mm512_sub_pd(y0, cy), uz = _mm512_sub_pd(z0, cz);
+      const __m512d ux = _mm512_mask_sub_pd(rim, valid, x0, cx);
+      const __m512d uy = _mm512_maskz_sub_pd(valid, y0, cy), uz = _mm512_maskz_sub_pd(valid, z0, cz);
       const __m512d r2 =
         _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(ux, ux), _mm512_mul_pd(uy, uy)), _mm512_mul_pd(uz, uz));
-      const __mmask8 inside = _mm512_mask_cmp_pd_mask(valid, r2, sigma2, _CMP_LT_OQ);
-      if (inside == 0)
+      if (_mm512_mask_cmp_pd_mask(valid, r2, sigma2, _CMP_LT_OQ) == 0)
       {
         continue;
       }
       __m512d nx, ny, nz;
       LoadTriples(q.Normals + 3 * i, n, nx, ny, nz);
-      const __m512d w = _mm512_maskz_loadu_pd(valid, q.Lambda + i);
-      const __m512d sr = _mm512_mul_pd(_mm512_sqrt_pd(r2), invSigma);
-      const __m512d t = _mm512_max_pd(zero, _mm512_sub_pd(one, sr));
-      const __m512d t2 = _mm512_mul_pd(t, t);
-      const __m512d t4 = _mm512_mul_pd(t2, t2);
-      const __m512d poly = _mm512_add_pd(
-        _mm512_add_pd(_mm512_mul_pd(_mm512_mul_pd(c35, sr), sr), _mm512_mul_pd(c18, sr)), c3);
-      const __m512d phi = _mm512_mul_pd(_mm512_mul_pd(_mm512_mul_pd(t4, t2), poly), third);
-      const __m512d g = _mm512_add_pd(
-        _mm512_add_pd(_mm512_mul_pd(_mm512_mul_pd(scale, nx), ux), _mm512_mul_pd(_mm512_mul_pd(scale, ny), uy)),
-        _mm512_mul_pd(_mm512_mul_pd(scale, nz), uz));
-      s0 = _mm512_mask_add_pd(s0, inside, s0, _mm512_mul_pd(g, phi));
-      s1 = _mm512_mask_add_pd(s1, inside, s1, phi);
-      s2 = _mm512_mask_add_pd(s2, inside, s2, _mm512_mul_pd(w, phi));
+      _mm512_store_pd(block.ux, ux);
+      _mm512_store_pd(block.uy, uy);
+      _mm512_store_pd(block.uz, uz);
+      _mm512_store_pd(block.mx, _mm512_mul_pd(scale, nx));
+      _mm512_store_pd(block.my, _mm512_mul_pd(scale, ny));
+      _mm512_store_pd(block.mz, _mm512_mul_pd(scale, nz));
+      _mm512_store_pd(block.w, _mm512_maskz_loadu_pd(valid, q.Lambda + i));
+      q.Add<0>(block, lanes);
     }
   }
-  alignas(64) double s[3][L];
-  _mm512_store_pd(s[0], s0);
-  _mm512_store_pd(s[1], s1);
-  _mm512_store_pd(s[2], s2);
-  FinishValues(s, out);
+  Finish<0>(q, block, 0, lanes, out);
 }
 
 RV_WIDE_TARGET void AccumulateLevelSumsWide(
