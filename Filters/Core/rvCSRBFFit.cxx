@@ -50,6 +50,13 @@ void AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, 
   const double sigma = level.SupportRadius;
   const double sigma2 = sigma * sigma;
   const double invSigma = 1.0 / sigma;
+  // Entries beyond s = 0.901 of the support are stored as exact zeros (phi there is below the fixed
+  // point's half step, SparseSymmetricMatrix::ZeroCodeBound): left out, the products are the same
+  // but ~19 % of the entries and their memory traffic go. The blend below still uses the whole
+  // support.
+  const double stored =
+    WendlandC4::RadiusBelowValue(SparseSymmetricMatrix::ZeroCodeBound(1.0)) * sigma;
+  const double stored2 = stored * stored;
   const double gs = model.GradientScale;
   const double* c = level.Centers.data();
   const double* nrm = level.Normals.data();
@@ -77,9 +84,9 @@ void AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, 
               const double u0 = x[0] - c[3 * i], u1 = x[1] - c[3 * i + 1], u2 = x[2] - c[3 * i + 2];
               const std::int64_t col = columnOf(i);
               // strict upper triangle: columns after this row
-              const bool stored = u0 * u0 + u1 * u1 + u2 * u2 < sigma2 && col > row;
-              count += stored ? 1 : 0;
-              last = stored ? std::max(last, col) : last;
+              const bool kept = u0 * u0 + u1 * u1 + u2 * u2 < stored2 && col > row;
+              count += kept ? 1 : 0;
+              last = kept ? std::max(last, col) : last;
             }
           });
         counts[s] = count;
@@ -113,7 +120,8 @@ void AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, 
               {
                 const double phi = WendlandC4::Value(std::sqrt(r2) * invSigma);
                 const std::int64_t col = columnOf(i);
-                if (col > static_cast<std::int64_t>(s)) // strict upper triangle (diagonal: 1 + rho)
+                // strict upper triangle (diagonal: 1 + rho), entries that are not code 0
+                if (col > static_cast<std::int64_t>(s) && r2 < stored2)
                 {
                   row.Add(static_cast<std::size_t>(col), phi);
                 }

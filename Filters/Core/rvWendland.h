@@ -64,6 +64,29 @@ struct WendlandC4
     const double t2 = t * t;
     return -(56.0 / 3.0) * s * (5.0 * s + 1.0) * t2 * t2 * t;
   }
+
+  /**
+   * The smallest s (to double precision, by bisection on [0, 1]) with psi(s) < v for 0 < v <= 1:
+   * psi decreases on [0, 1], so psi < v beyond it. 1 for v <= 0 (psi is never negative).
+   */
+  static double RadiusBelowValue(double v)
+  {
+    if (!(v > 0.0))
+    {
+      return 1.0;
+    }
+    double lo = 0.0, hi = 1.0; // psi(lo) >= v > psi(hi)
+    for (int i = 0; i < 64 && hi - lo > 0.0; ++i)
+    {
+      const double mid = 0.5 * (lo + hi);
+      if (mid <= lo || mid >= hi)
+      {
+        break;
+      }
+      (Value(mid) < v ? hi : lo) = mid;
+    }
+    return hi;
+  }
 };
 
 /**

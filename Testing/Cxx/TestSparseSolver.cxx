@@ -159,6 +159,12 @@ TEST(SparseSolverTest, HalfStorageProductMatchesTheFullMatrixForAnyThreadCount)
   EXPECT_LE(worstRounding, bound / 65534.0 * (1.0 + 1e-12));
   EXPECT_GT(worstRounding, 0.5 * bound / 65534.0); // it is fixed point, not float
   EXPECT_EQ(A.StoredValue(5.0 * bound), bound);     // clamped to the bound
+  // Values below ZeroCodeBound are stored as zero (assemblers may leave them out); a half step is not.
+  const double zero = rv::SparseSymmetricMatrix::ZeroCodeBound(bound);
+  EXPECT_EQ(A.StoredValue(zero), 0.0);
+  EXPECT_EQ(A.StoredValue(-zero), 0.0);
+  EXPECT_EQ(A.StoredValue(std::nextafter(zero, 0.0)), 0.0);
+  EXPECT_GT(A.StoredValue(0.5 * bound / 32767.0 * (1.0 + 1e-9)), 0.0);
   std::vector<double> y1(n), y2(n), y3(n);
   A.Multiply(rv::ExecutionContext(), x.data(), y1.data());
   A.Multiply(Threaded(2), x.data(), y2.data());

@@ -64,6 +64,24 @@ TEST(WendlandTest, NormalisedPositiveCompactAndSmoothAtBoundary)
   EXPECT_NEAR(rv::WendlandC4::Value(1 - e) / std::pow(e, 6), (35 + 18 + 3) / 3.0, 0.5);
 }
 
+TEST(WendlandTest, RadiusBelowValueIsWherePsiFallsBelowIt)
+{
+  for (double v : { 0.9, 0.5, 1e-3, 1.5e-5, 1e-12 })
+  {
+    const double s = rv::WendlandC4::RadiusBelowValue(v);
+    EXPECT_GT(s, 0.0);
+    EXPECT_LE(s, 1.0);
+    EXPECT_LT(rv::WendlandC4::Value(s), v) << v;
+    EXPECT_GE(rv::WendlandC4::Value(s * (1.0 - 1e-12)), v) << v; // and not before (bisection)
+    for (double t = s; t < 1.0; t += 1e-3)
+    {
+      ASSERT_LT(rv::WendlandC4::Value(t), v) << v << " " << t; // psi stays below v beyond it
+    }
+  }
+  EXPECT_EQ(rv::WendlandC4::RadiusBelowValue(0.0), 1.0);
+  EXPECT_NEAR(rv::WendlandC4::RadiusBelowValue(0.49 / 32767.0), 0.90099, 1e-5); // the matrix cut
+}
+
 TEST(WendlandTest, KernelJetMatchesFiniteDifferencesAwayFromCentre)
 {
   const double sigma = 1.7;
