@@ -1,10 +1,12 @@
 #include "rvCSRBFFit.h"
 
+#include "rvLevelSums.h"
 #include "rvSparseSolver.h"
 #include "rvWendland.h"
 
-#include <chrono>
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <string>
 
@@ -25,9 +27,10 @@ double SecondsSince(Clock::time_point t0)
  * right-hand side -F_{k-1}(c_j) - Q_k(c_j), Q_k the level's partition-of-unity blend of the g_i
  * (see CSRBFLevel). Only the strict upper triangle is stored (SparseSymmetricMatrix), and
  * two passes (count, fill) keep peak memory at the matrix itself; rows are independent, so threads
- * write disjoint ranges.
+ * write disjoint ranges. Returns false if the passes disagree on a row's entries (they test the
+ * distances alike, so this is an internal error; no row is overrun).
  */
-void AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, double rho,
+bool AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, double rho,
   const std::vector<std::size_t>* rows, const double* previousSums, SparseSymmetricMatrix& A,
   std::vector<double>& rhs)
 {
@@ -59,7 +62,6 @@ void AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, 
   const double stored2 = stored * stored;
   const double gs = model.GradientScale;
   const double* c = level.Centers.data();
-  const double* nrm = level.Normals.data();
   constexpr std::size_t grain = 256;
 
   // Pass 1: entries and reach (one past the largest column) of every row.
@@ -71,15 +73,21 @@ void AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, 
       for (std::size_t s = j0; s < j1; ++s)
       {
         const double* x = c + 3 * centerOfRow(s);
+        if (!rows)
+        {
+          // A whole level's rows are its centres: the stored entries are those after the row.
+          std::size_t last = 0;
+          counts[s] = static_cast<std::uint32_t>(CountLevelRow(level, x, s + 1, stored2, last));
+          reach[s] = std::max(last, s + 1);
+          continue;
+        }
         const std::int64_t row = static_cast<std::int64_t>(s);
         std::uint32_t count = 0;
         std::int64_t last = row;
         level.Grid.ForEachNearbyRange(x,
           [&](std::size_t b, std::size_t e)
           {
-            // A whole level's rows are its centres: only those after this one can be stored, so
-            // the range is clipped there (half the candidates; the test below stays for subsets).
-            for (std::size_t i = rows ? b : std::max(b, s + 1); i < e; ++i)
+            for (std::size_t i = b; i < e; ++i)
             {
               const double u0 = x[0] - c[3 * i], u1 = x[1] - c[3 * i + 1], u2 = x[2] - c[3 * i + 2];
               const std::int64_t col = columnOf(i);
@@ -95,50 +103,63 @@ void AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, 
     });
   // Off-diagonal entries phi(r) lie in [0, phi(0)] = [0, 1] (WendlandC4 is normalised).
   A.Allocate(counts, reach, 1.0);
-  counts = std::vector<std::uint32_t>();
   reach = std::vector<std::size_t>();
   std::fill(A.Diagonal.begin(), A.Diagonal.end(), 1.0 + rho);
   rhs.assign(n, 0.0);
 
+  // Pass 2: each row's kernel values with its blend, in one vectorised pass over the candidates
+  // (AccumulateLevelRow; with CountLevelRow for pass 1, the 5e5-vertex benchmark's assemblies on 2
+  // threads took 0.99-1.01 s instead of 1.56-1.83 s with scalar loops). The rows of a whole level are
+  // its centres: the entries after the row are exactly the stored ones. A subset keeps those whose
+  // column follows the row.
+  std::atomic<bool> mismatch{ false };
   ctx.For(0, n, grain,
     [&](std::size_t j0, std::size_t j1)
     {
+      std::vector<std::size_t> index;
+      std::vector<double> phi;
       for (std::size_t s = j0; s < j1; ++s)
       {
         const std::size_t j = centerOfRow(s);
         const double* x = c + 3 * j;
-        SparseSymmetricMatrix::RowWriter row = A.GetRowWriter(s);
-        double blend = 0.0, density = 0.0;
-        level.Grid.ForEachNearbyRange(x,
-          [&](std::size_t b, std::size_t end)
+        LevelSums sums;
+        const std::size_t found =
+          AccumulateLevelRow(level, gs, x, rows ? 0 : s + 1, stored2, index, phi, sums);
+        std::size_t kept = found;
+        if (rows)
+        {
+          kept = 0;
+          for (std::size_t e = 0; e < found; ++e)
           {
-            for (std::size_t i = b; i < end; ++i)
+            const std::int64_t col = columnOf(index[e]);
+            if (col > static_cast<std::int64_t>(s))
             {
-              const double u0 = x[0] - c[3 * i], u1 = x[1] - c[3 * i + 1], u2 = x[2] - c[3 * i + 2];
-              const double r2 = u0 * u0 + u1 * u1 + u2 * u2;
-              if (r2 < sigma2)
-              {
-                const double phi = WendlandC4::Value(std::sqrt(r2) * invSigma);
-                const std::int64_t col = columnOf(i);
-                // strict upper triangle (diagonal: 1 + rho), entries that are not code 0
-                if (col > static_cast<std::int64_t>(s) && r2 < stored2)
-                {
-                  row.Add(static_cast<std::size_t>(col), phi);
-                }
-                // g_i(c_j) = s n_i . (c_j - c_i), blended with partition-of-unity weights
-                blend += gs * (nrm[3 * i] * u0 + nrm[3 * i + 1] * u1 + nrm[3 * i + 2] * u2) * phi;
-                density += phi;
-              }
+              index[kept] = static_cast<std::size_t>(col);
+              phi[kept++] = phi[e];
             }
-          });
+          }
+        }
+        // The two passes test |u|^2 alike (rvLevelSums.h); a disagreement must not overrun the row.
+        if (kept != counts[s])
+        {
+          mismatch = true;
+          continue;
+        }
+        SparseSymmetricMatrix::RowWriter row = A.GetRowWriter(s);
+        for (std::size_t e = 0; e < kept; ++e)
+        {
+          row.Add(index[e], phi[e]);
+        }
         // F_{k-1}: levels 1..k-1 only (this level's coefficients are still zero, but its g_i are not).
         // (previousSums[j]: the same sum of levels 1..k-1, kept up to date by the caller)
         const double previous = k == 0 ? model.BaseValue
                                        : (previousSums ? previousSums[j] + model.BaseValue
                                                        : model.FitValue(x, k));
-        rhs[s] = -previous - blend / (density + model.BlendFloor);
+        // g_i(c_j) = s n_i . (c_j - c_i), blended with partition-of-unity weights
+        rhs[s] = -previous - sums.V[0] / (sums.V[1] + model.BlendFloor);
       }
     });
+  return !mismatch;
 }
 } // namespace
 
@@ -353,8 +374,13 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
     SparseSymmetricMatrix A;
     std::vector<double> rhs;
     const auto tAssemble = Clock::now();
-    AssembleLevel(ctx, model, k, params.Regularization, partitioned ? &rows : nullptr,
-      previousAtCenter.empty() ? nullptr : previousAtCenter.data(), A, rhs);
+    if (!AssembleLevel(ctx, model, k, params.Regularization, partitioned ? &rows : nullptr,
+          previousAtCenter.empty() ? nullptr : previousAtCenter.data(), A, rhs))
+    {
+      result.Error = "internal error: the two assembly passes of level " + std::to_string(k + 1) +
+        " disagree on its matrix entries";
+      return result;
+    }
     previousAtCenter = std::vector<double>();
     report.AssemblySeconds = SecondsSince(tAssemble);
     report.NumberOfNonZeros = A.GetNumberOfNonZeros();

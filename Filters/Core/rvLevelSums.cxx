@@ -47,8 +47,8 @@ inline __attribute__((always_inline)) void Clear(LaneSums& s)
 /// The kernel terms of one block, added lane by lane. Padding lanes sit on the support's rim
 /// (t = 0 after clamping), where every term vanishes.
 template <int Order>
-inline __attribute__((always_inline)) void AddBlock(
-  const Block& b, double invSigma, double invSigma2, double invSigma4, double invSigma5, LaneSums& s)
+inline __attribute__((always_inline)) void AddBlock(const Block& b, double invSigma, double invSigma2,
+  double invSigma4, double invSigma5, LaneSums& s, double* phiOut = nullptr)
 {
   double phi[L], g[L], A[L], B[L], C[L];
   for (int l = 0; l < L; ++l)
@@ -60,6 +60,10 @@ inline __attribute__((always_inline)) void AddBlock(
     const double t2 = t * t;
     const double t4 = t2 * t2;
     phi[l] = t4 * t2 * (35.0 * sr * sr + 18.0 * sr + 3.0) * (1.0 / 3.0);
+    if (phiOut)
+    {
+      phiOut[l] = phi[l]; // the kernel values themselves (bitwise WendlandC4::Value(r / sigma))
+    }
     g[l] = b.mx[l] * b.ux[l] + b.my[l] * b.uy[l] + b.mz[l] * b.uz[l];
     s.V[0][l] += g[l] * phi[l];
     s.V[1][l] += phi[l];
@@ -209,9 +213,22 @@ struct LevelQuery
   }
 
   template <int Order>
-  inline __attribute__((always_inline)) void Add(const Block& b, LaneSums& lanes) const
+  inline __attribute__((always_inline)) void Add(
+    const Block& b, LaneSums& lanes, double* phiOut = nullptr) const
   {
-    AddBlock<Order>(b, this->InvSigma, this->InvSigma2, this->InvSigma4, this->InvSigma5, lanes);
+    AddBlock<Order>(
+      b, this->InvSigma, this->InvSigma2, this->InvSigma4, this->InvSigma5, lanes, phiOut);
+  }
+
+  /// Candidates in the ranges (an upper bound on the entries of a row).
+  std::size_t NumberOfCandidates() const
+  {
+    std::size_t n = 0;
+    for (int r = 0; r < this->NumRanges; ++r)
+    {
+      n += this->Ranges[r][1] - this->Ranges[r][0];
+    }
+    return n;
   }
 };
 
@@ -302,18 +319,29 @@ inline __attribute__((always_inline)) void PadLane(const LevelQuery& q, Block& b
   block.mx[l] = block.my[l] = block.mz[l] = block.w[l] = 0.0;
 }
 
+/// What AccumulateLevelRow asks of the value sums besides them: its entries (see the header).
+struct RowRequest
+{
+  std::size_t First = 0;
+  double Radius2 = 0.0;
+  std::size_t* Index = nullptr; ///< room for every candidate plus L
+  double* Phi = nullptr;
+  std::size_t Count = 0;
+};
+
 /**
  * AccumulateLevelValues, portable: candidate b + 8 j + l of a range to lane l of block j, every
  * candidate of the block fed to AddBlock<0> (those outside the support add exact zeros, t clamped to
- * 0), blocks with no candidate inside skipped (they would add only zeros).
+ * 0), blocks with no candidate inside skipped (they would add only zeros). With a row request, the
+ * kept candidates' kernel values are appended in candidate order.
  */
 inline __attribute__((always_inline)) void AccumulateValues(
-  const CSRBFLevel& level, double gs, const double x[3], LevelSums& out)
+  const LevelQuery& q, double gs, const double x[3], LevelSums& out, RowRequest* row = nullptr)
 {
-  const LevelQuery q(level, x);
   Block block;
   LaneSums lanes;
   Clear<0>(lanes);
+  alignas(64) double phi[L];
   for (int r = 0; r < q.NumRanges; ++r)
   {
     const std::size_t end = q.Ranges[r][1];
@@ -321,13 +349,15 @@ inline __attribute__((always_inline)) void AccumulateValues(
     {
       const int n = static_cast<int>(std::min<std::size_t>(L, end - i0));
       bool any = false;
+      double r2[L];
       for (int l = 0; l < n; ++l)
       {
         const std::size_t i = i0 + l;
         block.ux[l] = x[0] - q.Centers[3 * i];
         block.uy[l] = x[1] - q.Centers[3 * i + 1];
         block.uz[l] = x[2] - q.Centers[3 * i + 2];
-        any |= block.ux[l] * block.ux[l] + block.uy[l] * block.uy[l] + block.uz[l] * block.uz[l] < q.Sigma2;
+        r2[l] = block.ux[l] * block.ux[l] + block.uy[l] * block.uy[l] + block.uz[l] * block.uz[l];
+        any |= r2[l] < q.Sigma2;
         block.mx[l] = gs * q.Normals[3 * i];
         block.my[l] = gs * q.Normals[3 * i + 1];
         block.mz[l] = gs * q.Normals[3 * i + 2];
@@ -341,7 +371,16 @@ inline __attribute__((always_inline)) void AccumulateValues(
       {
         PadLane(q, block, l);
       }
-      q.Add<0>(block, lanes);
+      q.Add<0>(block, lanes, row ? phi : nullptr);
+      for (int l = 0; row && l < n; ++l)
+      {
+        if (r2[l] < row->Radius2 && i0 + l >= row->First)
+        {
+          row->Index[row->Count] = i0 + l;
+          row->Phi[row->Count] = phi[l];
+          ++row->Count;
+        }
+      }
     }
   }
   Finish<0>(q, block, 0, lanes, out);
@@ -444,13 +483,16 @@ RV_WIDE_TARGET void AccumulateWide(
  * AddBlock<0>: for values alone that is cheaper than compressing the centres in support. The blocks
  * are the portable version's, so the sums are the same bits.
  */
-RV_WIDE_TARGET void AccumulateValuesWide(
-  const CSRBFLevel& level, double gs, const double x[3], LevelSums& out)
+RV_WIDE_TARGET inline __attribute__((always_inline)) void AccumulateValuesWide(
+  const LevelQuery& q, double gs, const double x[3], LevelSums& out, RowRequest* row = nullptr)
 {
-  const LevelQuery q(level, x);
   Block block;
   LaneSums lanes;
   Clear<0>(lanes);
+  alignas(64) double phi[L];
+  const __m512i lane = _mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0);
+  const __m512i first = _mm512_set1_epi64(row ? static_cast<long long>(row->First) : 0);
+  const __m512d radius2 = _mm512_set1_pd(row ? row->Radius2 : 0.0);
   const __m512d x0 = _mm512_set1_pd(x[0]), y0 = _mm512_set1_pd(x[1]), z0 = _mm512_set1_pd(x[2]);
   const __m512d sigma2 = _mm512_set1_pd(q.Sigma2), scale = _mm512_set1_pd(gs);
   const __m512d rim = _mm512_set1_pd(q.Sigma);
@@ -480,10 +522,62 @@ RV_WIDE_TARGET void AccumulateValuesWide(
       _mm512_store_pd(block.my, _mm512_mul_pd(scale, ny));
       _mm512_store_pd(block.mz, _mm512_mul_pd(scale, nz));
       _mm512_store_pd(block.w, _mm512_maskz_loadu_pd(valid, q.Lambda + i));
-      q.Add<0>(block, lanes);
+      q.Add<0>(block, lanes, row ? phi : nullptr);
+      if (row)
+      {
+        const __m512i index = _mm512_add_epi64(_mm512_set1_epi64(static_cast<long long>(i)), lane);
+        const __mmask8 keep = _mm512_mask_cmp_pd_mask(valid, r2, radius2, _CMP_LT_OQ) &
+          _mm512_cmp_epu64_mask(index, first, _MM_CMPINT_NLT);
+        _mm512_mask_compressstoreu_epi64(row->Index + row->Count, keep, index);
+        _mm512_mask_compressstoreu_pd(row->Phi + row->Count, keep, _mm512_load_pd(phi));
+        row->Count += static_cast<std::size_t>(__builtin_popcount(keep));
+      }
     }
   }
   Finish<0>(q, block, 0, lanes, out);
+}
+
+RV_WIDE_TARGET void AccumulateValuesWideOnly(
+  const CSRBFLevel& level, double gs, const double x[3], LevelSums& out)
+{
+  AccumulateValuesWide(LevelQuery(level, x), gs, x, out);
+}
+
+RV_WIDE_TARGET void AccumulateRowWide(
+  const LevelQuery& q, double gs, const double x[3], LevelSums& out, RowRequest& row)
+{
+  AccumulateValuesWide(q, gs, x, out, &row);
+}
+
+/// CountLevelRow with AVX-512: the distance test eight candidates at a time, as a mask.
+RV_WIDE_TARGET std::size_t CountRowWide(
+  const LevelQuery& q, const double x[3], std::size_t first, double radius2, std::size_t& reach)
+{
+  const __m512d x0 = _mm512_set1_pd(x[0]), y0 = _mm512_set1_pd(x[1]), z0 = _mm512_set1_pd(x[2]);
+  const __m512d limit = _mm512_set1_pd(radius2);
+  std::size_t count = 0;
+  reach = first;
+  for (int r = 0; r < q.NumRanges; ++r)
+  {
+    const std::size_t end = q.Ranges[r][1];
+    for (std::size_t i = std::max(q.Ranges[r][0], first); i < end; i += L)
+    {
+      const int n = static_cast<int>(std::min<std::size_t>(L, end - i));
+      const __mmask8 valid = static_cast<__mmask8>(n >= 8 ? 0xFF : (1u << n) - 1u);
+      __m512d cx, cy, cz;
+      LoadTriples(q.Centers + 3 * i, n, cx, cy, cz);
+      const __m512d ux = _mm512_sub_pd(x0, cx), uy = _mm512_sub_pd(y0, cy), uz = _mm512_sub_pd(z0, cz);
+      const __m512d r2 =
+        _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(ux, ux), _mm512_mul_pd(uy, uy)), _mm512_mul_pd(uz, uz));
+      const unsigned inside = _mm512_mask_cmp_pd_mask(valid, r2, limit, _CMP_LT_OQ);
+      if (inside != 0)
+      {
+        count += static_cast<std::size_t>(__builtin_popcount(inside));
+        reach = std::max(reach, i + static_cast<std::size_t>(32 - __builtin_clz(inside)));
+      }
+    }
+  }
+  return count;
 }
 
 RV_WIDE_TARGET void AccumulateLevelSumsWide(
@@ -538,7 +632,32 @@ __attribute__((target_clones("avx512f", "arch=haswell", "default"))) void Accumu
 __attribute__((target_clones("avx512f", "arch=haswell", "default"))) void AccumulateLevelValuesPortable(
   const CSRBFLevel& level, double gradientScale, const double x[3], LevelSums& sums)
 {
-  AccumulateValues(level, gradientScale, x, sums);
+  AccumulateValues(LevelQuery(level, x), gradientScale, x, sums);
+}
+
+__attribute__((target_clones("avx512f", "arch=haswell", "default"))) std::size_t CountRowPortable(
+  const LevelQuery& q, const double x[3], std::size_t first, double radius2, std::size_t& reach)
+{
+  std::size_t count = 0, last = first;
+  for (int r = 0; r < q.NumRanges; ++r)
+  {
+    for (std::size_t i = std::max(q.Ranges[r][0], first); i < q.Ranges[r][1]; ++i)
+    {
+      const double ux = x[0] - q.Centers[3 * i], uy = x[1] - q.Centers[3 * i + 1],
+                   uz = x[2] - q.Centers[3 * i + 2];
+      const bool inside = ux * ux + uy * uy + uz * uz < radius2;
+      count += inside ? 1 : 0;
+      last = inside ? std::max(last, i + 1) : last;
+    }
+  }
+  reach = last;
+  return count;
+}
+
+__attribute__((target_clones("avx512f", "arch=haswell", "default"))) void AccumulateRowPortable(
+  const LevelQuery& q, double gradientScale, const double x[3], LevelSums& sums, RowRequest& row)
+{
+  AccumulateValues(q, gradientScale, x, sums, &row);
 }
 } // namespace
 
@@ -576,11 +695,52 @@ void AccumulateLevelValues(
 #ifdef RV_HAVE_WIDE_GATHER
   if (HasWideLevelSums() && WideGatherAllowed.load(std::memory_order_relaxed))
   {
-    AccumulateValuesWide(level, gradientScale, x, sums);
+    AccumulateValuesWideOnly(level, gradientScale, x, sums);
     return;
   }
 #endif
   AccumulateLevelValuesPortable(level, gradientScale, x, sums);
+}
+
+std::size_t AccumulateLevelRow(const CSRBFLevel& level, double gradientScale, const double x[3],
+  std::size_t first, double radius2, std::vector<std::size_t>& index, std::vector<double>& phi,
+  LevelSums& sums)
+{
+  const LevelQuery q(level, x);
+  const std::size_t candidates = q.NumberOfCandidates();
+  if (index.size() < candidates + L)
+  {
+    index.resize(candidates + L);
+    phi.resize(candidates + L);
+  }
+  RowRequest row;
+  row.First = first;
+  row.Radius2 = std::min(radius2, level.SupportRadius * level.SupportRadius);
+  row.Index = index.data();
+  row.Phi = phi.data();
+#ifdef RV_HAVE_WIDE_GATHER
+  if (HasWideLevelSums() && WideGatherAllowed.load(std::memory_order_relaxed))
+  {
+    AccumulateRowWide(q, gradientScale, x, sums, row);
+    return row.Count;
+  }
+#endif
+  AccumulateRowPortable(q, gradientScale, x, sums, row);
+  return row.Count;
+}
+
+std::size_t CountLevelRow(const CSRBFLevel& level, const double x[3], std::size_t first,
+  double radius2, std::size_t& reach)
+{
+  const LevelQuery q(level, x);
+  radius2 = std::min(radius2, level.SupportRadius * level.SupportRadius);
+#ifdef RV_HAVE_WIDE_GATHER
+  if (HasWideLevelSums() && WideGatherAllowed.load(std::memory_order_relaxed))
+  {
+    return CountRowWide(q, x, first, radius2, reach);
+  }
+#endif
+  return CountRowPortable(q, x, first, radius2, reach);
 }
 
 } // namespace rv

@@ -5,6 +5,9 @@
 
 #include "rvCSRBFModel.h"
 
+#include <cstddef>
+#include <vector>
+
 namespace rv
 {
 
@@ -44,6 +47,26 @@ void AccumulateLevelSums(
  */
 void AccumulateLevelValues(
   const CSRBFLevel& level, double gradientScale, const double x[3], LevelSums& sums);
+
+/**
+ * AccumulateLevelValues at x (the same bits in sums.V) and, in candidate order, the kernel values
+ * phi_i = psi(|x - c_i| / sigma) (bitwise WendlandC4::Value) of the level's centres i >= first with
+ * |x - c_i|^2 < radius2 (at most sigma^2): with x the level's centre j and first = j + 1, the strict
+ * upper triangle of row j of the level's kernel matrix, computed with the row's blend in one pass.
+ * Writes the entries to index[0, count) and phi[0, count) (grown as needed: scratch to reuse across
+ * calls) and returns count. |x - c_i|^2 is (u_x^2 + u_y^2) + u_z^2 with u = x - c_i, no fused
+ * multiply-add, for callers that count the entries beforehand.
+ */
+std::size_t AccumulateLevelRow(const CSRBFLevel& level, double gradientScale, const double x[3],
+  std::size_t first, double radius2, std::vector<std::size_t>& index, std::vector<double>& phi,
+  LevelSums& sums);
+
+/**
+ * The structure pass for AccumulateLevelRow: the number of entries it finds for (x, first, radius2)
+ * (the same distance test), and in `reach` one past the largest such centre index (first if none).
+ */
+std::size_t CountLevelRow(const CSRBFLevel& level, const double x[3], std::size_t first,
+  double radius2, std::size_t& reach);
 
 /**
  * Whether AccumulateLevelSums gathers its candidates eight at a time with AVX-512 (x86-64 CPUs that have

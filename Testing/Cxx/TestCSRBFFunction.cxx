@@ -4,6 +4,7 @@
 #include "rvCSRBFModel.h"
 #include "rvLevelSums.h"
 #include "rvSampledLevels.h"
+#include "rvWendland.h"
 #include "vtkCSRBFImplicitFitter.h"
 #include "vtkCSRBFImplicitFunction.h"
 #include "vtkRidgeValleyArrayNames.h"
@@ -19,8 +20,9 @@
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLPolyDataWriter.h"
 
-#include <cmath>
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstring>
 #include <random>
 
@@ -245,6 +247,86 @@ TEST_F(CSRBFFunctionTest, WideAndPortableGathersGiveBitwiseTheSameSums)
       }
   EXPECT_GT(nonzero, compared / 4); // most points see some centres
   EXPECT_GT(valueSumsDiffer, 0u);    // a different summation order indeed (else the test proves little)
+}
+
+TEST_F(CSRBFFunctionTest, KernelRowsAreTheBruteForceEntriesWithTheValueSums)
+{
+  auto fitter = FitEllipsoid();
+  const std::shared_ptr<const rv::CSRBFModel> model = fitter->GetImplicitFunction()->GetModel();
+  ASSERT_TRUE(model);
+  const double cut = 0.9;
+  std::vector<std::size_t> index, index2[2];
+  std::vector<double> phi, phi2[2];
+  std::size_t rowsChecked = 0, entries = 0;
+  for (const rv::CSRBFLevel& level : model->Levels)
+  {
+    const std::size_t n = level.GetNumberOfCenters();
+    const double sigma = level.SupportRadius, radius2 = cut * cut * sigma * sigma;
+    for (std::size_t j = 0; j < n; j += 1 + n / 200)
+    {
+      const double* x = level.Centers.data() + 3 * j;
+      for (const bool wide : { true, false })
+      {
+        if (wide && !rv::HasWideLevelSums())
+          continue;
+        rv::AllowWideLevelSums(wide);
+        // The strict upper triangle (first = j + 1) and a whole row (first = 0, as subsets ask).
+        for (int f = 0; f < 2; ++f)
+        {
+          const std::size_t first = f == 0 ? j + 1 : 0;
+          rv::LevelSums sums, values;
+          const std::size_t count =
+            rv::AccumulateLevelRow(level, model->GradientScale, x, first, radius2, index, phi, sums);
+          rv::AccumulateLevelValues(level, model->GradientScale, x, values);
+          ASSERT_EQ(std::memcmp(&sums, &values, sizeof(rv::LevelSums)), 0); // the same value sums
+          std::size_t reach = 0;
+          ASSERT_EQ(rv::CountLevelRow(level, x, first, radius2, reach), count);
+          // Brute force: every centre i >= first within the cut, each once, with psi(r / sigma).
+          std::vector<std::pair<std::size_t, double>> expected;
+          std::size_t expectedReach = first;
+          for (std::size_t i = first; i < n; ++i)
+          {
+            const double* c = level.Centers.data() + 3 * i;
+            const double u0 = x[0] - c[0], u1 = x[1] - c[1], u2 = x[2] - c[2];
+            const double r2 = u0 * u0 + u1 * u1 + u2 * u2;
+            if (r2 < radius2)
+            {
+              expected.emplace_back(i, rv::WendlandC4::Value(std::sqrt(r2) * (1.0 / sigma)));
+              expectedReach = i + 1;
+            }
+          }
+          EXPECT_EQ(reach, expectedReach);
+          ASSERT_EQ(count, expected.size());
+          std::vector<std::pair<std::size_t, double>> got;
+          for (std::size_t e = 0; e < count; ++e)
+            got.emplace_back(index[e], phi[e]);
+          std::sort(got.begin(), got.end());
+          for (std::size_t e = 0; e < count; ++e)
+          {
+            ASSERT_EQ(got[e].first, expected[e].first);
+            ASSERT_EQ(got[e].second, expected[e].second); // bitwise WendlandC4::Value
+          }
+          if (wide || !rv::HasWideLevelSums())
+          {
+            index2[f].assign(index.begin(), index.begin() + count);
+            phi2[f].assign(phi.begin(), phi.begin() + count);
+          }
+          else
+          {
+            // Portable and AVX-512 rows: the same entries in the same order, bitwise.
+            ASSERT_EQ(index2[f].size(), count);
+            ASSERT_TRUE(std::equal(index2[f].begin(), index2[f].end(), index.begin()));
+            ASSERT_EQ(std::memcmp(phi2[f].data(), phi.data(), count * sizeof(double)), 0);
+          }
+          entries += count;
+          ++rowsChecked;
+        }
+      }
+      rv::AllowWideLevelSums(true);
+    }
+  }
+  EXPECT_GT(rowsChecked, 500u);
+  EXPECT_GT(entries, 50 * rowsChecked); // rows with real neighbourhoods
 }
 
 TEST_F(CSRBFFunctionTest, TheFittersOutputSharesItsModelUntilModified)
