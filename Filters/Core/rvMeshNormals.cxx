@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 namespace rv
@@ -68,6 +69,75 @@ void ComputeAreaWeightedNormals(const double* points, std::size_t numPoints,
   NormalizeNormals(normals, valid);
 }
 
+namespace
+{
+/**
+ * True when no directed edge a -> b (a != b) occurs in two triangles: then every edge shared by two
+ * triangles is traversed once in each direction, the consistency OrientConsistently checks, and
+ * nothing needs its edge tables. False (undecided, the full check follows) for a repeated directed
+ * edge (an inconsistent or non-manifold mesh), a degenerate edge, or ids beyond 32 bits. The
+ * directed edges bucketed by their first vertex, 4 bytes each: 56 MB at 4e6 triangles where the
+ * edge tables take ~550 MB (their first touch cost 0.8 s there).
+ */
+bool NoRepeatedDirectedEdge(const std::vector<std::int64_t>& triangles, std::int64_t maxId)
+{
+  const std::size_t m = triangles.size() - triangles.size() % 3;
+  if (maxId >= std::numeric_limits<std::int32_t>::max() ||
+    m >= std::numeric_limits<std::uint32_t>::max())
+  {
+    return false;
+  }
+  auto next = [&triangles](std::size_t slot) { return triangles[slot - slot % 3 + (slot % 3 + 1) % 3]; };
+  const std::size_t n = static_cast<std::size_t>(maxId + 1);
+  std::vector<std::uint32_t> start(n + 1, 0);
+  for (std::size_t slot = 0; slot < m; ++slot)
+  {
+    if (triangles[slot] < 0 || triangles[slot] == next(slot))
+    {
+      return false;
+    }
+    ++start[static_cast<std::size_t>(triangles[slot]) + 1];
+  }
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    start[v + 1] += start[v];
+  }
+  BigVector<std::int32_t> target(m);
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t slot = 0; slot < m; ++slot)
+    {
+      target[fill[static_cast<std::size_t>(triangles[slot])]++] = static_cast<std::int32_t>(next(slot));
+    }
+  }
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    std::int32_t* begin = target.data() + start[v];
+    std::int32_t* end = target.data() + start[v + 1];
+    if (end - begin > 32)
+    {
+      std::sort(begin, end);
+      if (std::adjacent_find(begin, end) != end)
+      {
+        return false;
+      }
+      continue;
+    }
+    for (std::int32_t* a = begin; a < end; ++a) // a vertex's fan: about 6 edges
+    {
+      for (std::int32_t* b = a + 1; b < end; ++b)
+      {
+        if (*a == *b)
+        {
+          return false;
+        }
+      }
+    }
+  }
+  return true;
+}
+} // namespace
+
 std::size_t OrientConsistently(std::vector<std::int64_t>& triangles)
 {
   const std::size_t nt = triangles.size() / 3;
@@ -75,6 +145,10 @@ std::size_t OrientConsistently(std::vector<std::int64_t>& triangles)
   for (std::int64_t v : triangles)
   {
     maxId = std::max(maxId, v);
+  }
+  if (NoRepeatedDirectedEdge(triangles, maxId))
+  {
+    return 0; // consistent (the check below would find it so, after building the edge tables)
   }
   const MeshEdges edges =
     BuildEdges(triangles.data(), nt, static_cast<std::size_t>(maxId + 1));
@@ -114,7 +188,6 @@ std::size_t OrientConsistently(std::vector<std::int64_t>& triangles)
   // shared edge in the same direction (an inconsistent pair).
   BigVector<std::int64_t> neighbour(3 * nt, -1);
   BigVector<unsigned char> sameDirection(3 * nt, 0);
-  std::size_t inconsistent = 0;
   for (std::size_t e = 0; e < ne; ++e)
   {
     const std::int64_t s0 = slotsOfEdge[2 * e], s1 = slotsOfEdge[2 * e + 1];
@@ -126,11 +199,6 @@ std::size_t OrientConsistently(std::vector<std::int64_t>& triangles)
     neighbour[s0] = s1 / 3;
     neighbour[s1] = s0 / 3;
     sameDirection[s0] = sameDirection[s1] = same ? 1 : 0;
-    inconsistent += same ? 1 : 0;
-  }
-  if (inconsistent == 0)
-  {
-    return 0; // (not reached: the check above found a disagreeing pair)
   }
   std::vector<signed char> flip(nt, -1); // -1 unvisited, 0 keep, 1 flip
   std::size_t flipped = 0;

@@ -1,6 +1,8 @@
 // Awkward input that is still usable: a result, at most a summary warning, never garbage.
 #include "rvTestUtilities.h"
 
+#include "rvMeshNormals.h"
+
 #include "vtkPolynomialImplicitFunction.h"
 #include "vtkRidgeValleyAccuracy.h"
 #include "vtkRidgeValleyArrayNames.h"
@@ -39,6 +41,43 @@ std::array<double, 2> Match(vtkPolyData* a, vtkPolyData* b, double tol, int type
   return { c[0], c[1] };
 }
 } // namespace
+
+TEST(OrientationTest, ConsistentMeshesAreKeptAndFlippedTrianglesRepaired)
+{
+  // An octahedron, outward (counter-clockwise seen from outside): 6 vertices, 8 triangles.
+  const std::vector<std::int64_t> octahedron = { 0, 2, 4, 2, 1, 4, 1, 3, 4, 3, 0, 4, 2, 0, 5, 1, 2,
+    5, 3, 1, 5, 0, 3, 5 };
+  std::vector<std::int64_t> t = octahedron;
+  EXPECT_EQ(rv::OrientConsistently(t), 0u);
+  EXPECT_EQ(t, octahedron);
+  // One triangle flipped: the minority is turned back.
+  t = octahedron;
+  std::swap(t[4], t[5]);
+  EXPECT_EQ(rv::OrientConsistently(t), 1u);
+  EXPECT_EQ(t, octahedron);
+  // Three flipped, among them two neighbours: still the minority.
+  t = octahedron;
+  for (int tri : { 0, 1, 6 })
+    std::swap(t[3 * tri + 1], t[3 * tri + 2]);
+  EXPECT_EQ(rv::OrientConsistently(t), 3u);
+  EXPECT_EQ(t, octahedron);
+  // A degenerate triangle and a non-manifold fin (an edge in three triangles) leave the decision to
+  // the edge tables (the fast check is undecided): nothing to flip, nothing changed.
+  for (const std::vector<std::int64_t>& extra : { std::vector<std::int64_t>{ 0, 0, 2 },
+         std::vector<std::int64_t>{ 0, 2, 6 } })
+  {
+    t = octahedron;
+    t.insert(t.end(), extra.begin(), extra.end());
+    const std::vector<std::int64_t> before = t;
+    EXPECT_EQ(rv::OrientConsistently(t), 0u);
+    EXPECT_EQ(t, before);
+  }
+  // The fin traversing its edge the same way as the octahedron's triangle there (0 -> 2): the pairs
+  // with two triangles are still consistent, so nothing flips either.
+  t = octahedron;
+  t.insert(t.end(), { 2, 0, 6 });
+  EXPECT_EQ(rv::OrientConsistently(t), 0u);
+}
 
 TEST_F(RobustnessTest, InconsistentlyOrientedTrianglesAreRepaired)
 {
