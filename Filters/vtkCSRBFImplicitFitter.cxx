@@ -438,8 +438,15 @@ int vtkCSRBFImplicitFitter::RequestData(
   // Distributed: this rank's part of F, each centre marked as a duplicate on every rank but its owner,
   // so that the union of the ranks' outputs holds every centre once.
   std::vector<unsigned char> duplicate;
-  vtkSmartPointer<vtkPolyData> fitData = vtkCSRBFImplicitFunction::CreateFitData(
-    controller ? PieceOfModel(fit, rank, duplicate) : fit.Model);
+  // (Not `controller ? PieceOfModel(...) : fit.Model`: that conditional is a prvalue, a copy of the
+  // whole model, ~0.45 s at 2e6 vertices.)
+  rv::CSRBFModel piece;
+  if (controller)
+  {
+    piece = PieceOfModel(fit, rank, duplicate);
+  }
+  vtkSmartPointer<vtkPolyData> fitData =
+    vtkCSRBFImplicitFunction::CreateFitData(controller ? piece : fit.Model);
   output->ShallowCopy(fitData);
   if (controller)
   {

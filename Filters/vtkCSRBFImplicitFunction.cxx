@@ -15,6 +15,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 #include "vtkStringArray.h"
 #include "vtkTypeInt64Array.h"
 
@@ -74,31 +75,44 @@ vtkSmartPointer<vtkPolyData> vtkCSRBFImplicitFunction::CreateFitData(const rv::C
   levels->SetName(names::Level);
   levels->SetNumberOfTuples(n);
 
-  // Level by level into the arrays' memory, and the vertex cells as plain offset and connectivity
-  // arrays, instead of per-tuple SetPoint / InsertNextCell calls (at 2e6 vertices, 3.1e6 centres,
-  // the fitter's output step stays ~1.1 s either way: first touch of ~260 MB of new arrays).
+  // Level by level into the arrays' memory, in parallel chunks, and the vertex cells as plain offset
+  // and connectivity arrays. The cost is the first touch of ~260 MB of new arrays at 2e6 vertices
+  // (3.1e6 centres): serial 1.1 s; threads touch their chunks concurrently.
   double* p = vtkDoubleArray::SafeDownCast(points->GetData())->GetPointer(0);
+  double* nrm = normals->GetPointer(0);
+  double* coef = coefficients->GetPointer(0);
+  double* radius = radii->GetPointer(0);
+  int* lev = levels->GetPointer(0);
   vtkIdType id = 0;
   for (int k = 0; k < model.GetNumberOfLevels(); ++k)
   {
     const rv::CSRBFLevel& level = model.Levels[k];
     const vtkIdType m = static_cast<vtkIdType>(level.GetNumberOfCenters());
-    std::copy_n(level.Centers.data(), 3 * m, p + 3 * id);
-    std::copy_n(level.Normals.data(), 3 * m, normals->GetPointer(3 * id));
-    std::copy_n(level.Coefficients.data(), m, coefficients->GetPointer(id));
-    std::fill_n(radii->GetPointer(id), m, level.SupportRadius);
-    std::fill_n(levels->GetPointer(id), m, k + 1);
+    vtkSMPTools::For(0, m, 65536,
+      [&, id, k](vtkIdType i0, vtkIdType i1)
+      {
+        std::copy(level.Centers.data() + 3 * i0, level.Centers.data() + 3 * i1, p + 3 * (id + i0));
+        std::copy(level.Normals.data() + 3 * i0, level.Normals.data() + 3 * i1, nrm + 3 * (id + i0));
+        std::copy(level.Coefficients.data() + i0, level.Coefficients.data() + i1, coef + id + i0);
+        std::fill(radius + id + i0, radius + id + i1, level.SupportRadius);
+        std::fill(lev + id + i0, lev + id + i1, k + 1);
+      });
     id += m;
   }
-
   auto fit = vtkSmartPointer<vtkPolyData>::New();
   fit->SetPoints(points);
   // One vertex cell per centre so that the centres render as points.
   vtkNew<vtkTypeInt64Array> offsets, connectivity;
   offsets->SetNumberOfValues(n + 1);
   connectivity->SetNumberOfValues(n);
-  std::iota(offsets->GetPointer(0), offsets->GetPointer(0) + n + 1, vtkTypeInt64(0));
-  std::iota(connectivity->GetPointer(0), connectivity->GetPointer(0) + n, vtkTypeInt64(0));
+  vtkTypeInt64* offset = offsets->GetPointer(0);
+  vtkTypeInt64* connection = connectivity->GetPointer(0);
+  vtkSMPTools::For(0, n + 1, 65536,
+    [offset, connection, n](vtkIdType i0, vtkIdType i1)
+    {
+      std::iota(offset + i0, offset + i1, vtkTypeInt64(i0));
+      std::iota(connection + i0, connection + std::min(i1, n), vtkTypeInt64(i0));
+    });
   vtkNew<vtkCellArray> verts;
   verts->SetData(offsets, connectivity);
   fit->SetVerts(verts);
