@@ -41,6 +41,14 @@ public:
 
   /// Calls visit(begin, end) for at most MaxRanges disjoint index ranges that together hold every point
   /// within Radius of x, in a fixed order (rows by z, then y).
+  /// floor(v) for |v| < 2^52 without a libm call (std::floor is one in baseline x86-64 code, ~1.5 %
+  /// of a 2e6-vertex run in the fit's assembly queries).
+  static long long Floor(double v)
+  {
+    const long long t = static_cast<long long>(v); // truncation towards zero
+    return t - (v < static_cast<double>(t) ? 1 : 0);
+  }
+
   template <typename Visit>
   void ForEachNearbyRange(const double x[3], Visit&& visit) const
   {
@@ -59,7 +67,7 @@ public:
       {
         return;
       }
-      c[a] = static_cast<long long>(std::floor(f[a]));
+      c[a] = Floor(f[a]);
     }
     // In bucket units: the radius (with a margin for rounding) and its square.
     const double r = m * (1.0 + 1e-12);
@@ -92,8 +100,8 @@ public:
         }
         // The buckets of this row whose x-interval meets the sphere.
         const double w = std::sqrt(r2 - d2);
-        const long long i0 = static_cast<long long>(std::floor(f[0] - w));
-        const long long i1 = static_cast<long long>(std::floor(f[0] + w));
+        const long long i0 = Floor(f[0] - w);
+        const long long i1 = Floor(f[0] + w);
         const std::int32_t* first = this->BucketColumn.data() + row->Begin;
         const std::int32_t* last = this->BucketColumn.data() + row->End;
         // Rows of a surface sample hold few buckets; a surface along x fills whole rows.

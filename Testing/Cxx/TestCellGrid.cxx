@@ -1,5 +1,6 @@
 #include "rvCellGrid.h"
 
+#include <cmath>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -89,5 +90,14 @@ TEST(CellGridTest, FindsThePointsOfAPlaneAlongTheRows)
       brute += d2 < radius * radius;
     }
     EXPECT_EQ(found, brute) << x[0] << " " << x[1] << " " << x[2];
+  }
+}
+
+TEST(CellGridTest, FloorMatchesStdFloor)
+{
+  for (double v : { 0.0, -0.0, 0.5, -0.5, 1.0, -1.0, 2.999999, -2.000001, 1e-300, -1e-300, 12345.75,
+         -12345.25, 4503599627370495.0, -4503599627370495.5 })
+  {
+    EXPECT_EQ(rv::CellGrid::Floor(v), static_cast<long long>(std::floor(v))) << v;
   }
 }
