@@ -56,7 +56,8 @@ struct ExecutionContext
 
 /**
  * Sum of term(i) for i in [0, n), computed in fixed blocks of `block` terms (each block summed in order,
- * then the block sums in order), so the result is bitwise identical whatever the thread count.
+ * then the block sums in order), so the result is bitwise identical whatever the thread count. term is
+ * called exactly once per i, so it may also update element i of arrays (a fused pass).
  */
 template <typename Term>
 double DeterministicSum(const ExecutionContext& ctx, std::size_t n, Term term, std::size_t block = 2048)

@@ -259,17 +259,16 @@ ConjugateGradientReport SolveJacobiPCG(const ExecutionContext& ctx, const Sparse
       break; // breakdown: A is not positive definite on p (cannot happen for Phi + rho I, rho > 0)
     }
     const double alpha = rz / pq;
-    ctx.For(0, n, RowGrain,
-      [&](std::size_t i0, std::size_t i1)
-      {
-        for (std::size_t i = i0; i < i1; ++i)
-        {
-          x[i] += alpha * p[i];
-          r[i] -= alpha * q[i];
-        }
-      });
+    // The updates fused with the reductions that read them (one pass instead of two; the same bits:
+    // DeterministicSum calls the term once per index, in fixed blocks).
     report.Iterations = it + 1;
-    rNorm = std::sqrt(DeterministicSum(ctx, n, [&](std::size_t i) { return r[i] * r[i]; }));
+    rNorm = std::sqrt(DeterministicSum(ctx, n,
+      [&](std::size_t i)
+      {
+        x[i] += alpha * p[i];
+        r[i] -= alpha * q[i];
+        return r[i] * r[i];
+      }));
     if (rNorm <= tolerance * bNorm)
     {
       report.Converged = true;
@@ -285,8 +284,12 @@ ConjugateGradientReport SolveJacobiPCG(const ExecutionContext& ctx, const Sparse
         ctx.ReportProgress(fraction);
       }
     }
-    precondition();
-    const double rzNew = DeterministicSum(ctx, n, [&](std::size_t i) { return r[i] * z[i]; });
+    const double rzNew = DeterministicSum(ctx, n,
+      [&](std::size_t i)
+      {
+        z[i] = r[i] / A.Diagonal[i]; // Jacobi
+        return r[i] * z[i];
+      });
     const double beta = rzNew / rz;
     rz = rzNew;
     ctx.For(0, n, RowGrain,
