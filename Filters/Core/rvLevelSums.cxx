@@ -418,6 +418,37 @@ RV_WIDE_TARGET inline __attribute__((always_inline)) void LoadTriples(
   Deinterleave(a, b, c, x, y, z);
 }
 
+/// Up to eight consecutive candidates [I, I + N) of a query, for the AVX-512 loops.
+struct CandidateVector
+{
+  std::size_t I;
+  int N;
+  __mmask8 Valid; ///< the first N lanes
+  __m512d Ux, Uy, Uz, R2;
+};
+
+/**
+ * Loads the candidates [i, min(i + 8, end)) of the query at x = (x0, y0, z0): u = x - c, the lanes
+ * past the range on the support's rim (u = (rim, 0, 0), rim = sigma, as the portable code pads them),
+ * and |u|^2 = (ux ux + uy uy) + uz uz without FMA, as the portable code computes it.
+ */
+RV_WIDE_TARGET inline __attribute__((always_inline)) CandidateVector LoadCandidates(const LevelQuery& q,
+  __m512d x0, __m512d y0, __m512d z0, __m512d rim, std::size_t i, std::size_t end)
+{
+  CandidateVector v;
+  v.I = i;
+  v.N = static_cast<int>(std::min<std::size_t>(L, end - i));
+  v.Valid = static_cast<__mmask8>(v.N >= 8 ? 0xFF : (1u << v.N) - 1u);
+  __m512d cx, cy, cz;
+  LoadTriples(q.Centers + 3 * i, v.N, cx, cy, cz);
+  v.Ux = _mm512_mask_sub_pd(rim, v.Valid, x0, cx);
+  v.Uy = _mm512_maskz_sub_pd(v.Valid, y0, cy);
+  v.Uz = _mm512_maskz_sub_pd(v.Valid, z0, cz);
+  v.R2 = _mm512_add_pd(
+    _mm512_add_pd(_mm512_mul_pd(v.Ux, v.Ux), _mm512_mul_pd(v.Uy, v.Uy)), _mm512_mul_pd(v.Uz, v.Uz));
+  return v;
+}
+
 /**
  * The AVX-512 gather: eight candidates per step, the distance test as one vector compare, and those
  * inside compressed (in order) onto the end of the block. The block receives exactly the values and
@@ -433,6 +464,7 @@ RV_WIDE_TARGET void AccumulateWide(
   Clear<Order>(lanes);
   const __m512d x0 = _mm512_set1_pd(x[0]), y0 = _mm512_set1_pd(x[1]), z0 = _mm512_set1_pd(x[2]);
   const __m512d sigma2 = _mm512_set1_pd(q.Sigma2), scale = _mm512_set1_pd(gs);
+  const __m512d rim = _mm512_set1_pd(q.Sigma);
   double* const dst[7] = { block.ux, block.uy, block.uz, block.mx, block.my, block.mz, block.w };
   int count = 0;
   for (int r = 0; r < q.NumRanges; ++r)
@@ -440,15 +472,11 @@ RV_WIDE_TARGET void AccumulateWide(
     const std::size_t end = q.Ranges[r][1];
     for (std::size_t i = q.Ranges[r][0]; i < end; i += L)
     {
-      const int n = static_cast<int>(std::min<std::size_t>(L, end - i));
-      const __mmask8 valid = static_cast<__mmask8>(n >= 8 ? 0xFF : (1u << n) - 1u);
-      __m512d cx, cy, cz;
-      LoadTriples(q.Centers + 3 * i, n, cx, cy, cz);
-      // u = x - c and |u|^2 as the portable code computes them: (ux ux + uy uy) + uz uz, no FMA.
-      const __m512d ux = _mm512_sub_pd(x0, cx), uy = _mm512_sub_pd(y0, cy), uz = _mm512_sub_pd(z0, cz);
-      const __m512d r2 =
-        _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(ux, ux), _mm512_mul_pd(uy, uy)), _mm512_mul_pd(uz, uz));
-      const __mmask8 inside = _mm512_mask_cmp_pd_mask(valid, r2, sigma2, _CMP_LT_OQ);
+      const CandidateVector c = LoadCandidates(q, x0, y0, z0, rim, i, end);
+      const int n = c.N;
+      const __mmask8 valid = c.Valid;
+      const __m512d ux = c.Ux, uy = c.Uy, uz = c.Uz;
+      const __mmask8 inside = _mm512_mask_cmp_pd_mask(valid, c.R2, sigma2, _CMP_LT_OQ);
       if (inside == 0)
       {
         continue;
@@ -501,14 +529,10 @@ RV_WIDE_TARGET inline __attribute__((always_inline)) void AccumulateValuesWide(
     const std::size_t end = q.Ranges[r][1];
     for (std::size_t i = q.Ranges[r][0]; i < end; i += L)
     {
-      const int n = static_cast<int>(std::min<std::size_t>(L, end - i));
-      const __mmask8 valid = static_cast<__mmask8>(n >= 8 ? 0xFF : (1u << n) - 1u);
-      __m512d cx, cy, cz;
-      LoadTriples(q.Centers + 3 * i, n, cx, cy, cz);
-      const __m512d ux = _mm512_mask_sub_pd(rim, valid, x0, cx);
-      const __m512d uy = _mm512_maskz_sub_pd(valid, y0, cy), uz = _mm512_maskz_sub_pd(valid, z0, cz);
-      const __m512d r2 =
-        _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(ux, ux), _mm512_mul_pd(uy, uy)), _mm512_mul_pd(uz, uz));
+      const CandidateVector v = LoadCandidates(q, x0, y0, z0, rim, i, end);
+      const int n = v.N;
+      const __mmask8 valid = v.Valid;
+      const __m512d ux = v.Ux, uy = v.Uy, uz = v.Uz, r2 = v.R2;
       if (_mm512_mask_cmp_pd_mask(valid, r2, sigma2, _CMP_LT_OQ) == 0)
       {
         continue;
@@ -554,7 +578,7 @@ RV_WIDE_TARGET std::size_t CountRowWide(
   const LevelQuery& q, const double x[3], std::size_t first, double radius2, std::size_t& reach)
 {
   const __m512d x0 = _mm512_set1_pd(x[0]), y0 = _mm512_set1_pd(x[1]), z0 = _mm512_set1_pd(x[2]);
-  const __m512d limit = _mm512_set1_pd(radius2);
+  const __m512d limit = _mm512_set1_pd(radius2), rim = _mm512_set1_pd(q.Sigma);
   std::size_t count = 0;
   reach = first;
   for (int r = 0; r < q.NumRanges; ++r)
@@ -562,14 +586,8 @@ RV_WIDE_TARGET std::size_t CountRowWide(
     const std::size_t end = q.Ranges[r][1];
     for (std::size_t i = std::max(q.Ranges[r][0], first); i < end; i += L)
     {
-      const int n = static_cast<int>(std::min<std::size_t>(L, end - i));
-      const __mmask8 valid = static_cast<__mmask8>(n >= 8 ? 0xFF : (1u << n) - 1u);
-      __m512d cx, cy, cz;
-      LoadTriples(q.Centers + 3 * i, n, cx, cy, cz);
-      const __m512d ux = _mm512_sub_pd(x0, cx), uy = _mm512_sub_pd(y0, cy), uz = _mm512_sub_pd(z0, cz);
-      const __m512d r2 =
-        _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(ux, ux), _mm512_mul_pd(uy, uy)), _mm512_mul_pd(uz, uz));
-      const unsigned inside = _mm512_mask_cmp_pd_mask(valid, r2, limit, _CMP_LT_OQ);
+      const CandidateVector v = LoadCandidates(q, x0, y0, z0, rim, i, end);
+      const unsigned inside = _mm512_mask_cmp_pd_mask(v.Valid, v.R2, limit, _CMP_LT_OQ);
       if (inside != 0)
       {
         count += static_cast<std::size_t>(__builtin_popcount(inside));
