@@ -51,8 +51,6 @@ bool AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, 
   auto columnOf = [rows, &column](std::size_t i)
   { return rows ? column[i] : static_cast<std::int64_t>(i); };
   const double sigma = level.SupportRadius;
-  const double sigma2 = sigma * sigma;
-  const double invSigma = 1.0 / sigma;
   // Entries beyond s = 0.901 of the support are stored as exact zeros (phi there is below the fixed
   // point's half step, SparseSymmetricMatrix::ZeroCodeBound): left out, the products are the same
   // but ~19 % of the entries and their memory traffic go. The blend below still uses the whole

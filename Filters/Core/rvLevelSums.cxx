@@ -418,10 +418,9 @@ RV_WIDE_TARGET inline __attribute__((always_inline)) void LoadTriples(
   Deinterleave(a, b, c, x, y, z);
 }
 
-/// Up to eight consecutive candidates [I, I + N) of a query, for the AVX-512 loops.
+/// Up to eight consecutive candidates (N of them) of a query, for the AVX-512 loops.
 struct CandidateVector
 {
-  std::size_t I;
   int N;
   __mmask8 Valid; ///< the first N lanes
   __m512d Ux, Uy, Uz, R2;
@@ -436,7 +435,6 @@ RV_WIDE_TARGET inline __attribute__((always_inline)) CandidateVector LoadCandida
   __m512d x0, __m512d y0, __m512d z0, __m512d rim, std::size_t i, std::size_t end)
 {
   CandidateVector v;
-  v.I = i;
   v.N = static_cast<int>(std::min<std::size_t>(L, end - i));
   v.Valid = static_cast<__mmask8>(v.N >= 8 ? 0xFF : (1u << v.N) - 1u);
   __m512d cx, cy, cz;
