@@ -65,7 +65,7 @@ struct CSRBFLevelReport
   std::size_t NumberOfCenters = 0;
   std::size_t SolvedCenters = 0;    ///< rows of this piece's system (all centres unless partitioned)
   std::size_t DroppedCenters = 0;   ///< cells left out for cancelling normals
-  std::size_t NumberOfNonZeros = 0; ///< of Phi + rho I
+  std::size_t NumberOfNonZeros = 0; ///< stored ones of Phi + rho I (not those below half a code step)
   double SupportRadius = 0.0;       ///< in input units
   int Iterations = 0;
   double RelativeResidual = 0.0;
