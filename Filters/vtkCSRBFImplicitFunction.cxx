@@ -76,8 +76,8 @@ vtkSmartPointer<vtkPolyData> vtkCSRBFImplicitFunction::CreateFitData(const rv::C
   levels->SetNumberOfTuples(n);
 
   // Level by level into the arrays' memory, in parallel chunks, and the vertex cells as plain offset
-  // and connectivity arrays. The cost is the first touch of ~260 MB of new arrays at 2e6 vertices
-  // (3.1e6 centres): serial 1.1 s; threads touch their chunks concurrently.
+  // and connectivity arrays: mostly the first touch of ~260 MB of new arrays at 2e6 vertices (3.1e6
+  // centres), 0.49 s on 2 threads for this whole function.
   double* p = vtkDoubleArray::SafeDownCast(points->GetData())->GetPointer(0);
   double* nrm = normals->GetPointer(0);
   double* coef = coefficients->GetPointer(0);

@@ -71,6 +71,12 @@ void ComputeAreaWeightedNormals(const double* points, std::size_t numPoints,
 
 namespace
 {
+/// The corner after `slot` in its triangle (slot 3 t + q is corner q of triangle t).
+std::int64_t NextCorner(const std::vector<std::int64_t>& triangles, std::size_t slot)
+{
+  return triangles[slot - slot % 3 + (slot % 3 + 1) % 3];
+}
+
 /**
  * True when no directed edge a -> b (a != b) occurs in two triangles: then every edge shared by two
  * triangles is traversed once in each direction, the consistency OrientConsistently checks, and
@@ -87,7 +93,7 @@ bool NoRepeatedDirectedEdge(const std::vector<std::int64_t>& triangles, std::int
   {
     return false;
   }
-  auto next = [&triangles](std::size_t slot) { return triangles[slot - slot % 3 + (slot % 3 + 1) % 3]; };
+  auto next = [&triangles](std::size_t slot) { return NextCorner(triangles, slot); };
   const std::size_t n = static_cast<std::size_t>(maxId + 1);
   std::vector<std::uint32_t> start(n + 1, 0);
   for (std::size_t slot = 0; slot < m; ++slot)
@@ -154,7 +160,7 @@ std::size_t OrientConsistently(std::vector<std::int64_t>& triangles)
     BuildEdges(triangles.data(), nt, static_cast<std::size_t>(maxId + 1));
   const std::size_t ne = edges.A.size();
   auto forward = [&triangles](std::size_t slot)
-  { return triangles[slot] < triangles[slot - slot % 3 + (slot % 3 + 1) % 3]; };
+  { return triangles[slot] < NextCorner(triangles, slot); };
   // The usual case first, with one byte per edge: every manifold edge traversed once in each
   // direction means every manifold pair agrees, and the walk below would keep every triangle.
   // (The tables of the walk, 200 MB at 4e6 triangles, took most of this function's 1.5 s there.)

@@ -229,20 +229,18 @@ ConjugateGradientReport SolveJacobiPCG(const ExecutionContext& ctx, const Sparse
     return report;
   }
   std::vector<double> r(b), z(n), p(n), q(n);
+  // z = D^-1 r (Jacobi) with r.z in one pass, here and after every step.
   auto precondition = [&]()
   {
-    ctx.For(0, n, RowGrain,
-      [&](std::size_t i0, std::size_t i1)
+    return DeterministicSum(ctx, n,
+      [&](std::size_t i)
       {
-        for (std::size_t i = i0; i < i1; ++i)
-        {
-          z[i] = r[i] / A.Diagonal[i];
-        }
+        z[i] = r[i] / A.Diagonal[i];
+        return r[i] * z[i];
       });
   };
-  precondition();
+  double rz = precondition();
   p = z;
-  double rz = DeterministicSum(ctx, n, [&](std::size_t i) { return r[i] * z[i]; });
   double rNorm = bNorm;
   double reported = 0.0;
   for (int it = 0; it < maxIterations; ++it)
@@ -284,12 +282,7 @@ ConjugateGradientReport SolveJacobiPCG(const ExecutionContext& ctx, const Sparse
         ctx.ReportProgress(fraction);
       }
     }
-    const double rzNew = DeterministicSum(ctx, n,
-      [&](std::size_t i)
-      {
-        z[i] = r[i] / A.Diagonal[i]; // Jacobi
-        return r[i] * z[i];
-      });
+    const double rzNew = precondition();
     const double beta = rzNew / rz;
     rz = rzNew;
     ctx.For(0, n, RowGrain,
