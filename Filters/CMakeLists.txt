@@ -67,3 +67,5 @@ set_source_files_properties(Core/rvLevelSums.cxx PROPERTIES COMPILE_OPTIONS "-ff
 # The assembly's counting pass for subsets tests distances in rvCSRBFFit.cxx and must round as the
 # kernel rows of rvLevelSums.cxx do (also when built with -march flags that have FMA).
 set_source_files_properties(Core/rvCSRBFFit.cxx PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+# The matrix product's row kernel is cloned for several instruction sets too and must round alike.
+set_source_files_properties(Core/rvSparseSolver.cxx PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

@@ -62,26 +62,28 @@ bool AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, 
   const double* c = level.Centers.data();
   constexpr std::size_t grain = 256;
 
-  // Pass 1: entries and reach (one past the largest column) of every row.
-  std::vector<std::uint32_t> counts(n, 0);
-  std::vector<std::size_t> reach(n, 0);
+  // Pass 1: the shape of every row (its entries, in ascending columns, grouped into runs).
+  std::vector<RowShape> shapes(n);
   ctx.For(0, n, grain,
     [&](std::size_t j0, std::size_t j1)
     {
+      std::vector<std::size_t> index;
       for (std::size_t s = j0; s < j1; ++s)
       {
         const double* x = c + 3 * centerOfRow(s);
+        RowShaper shaper;
         if (!rows)
         {
           // A whole level's rows are its centres: the stored entries are those after the row.
-          std::size_t last = 0;
-          counts[s] = static_cast<std::uint32_t>(CountLevelRow(level, x, s + 1, stored2, last));
-          reach[s] = std::max(last, s + 1);
+          const std::size_t count = CountLevelRow(level, x, s + 1, stored2, index);
+          for (std::size_t e = 0; e < count; ++e)
+          {
+            shaper.Add(index[e]);
+          }
+          shapes[s] = shaper.GetShape();
           continue;
         }
         const std::int64_t row = static_cast<std::int64_t>(s);
-        std::uint32_t count = 0;
-        std::int64_t last = row;
         level.Grid.ForEachNearbyRange(x,
           [&](std::size_t b, std::size_t e)
           {
@@ -89,19 +91,18 @@ bool AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, 
             {
               const double u0 = x[0] - c[3 * i], u1 = x[1] - c[3 * i + 1], u2 = x[2] - c[3 * i + 2];
               const std::int64_t col = columnOf(i);
-              // strict upper triangle: columns after this row
-              const bool kept = u0 * u0 + u1 * u1 + u2 * u2 < stored2 && col > row;
-              count += kept ? 1 : 0;
-              last = kept ? std::max(last, col) : last;
+              // strict upper triangle: columns after this row (ascending: columnOf is monotone)
+              if (u0 * u0 + u1 * u1 + u2 * u2 < stored2 && col > row)
+              {
+                shaper.Add(static_cast<std::size_t>(col));
+              }
             }
           });
-        counts[s] = count;
-        reach[s] = static_cast<std::size_t>(last) + 1;
+        shapes[s] = shaper.GetShape();
       }
     });
   // Off-diagonal entries phi(r) lie in [0, phi(0)] = [0, 1] (WendlandC4 is normalised).
-  A.Allocate(counts, reach, 1.0);
-  reach = std::vector<std::size_t>();
+  A.Allocate(shapes, 1.0);
   std::fill(A.Diagonal.begin(), A.Diagonal.end(), 1.0 + rho);
   rhs.assign(n, 0.0);
 
@@ -138,7 +139,12 @@ bool AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, 
           }
         }
         // The two passes test |u|^2 alike (rvLevelSums.h); a disagreement must not overrun the row.
-        if (kept != counts[s])
+        RowShaper check;
+        for (std::size_t e = 0; e < kept; ++e)
+        {
+          check.Add(index[e]);
+        }
+        if (check.GetShape() != shapes[s])
         {
           mismatch = true;
           continue;

@@ -62,11 +62,11 @@ std::size_t AccumulateLevelRow(const CSRBFLevel& level, double gradientScale, co
   LevelSums& sums);
 
 /**
- * The structure pass for AccumulateLevelRow: the number of entries it finds for (x, first, radius2)
- * (the same distance test), and in `reach` one past the largest such centre index (first if none).
+ * The structure pass for AccumulateLevelRow: the centres it finds for (x, first, radius2) (the same
+ * distance test), in the same order, written to index[0, count) (grown as needed); returns count.
  */
 std::size_t CountLevelRow(const CSRBFLevel& level, const double x[3], std::size_t first,
-  double radius2, std::size_t& reach);
+  double radius2, std::vector<std::size_t>& index);
 
 /**
  * Whether AccumulateLevelSums gathers its candidates eight at a time with AVX-512 (x86-64 CPUs that have

@@ -1,8 +1,14 @@
 #include "rvSparseSolver.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <stdexcept>
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#define RV_HAVE_WIDE_PRODUCT 1
+#endif
 
 namespace rv
 {
@@ -10,33 +16,160 @@ namespace rv
 namespace
 {
 constexpr std::size_t RowGrain = 1024;
+
+/// What the row kernel reads of a matrix.
+struct RowsView
+{
+  const std::uint64_t* ChunkStart;
+  const std::int16_t* Values;
+  const std::uint32_t* ChunkColumn;
+  const double* Diagonal;
+  double Step; ///< M / QuantizationLevels
+};
+
+constexpr int Lanes = static_cast<int>(RowShaper::ChunkColumns);
+
+/// The eight partial sums of a row added in a fixed order (the same in every version).
+inline double SumLanes(const double* s)
+{
+  return ((s[0] + s[1]) + (s[2] + s[3])) + ((s[4] + s[5]) + (s[6] + s[7]));
+}
+
+/**
+ * Rows [r0, r1) of one block: y_r = D_r x_r + step sum_chunks sum_t a_t x_{c+t}, and the window
+ * w[c + t - r0] += a_t x_r step. Position t of a chunk goes to partial sum t; a chunk reaching past
+ * the last row (column r0 + limit) takes only its columns before it. Portable version (cloned per
+ * instruction set; the same bits in all of them: no contraction).
+ */
+__attribute__((target_clones("avx512f", "arch=haswell", "default"))) void MultiplyRowsPortable(
+  const RowsView& m, std::size_t r0, std::size_t r1, std::size_t limit, const double* x, double* w,
+  double* y)
+{
+  const double* xb = x + r0; // x_j = xb[j - r0]
+  for (std::size_t r = r0; r < r1; ++r)
+  {
+    const double xr = x[r] * m.Step;
+    double s[Lanes] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
+    for (std::uint64_t q = m.ChunkStart[r]; q < m.ChunkStart[r + 1]; ++q)
+    {
+      const std::size_t c = m.ChunkColumn[q];
+      const std::int16_t* a = m.Values + Lanes * q;
+      const double* xj = xb + c;
+      double* wj = w + c;
+      const std::size_t lanes = std::min<std::size_t>(Lanes, limit - c);
+      for (int l = 0; l < Lanes; ++l)
+      {
+        if (static_cast<std::size_t>(l) < lanes) // fixed lane indices keep the sums in registers
+        {
+          const double v = static_cast<double>(a[l]);
+          s[l] += v * xj[l];
+          wj[l] += v * xr;
+        }
+      }
+    }
+    y[r] = m.Diagonal[r] * x[r] + m.Step * SumLanes(s);
+  }
+}
+
+#ifdef RV_HAVE_WIDE_PRODUCT
+/// The same rows with AVX-512, a chunk per step (masked only where it reaches past the last row):
+/// the portable version's bits.
+__attribute__((target("avx512f"))) void MultiplyRowsWide(const RowsView& m, std::size_t r0,
+  std::size_t r1, std::size_t limit, const double* x, double* w, double* y)
+{
+  const double* xb = x + r0;
+  for (std::size_t r = r0; r < r1; ++r)
+  {
+    const __m512d xr = _mm512_set1_pd(x[r] * m.Step);
+    __m512d s = _mm512_setzero_pd();
+    for (std::uint64_t q = m.ChunkStart[r]; q < m.ChunkStart[r + 1]; ++q)
+    {
+      const std::size_t c = m.ChunkColumn[q];
+      const __m512d v = _mm512_cvtepi32_pd(_mm256_cvtepi16_epi32(
+        _mm_loadu_si128(reinterpret_cast<const __m128i*>(m.Values + Lanes * q))));
+      const double* xj = xb + c;
+      double* wj = w + c;
+      if (c + Lanes <= limit)
+      {
+        s = _mm512_add_pd(s, _mm512_mul_pd(v, _mm512_loadu_pd(xj)));
+        _mm512_storeu_pd(wj, _mm512_add_pd(_mm512_loadu_pd(wj), _mm512_mul_pd(v, xr)));
+      }
+      else
+      {
+        // Lanes past the last row: v * 0 = +-0 added to a sum leaves it as it is (sums are never -0).
+        const __mmask8 k = static_cast<__mmask8>((1u << (limit - c)) - 1u);
+        s = _mm512_add_pd(s, _mm512_mul_pd(v, _mm512_maskz_loadu_pd(k, xj)));
+        _mm512_mask_storeu_pd(
+          wj, k, _mm512_add_pd(_mm512_maskz_loadu_pd(k, wj), _mm512_mul_pd(v, xr)));
+      }
+    }
+    alignas(64) double lanes[Lanes];
+    _mm512_store_pd(lanes, s);
+    y[r] = m.Diagonal[r] * x[r] + m.Step * SumLanes(lanes);
+  }
+}
+
+bool CPUHasWideProduct()
+{
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx512f");
+}
+#endif
+
+std::atomic<bool> WideProductAllowed{ true };
+
+void MultiplyRows(const RowsView& m, std::size_t r0, std::size_t r1, std::size_t limit,
+  const double* x, double* w, double* y)
+{
+#ifdef RV_HAVE_WIDE_PRODUCT
+  static const bool wide = CPUHasWideProduct();
+  if (wide && WideProductAllowed.load(std::memory_order_relaxed))
+  {
+    MultiplyRowsWide(m, r0, r1, limit, x, w, y);
+    return;
+  }
+#endif
+  MultiplyRowsPortable(m, r0, r1, limit, x, w, y);
+}
+} // namespace
+
+void AllowWideMatrixProduct(bool allow)
+{
+  WideProductAllowed.store(allow, std::memory_order_relaxed);
 }
 
 std::size_t SparseSymmetricMatrix::GetMemorySize() const
 {
-  return this->RowStart.capacity() * sizeof(std::uint64_t) +
+  return this->ChunkStart.capacity() * sizeof(std::uint64_t) +
     this->Values.capacity() * sizeof(std::int16_t) +
-    this->NarrowColumns.capacity() * sizeof(std::uint16_t) +
-    this->WideColumns.capacity() * sizeof(std::uint32_t) +
+    this->ChunkColumn.capacity() * sizeof(std::uint32_t) +
     this->Diagonal.capacity() * sizeof(double) + this->Scratch.capacity() * sizeof(double) +
-    (this->WindowEnd.capacity() + this->WindowOffset.capacity() + this->ColumnStart.capacity() +
-      this->CoverStart.capacity()) * sizeof(std::size_t) +
-    this->Narrow.capacity() + this->Cover.capacity() * sizeof(std::uint32_t);
+    (this->WindowEnd.capacity() + this->WindowOffset.capacity() + this->CoverStart.capacity()) *
+    sizeof(std::size_t) +
+    this->Cover.capacity() * sizeof(std::uint32_t);
 }
 
-void SparseSymmetricMatrix::Allocate(
-  const std::vector<std::uint32_t>& counts, const std::vector<std::size_t>& reach, double maxMagnitude)
+void SparseSymmetricMatrix::Allocate(const std::vector<RowShape>& shapes, double maxMagnitude)
 {
-  const std::size_t n = counts.size();
-  if (reach.size() != n || !(maxMagnitude > 0.0))
+  const std::size_t n = shapes.size();
+  if (!(maxMagnitude > 0.0) || n >= (std::size_t(1) << 32))
   {
-    throw std::invalid_argument("rv::SparseSymmetricMatrix::Allocate: mismatched rows or bound");
+    throw std::invalid_argument("rv::SparseSymmetricMatrix::Allocate: bad bound or too many rows");
   }
   this->MaximumMagnitude = maxMagnitude;
-  this->RowStart.assign(n + 1, 0);
+  this->ChunkStart.assign(n + 1, 0);
+  this->Entries = 0;
   for (std::size_t r = 0; r < n; ++r)
   {
-    this->RowStart[r + 1] = this->RowStart[r] + counts[r];
+    const RowShape& shape = shapes[r];
+    if ((shape.Entries > 0) != (shape.Chunks > 0) ||
+      (shape.Entries > 0 && (shape.LastChunk <= r || shape.LastColumn >= n ||
+                              shape.LastColumn < shape.LastChunk || shape.Chunks > shape.Entries)))
+    {
+      throw std::invalid_argument("rv::SparseSymmetricMatrix::Allocate: row outside the upper triangle");
+    }
+    this->ChunkStart[r + 1] = this->ChunkStart[r] + shape.Chunks;
+    this->Entries += shape.Entries;
   }
   this->Diagonal.assign(n, 0.0);
   this->BlockRows = 16384;
@@ -52,7 +185,10 @@ void SparseSymmetricMatrix::Allocate(
       std::size_t end = r1;
       for (std::size_t r = r0; r < r1; ++r)
       {
-        end = std::max(end, reach[r]);
+        if (shapes[r].Chunks > 0)
+        {
+          end = std::max(end, std::min(n, shapes[r].LastChunk + RowShaper::ChunkColumns));
+        }
       }
       this->WindowEnd[b] = end;
       total += end - r0;
@@ -65,22 +201,12 @@ void SparseSymmetricMatrix::Allocate(
   }
   const std::size_t blocks = this->WindowEnd.size();
   this->WindowOffset.assign(blocks + 1, 0);
-  this->ColumnStart.assign(blocks, 0);
-  this->Narrow.assign(blocks, 0);
-  std::size_t narrowEntries = 0, wideEntries = 0;
   for (std::size_t b = 0; b < blocks; ++b)
   {
-    const std::size_t r0 = b * this->BlockRows, r1 = std::min(n, r0 + this->BlockRows);
-    this->WindowOffset[b + 1] = this->WindowOffset[b] + (this->WindowEnd[b] - r0);
-    const std::size_t entries = this->RowStart[r1] - this->RowStart[r0];
-    this->Narrow[b] = this->WindowEnd[b] - r0 <= std::size_t(65536) ? 1 : 0;
-    std::size_t& used = this->Narrow[b] ? narrowEntries : wideEntries;
-    this->ColumnStart[b] = used;
-    used += entries;
+    this->WindowOffset[b + 1] = this->WindowOffset[b] + (this->WindowEnd[b] - b * this->BlockRows);
   }
-  this->Values.resize(this->RowStart[n]);
-  this->NarrowColumns.resize(narrowEntries);
-  this->WideColumns.resize(wideEntries);
+  this->Values.resize(RowShaper::ChunkColumns * this->ChunkStart[n]);
+  this->ChunkColumn.resize(this->ChunkStart[n]);
   this->CoverStart.assign(blocks + 1, 0);
   this->Cover.clear();
   for (std::size_t c = 0; c < blocks; ++c)
@@ -100,22 +226,11 @@ void SparseSymmetricMatrix::Allocate(
 SparseSymmetricMatrix::RowWriter SparseSymmetricMatrix::GetRowWriter(std::size_t r) const
 {
   RowWriter w;
-  const std::size_t b = r / this->BlockRows;
-  const std::size_t r0 = b * this->BlockRows;
-  const std::uint64_t e = this->RowStart[r];
-  const std::size_t c = this->ColumnStart[b] + (e - this->RowStart[r0]);
   // The writer writes through its pointers: the entries are the matrix's, the view is const.
   auto* self = const_cast<SparseSymmetricMatrix*>(this);
-  w.Value = self->Values.data() + e;
-  if (this->Narrow[b])
-  {
-    w.Narrow = self->NarrowColumns.data() + c;
-  }
-  else
-  {
-    w.Wide = self->WideColumns.data() + c;
-  }
-  w.Origin = r0;
+  w.Value = self->Values.data() + RowShaper::ChunkColumns * this->ChunkStart[r];
+  w.ChunkColumn = self->ChunkColumn.data() + this->ChunkStart[r];
+  w.Origin = (r / this->BlockRows) * this->BlockRows;
   w.Scale = QuantizationLevels / this->MaximumMagnitude;
   return w;
 }
@@ -126,50 +241,6 @@ double SparseSymmetricMatrix::StoredValue(double a) const
     (this->MaximumMagnitude / QuantizationLevels);
 }
 
-template <typename Offset>
-void SparseSymmetricMatrix::MultiplyBlock(
-  std::size_t b, const Offset* columns, const double* x, double* y) const
-{
-  const std::size_t n = this->GetNumberOfRows();
-  const std::size_t r0 = b * this->BlockRows, r1 = std::min(n, r0 + this->BlockRows);
-  const double step = this->MaximumMagnitude / QuantizationLevels;
-  const double* xb = x + r0; // x_j = xb[j - r0]
-  double* w = this->Scratch.data() + this->WindowOffset[b]; // w[j - r0], j in [r0, WindowEnd)
-  std::fill(w, w + (this->WindowEnd[b] - r0), 0.0);
-  const std::int16_t* v = this->Values.data();
-  const std::uint64_t base = this->RowStart[r0]; // entry e's column offset: columns[e - base]
-  for (std::size_t r = r0; r < r1; ++r)
-  {
-    // Sums in units of the fixed-point step, scaled once per row (x_r scaled once for the scatter).
-    // Four partial sums (entry e to sum e mod 4) break the chain of dependent additions; the
-    // unrolled main loop matters: one loop indexing s[(e - e0) & 3] made the 5e5 benchmark's
-    // finest level 3.65 s instead of 2.85 s. (Fused multiply-adds in FMA clones: 10-20 % faster
-    // products on one thread, none on two, where memory limits; not kept.)
-    const double xr = x[r] * step;
-    double s[4] = { 0.0, 0.0, 0.0, 0.0 };
-    const std::uint64_t e0 = this->RowStart[r], e1 = this->RowStart[r + 1];
-    std::uint64_t e = e0;
-    for (; e + 4 <= e1; e += 4)
-    {
-      for (int q = 0; q < 4; ++q)
-      {
-        const std::size_t j = columns[e + q - base];
-        const double a = static_cast<double>(v[e + q]);
-        s[q] += a * xb[j];
-        w[j] += a * xr;
-      }
-    }
-    for (int q = 0; e < e1; ++e, ++q)
-    {
-      const std::size_t j = columns[e - base];
-      const double a = static_cast<double>(v[e]);
-      s[q] += a * xb[j];
-      w[j] += a * xr;
-    }
-    y[r] = this->Diagonal[r] * x[r] + step * ((s[0] + s[1]) + (s[2] + s[3]));
-  }
-}
-
 void SparseSymmetricMatrix::Multiply(const ExecutionContext& ctx, const double* x, double* y) const
 {
   if (this->BlockRows == 0)
@@ -178,20 +249,18 @@ void SparseSymmetricMatrix::Multiply(const ExecutionContext& ctx, const double* 
   }
   const std::size_t n = this->GetNumberOfRows();
   const std::size_t blocks = this->WindowEnd.size();
+  const RowsView view{ this->ChunkStart.data(), this->Values.data(), this->ChunkColumn.data(),
+    this->Diagonal.data(), this->MaximumMagnitude / QuantizationLevels };
   // Per block: y_i = D_ii x_i + sum_j U_ij x_j for its rows, and its window w_j = sum_i U_ij x_i.
   ctx.For(0, blocks, 1,
     [&](std::size_t b0, std::size_t b1)
     {
       for (std::size_t b = b0; b < b1; ++b)
       {
-        if (this->Narrow[b])
-        {
-          this->MultiplyBlock(b, this->NarrowColumns.data() + this->ColumnStart[b], x, y);
-        }
-        else
-        {
-          this->MultiplyBlock(b, this->WideColumns.data() + this->ColumnStart[b], x, y);
-        }
+        const std::size_t r0 = b * this->BlockRows, r1 = std::min(n, r0 + this->BlockRows);
+        double* w = this->Scratch.data() + this->WindowOffset[b]; // w[j - r0], j in [r0, WindowEnd)
+        std::fill(w, w + (this->WindowEnd[b] - r0), 0.0);
+        MultiplyRows(view, r0, r1, n - r0, x, w, y);
       }
     });
   // Then y_j += the windows holding j, in block order.

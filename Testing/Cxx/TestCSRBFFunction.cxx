@@ -279,11 +279,15 @@ TEST_F(CSRBFFunctionTest, KernelRowsAreTheBruteForceEntriesWithTheValueSums)
             rv::AccumulateLevelRow(level, model->GradientScale, x, first, radius2, index, phi, sums);
           rv::AccumulateLevelValues(level, model->GradientScale, x, values);
           ASSERT_EQ(std::memcmp(&sums, &values, sizeof(rv::LevelSums)), 0); // the same value sums
-          std::size_t reach = 0;
-          ASSERT_EQ(rv::CountLevelRow(level, x, first, radius2, reach), count);
+          // The structure pass finds the same centres in the same order, ascending (as the matrix
+          // rows need them).
+          std::vector<std::size_t> counted;
+          ASSERT_EQ(rv::CountLevelRow(level, x, first, radius2, counted), count);
+          ASSERT_TRUE(std::equal(index.begin(), index.begin() + count, counted.begin()));
+          for (std::size_t e = 1; e < count; ++e)
+            ASSERT_LT(index[e - 1], index[e]);
           // Brute force: every centre i >= first within the cut, each once, with psi(r / sigma).
           std::vector<std::pair<std::size_t, double>> expected;
-          std::size_t expectedReach = first;
           for (std::size_t i = first; i < n; ++i)
           {
             const double* c = level.Centers.data() + 3 * i;
@@ -292,10 +296,8 @@ TEST_F(CSRBFFunctionTest, KernelRowsAreTheBruteForceEntriesWithTheValueSums)
             if (r2 < radius2)
             {
               expected.emplace_back(i, rv::WendlandC4::Value(std::sqrt(r2) * (1.0 / sigma)));
-              expectedReach = i + 1;
             }
           }
-          EXPECT_EQ(reach, expectedReach);
           ASSERT_EQ(count, expected.size());
           std::vector<std::pair<std::size_t, double>> got;
           for (std::size_t e = 0; e < count; ++e)

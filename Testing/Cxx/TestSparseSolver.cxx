@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <thread>
@@ -12,13 +13,14 @@ namespace
 rv::SparseSymmetricMatrix Tridiagonal(std::size_t n, double shift)
 {
   rv::SparseSymmetricMatrix A;
-  std::vector<std::uint32_t> counts(n, 1);
-  std::vector<std::size_t> reach(n);
-  for (std::size_t i = 0; i < n; ++i)
-    reach[i] = i + 2;
-  counts[n - 1] = 0;
-  reach[n - 1] = n;
-  A.Allocate(counts, reach, 1.0); // -1 is stored exactly (the bound itself)
+  std::vector<rv::RowShape> shapes(n);
+  for (std::size_t i = 0; i + 1 < n; ++i)
+  {
+    rv::RowShaper s;
+    s.Add(i + 1);
+    shapes[i] = s.GetShape();
+  }
+  A.Allocate(shapes, 1.0); // -1 is stored exactly (the bound itself)
   for (std::size_t i = 0; i < n; ++i)
   {
     if (i + 1 < n)
@@ -98,49 +100,69 @@ TEST(SparseSolverTest, ReportsNonConvergenceAndAbort)
   EXPECT_FALSE(aborted.Converged);
 }
 
+TEST(SparseSolverTest, RowShaperPacksAscendingColumnsIntoChunksOfEight)
+{
+  rv::RowShaper s;
+  EXPECT_EQ(s.Add(10), rv::RowShaper::OpensChunk);
+  EXPECT_EQ(s.Add(11), 1u);
+  EXPECT_EQ(s.Add(17), 7u); // the chunk's last column
+  EXPECT_EQ(s.Add(18), rv::RowShaper::OpensChunk);
+  EXPECT_EQ(s.Add(40), rv::RowShaper::OpensChunk);
+  EXPECT_EQ(s.Add(41), 1u);
+  const rv::RowShape shape = s.GetShape();
+  EXPECT_EQ(shape.Entries, 6u);
+  EXPECT_EQ(shape.Chunks, 3u);
+  EXPECT_EQ(shape.LastChunk, 40u);
+  EXPECT_EQ(shape.LastColumn, 41u);
+}
+
 TEST(SparseSolverTest, HalfStorageProductMatchesTheFullMatrixForAnyThreadCount)
 {
-  // Random symmetric entries in [-2, 2] with columns reaching far ahead: up to 20,000 rows in the
-  // first half (blocks with 16-bit column offsets), up to 90,000 in the second (32-bit), rows in
-  // random column order, some rows empty. The product must match the full matrix of the stored
-  // (fixed-point) values, and the stored values the given ones to the documented rounding.
+  // Random symmetric entries in [-2, 2]: rows of scattered columns reaching up to 20,000 rows ahead
+  // (one entry per chunk), rows of clustered columns (several per chunk, gaps within chunks), rows
+  // whose chunks reach past the last row, some rows empty. The product must match the full matrix of
+  // the stored (fixed-point) values, and the stored values the given ones to the documented rounding;
+  // the AVX-512 rows (where the CPU has them) must give the portable rows' bits.
   const std::size_t n = 200000;
   const double bound = 2.0;
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::uniform_int_distribution<std::size_t> nearReach(1, 20000), farReach(1, 90000), count(0, 12);
+  std::uniform_int_distribution<std::size_t> farReach(1, 20000), nearReach(1, 60), count(0, 12);
   std::vector<std::vector<std::pair<std::size_t, double>>> upper(n);
-  std::vector<std::uint32_t> counts(n, 0);
-  std::vector<std::size_t> reach(n);
+  std::vector<rv::RowShape> shapes(n);
+  std::size_t entries = 0;
   for (std::size_t i = 0; i < n; ++i)
   {
-    const std::size_t m = (i % 97 == 0) ? 0 : count(rng);
-    reach[i] = i + 1;
+    const std::size_t m = (i % 97 == 0) ? 0 : (i % 3 == 0 ? 4 : 1) * count(rng);
+    std::vector<std::size_t> columns;
     for (std::size_t k = 0; k < m; ++k)
     {
-      const std::size_t j = i + (i < n / 2 ? nearReach(rng) : farReach(rng));
+      const std::size_t j = i + (i % 3 == 0 ? nearReach(rng) : farReach(rng));
       if (j < n)
-      {
-        upper[i].emplace_back(j, bound * u(rng));
-        reach[i] = std::max(reach[i], j + 1);
-      }
+        columns.push_back(j);
     }
-    counts[i] = static_cast<std::uint32_t>(upper[i].size());
+    std::sort(columns.begin(), columns.end());
+    columns.erase(std::unique(columns.begin(), columns.end()), columns.end());
+    rv::RowShaper shaper;
+    for (std::size_t j : columns)
+    {
+      upper[i].emplace_back(j, bound * u(rng));
+      shaper.Add(j);
+    }
+    shapes[i] = shaper.GetShape();
+    entries += columns.size();
   }
   rv::SparseSymmetricMatrix A;
-  A.Allocate(counts, reach, bound);
-  std::size_t entries = 0;
+  A.Allocate(shapes, bound);
   for (std::size_t i = 0; i < n; ++i)
   {
     rv::SparseSymmetricMatrix::RowWriter w = A.GetRowWriter(i);
     for (const auto& [j, v] : upper[i])
       w.Add(j, v);
-    entries += upper[i].size();
     A.Diagonal[i] = 3.0 + u(rng);
   }
   EXPECT_EQ(A.GetNumberOfNonZeros(), n + 2 * entries);
-  EXPECT_GT(A.GetNumberOfWideEntries(), entries / 4); // both kinds of blocks are exercised
-  EXPECT_LT(A.GetNumberOfWideEntries(), 3 * entries / 4);
+  EXPECT_LT(A.GetNumberOfChunks(), entries * 3 / 4); // clustered rows share chunks
   std::vector<double> x(n), expected(n, 0.0);
   for (double& v : x)
     v = u(rng);
@@ -165,21 +187,29 @@ TEST(SparseSolverTest, HalfStorageProductMatchesTheFullMatrixForAnyThreadCount)
   EXPECT_EQ(A.StoredValue(-zero), 0.0);
   EXPECT_EQ(A.StoredValue(std::nextafter(zero, 0.0)), 0.0);
   EXPECT_GT(A.StoredValue(0.5 * bound / 32767.0 * (1.0 + 1e-9)), 0.0);
-  std::vector<double> y1(n), y2(n), y3(n);
+  std::vector<double> y1(n), y2(n), y3(n), yp(n);
   A.Multiply(rv::ExecutionContext(), x.data(), y1.data());
   A.Multiply(Threaded(2), x.data(), y2.data());
   A.Multiply(Threaded(3), x.data(), y3.data());
+  rv::AllowWideMatrixProduct(false);
+  A.Multiply(Threaded(2), x.data(), yp.data());
+  rv::AllowWideMatrixProduct(true);
   for (std::size_t i = 0; i < n; ++i)
   {
     ASSERT_NEAR(y1[i], expected[i], 1e-12 * (1.0 + std::abs(expected[i]))) << i;
     ASSERT_EQ(y1[i], y2[i]) << i;
     ASSERT_EQ(y1[i], y3[i]) << i;
+    ASSERT_EQ(y1[i], yp[i]) << i;
   }
-  // A product before Allocate is refused, and so is a structure that does not match.
+  // A product before Allocate is refused, and so is a shape outside the strict upper triangle.
   rv::SparseSymmetricMatrix unfinished;
   unfinished.Diagonal = { 1.0 };
   double one = 1.0, out = 0.0;
   EXPECT_THROW(unfinished.Multiply(rv::ExecutionContext(), &one, &out), std::logic_error);
-  EXPECT_THROW(unfinished.Allocate({ 0, 0 }, { 1 }, 1.0), std::invalid_argument);
-  EXPECT_THROW(unfinished.Allocate({ 0 }, { 1 }, 0.0), std::invalid_argument);
+  rv::RowShaper diagonal, beyond;
+  diagonal.Add(0);
+  beyond.Add(2);
+  EXPECT_THROW(unfinished.Allocate({ diagonal.GetShape(), rv::RowShape() }, 1.0), std::invalid_argument);
+  EXPECT_THROW(unfinished.Allocate({ beyond.GetShape(), rv::RowShape() }, 1.0), std::invalid_argument);
+  EXPECT_THROW(unfinished.Allocate({ rv::RowShape() }, 0.0), std::invalid_argument);
 }
