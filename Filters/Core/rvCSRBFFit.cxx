@@ -5,7 +5,6 @@
 #include "rvWendland.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -25,12 +24,10 @@ double SecondsSince(Clock::time_point t0)
 /**
  * Assembles Phi + rho I for one level (its centres are already in the model, sorted by bucket) and the
  * right-hand side -F_{k-1}(c_j) - Q_k(c_j), Q_k the level's partition-of-unity blend of the g_i
- * (see CSRBFLevel). Only the strict upper triangle is stored (SparseSymmetricMatrix), and
- * two passes (count, fill) keep peak memory at the matrix itself; rows are independent, so threads
- * write disjoint ranges. Returns false if the passes disagree on a row's entries (they test the
- * distances alike, so this is an internal error; no row is overrun).
+ * (see CSRBFLevel). Only the strict upper triangle is stored (SparseSymmetricMatrix), built in one
+ * pass: rows are independent, so threads fill disjoint blocks of rows.
  */
-bool AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, double rho,
+void AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, double rho,
   const std::vector<std::size_t>* rows, const double* previousSums, SparseSymmetricMatrix& A,
   std::vector<double>& rhs)
 {
@@ -60,99 +57,32 @@ bool AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, 
   const double stored2 = stored * stored;
   const double gs = model.GradientScale;
   const double* c = level.Centers.data();
-  constexpr std::size_t grain = 256;
 
-  // Pass 1: the shape of every row (its entries, in ascending columns, grouped into runs).
-  std::vector<RowShape> shapes(n);
-  ctx.For(0, n, grain,
-    [&](std::size_t j0, std::size_t j1)
-    {
-      std::vector<std::size_t> index;
-      for (std::size_t s = j0; s < j1; ++s)
-      {
-        const double* x = c + 3 * centerOfRow(s);
-        RowShaper shaper;
-        if (!rows)
-        {
-          // A whole level's rows are its centres: the stored entries are those after the row.
-          const std::size_t count = CountLevelRow(level, x, s + 1, stored2, index);
-          for (std::size_t e = 0; e < count; ++e)
-          {
-            shaper.Add(index[e]);
-          }
-          shapes[s] = shaper.GetShape();
-          continue;
-        }
-        const std::int64_t row = static_cast<std::int64_t>(s);
-        level.Grid.ForEachNearbyRange(x,
-          [&](std::size_t b, std::size_t e)
-          {
-            for (std::size_t i = b; i < e; ++i)
-            {
-              const double u0 = x[0] - c[3 * i], u1 = x[1] - c[3 * i + 1], u2 = x[2] - c[3 * i + 2];
-              const std::int64_t col = columnOf(i);
-              // strict upper triangle: columns after this row (ascending: columnOf is monotone)
-              if (u0 * u0 + u1 * u1 + u2 * u2 < stored2 && col > row)
-              {
-                shaper.Add(static_cast<std::size_t>(col));
-              }
-            }
-          });
-        shapes[s] = shaper.GetShape();
-      }
-    });
-  // Off-diagonal entries phi(r) lie in [0, phi(0)] = [0, 1] (WendlandC4 is normalised).
-  A.Allocate(shapes, 1.0);
-  std::fill(A.Diagonal.begin(), A.Diagonal.end(), 1.0 + rho);
+  // One pass: each row's kernel values with its blend, in one vectorised pass over the candidates
+  // (AccumulateLevelRow). The rows of a whole level are its centres: the entries after the row are
+  // exactly the stored ones. A subset keeps those whose column follows the row.
   rhs.assign(n, 0.0);
-
-  // Pass 2: each row's kernel values with its blend, in one vectorised pass over the candidates
-  // (AccumulateLevelRow; with CountLevelRow for pass 1, the 5e5-vertex benchmark's assemblies on 2
-  // threads took 0.99-1.01 s instead of 1.56-1.83 s with scalar loops). The rows of a whole level are
-  // its centres: the entries after the row are exactly the stored ones. A subset keeps those whose
-  // column follows the row.
-  std::atomic<bool> mismatch{ false };
-  ctx.For(0, n, grain,
-    [&](std::size_t j0, std::size_t j1)
+  A.Assemble(ctx, n, 1.0, // off-diagonal entries phi(r) lie in [0, phi(0)] = [0, 1]
+    [&](std::size_t s0, std::size_t s1, SparseSymmetricMatrix::RowWriter& row)
     {
       std::vector<std::size_t> index;
       std::vector<double> phi;
-      for (std::size_t s = j0; s < j1; ++s)
+      for (std::size_t s = s0; s < s1; ++s)
       {
+        row.BeginRow(s);
         const std::size_t j = centerOfRow(s);
         const double* x = c + 3 * j;
         LevelSums sums;
         const std::size_t found =
           AccumulateLevelRow(level, gs, x, rows ? 0 : s + 1, stored2, index, phi, sums);
-        std::size_t kept = found;
-        if (rows)
+        for (std::size_t e = 0; e < found; ++e)
         {
-          kept = 0;
-          for (std::size_t e = 0; e < found; ++e)
+          // Candidates come in ascending centre order and columnOf is monotone: ascending columns.
+          const std::int64_t col = columnOf(index[e]);
+          if (col > static_cast<std::int64_t>(s)) // (a whole level's are all after the row)
           {
-            const std::int64_t col = columnOf(index[e]);
-            if (col > static_cast<std::int64_t>(s))
-            {
-              index[kept] = static_cast<std::size_t>(col);
-              phi[kept++] = phi[e];
-            }
+            row.Add(static_cast<std::size_t>(col), phi[e]);
           }
-        }
-        // The two passes test |u|^2 alike (rvLevelSums.h); a disagreement must not overrun the row.
-        RowShaper check;
-        for (std::size_t e = 0; e < kept; ++e)
-        {
-          check.Add(index[e]);
-        }
-        if (check.GetShape() != shapes[s])
-        {
-          mismatch = true;
-          continue;
-        }
-        SparseSymmetricMatrix::RowWriter row = A.GetRowWriter(s);
-        for (std::size_t e = 0; e < kept; ++e)
-        {
-          row.Add(index[e], phi[e]);
         }
         // F_{k-1}: levels 1..k-1 only (this level's coefficients are still zero, but its g_i are not).
         // (previousSums[j]: the same sum of levels 1..k-1, kept up to date by the caller)
@@ -163,7 +93,7 @@ bool AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, 
         rhs[s] = -previous - sums.V[0] / (sums.V[1] + model.BlendFloor);
       }
     });
-  return !mismatch;
+  std::fill(A.Diagonal.begin(), A.Diagonal.end(), 1.0 + rho);
 }
 } // namespace
 
@@ -378,13 +308,8 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
     SparseSymmetricMatrix A;
     std::vector<double> rhs;
     const auto tAssemble = Clock::now();
-    if (!AssembleLevel(ctx, model, k, params.Regularization, partitioned ? &rows : nullptr,
-          previousAtCenter.empty() ? nullptr : previousAtCenter.data(), A, rhs))
-    {
-      result.Error = "internal error: the two assembly passes of level " + std::to_string(k + 1) +
-        " disagree on its matrix entries";
-      return result;
-    }
+    AssembleLevel(ctx, model, k, params.Regularization, partitioned ? &rows : nullptr,
+      previousAtCenter.empty() ? nullptr : previousAtCenter.data(), A, rhs);
     previousAtCenter = std::vector<double>();
     report.AssemblySeconds = SecondsSince(tAssemble);
     report.NumberOfNonZeros = A.GetNumberOfNonZeros();

@@ -571,33 +571,6 @@ RV_WIDE_TARGET void AccumulateRowWide(
   AccumulateValuesWide(q, gs, x, out, &row);
 }
 
-/// CountLevelRow with AVX-512: the distance test eight candidates at a time, the kept indices
-/// compressed in order.
-RV_WIDE_TARGET std::size_t CountRowWide(
-  const LevelQuery& q, const double x[3], std::size_t first, double radius2, std::size_t* index)
-{
-  const __m512d x0 = _mm512_set1_pd(x[0]), y0 = _mm512_set1_pd(x[1]), z0 = _mm512_set1_pd(x[2]);
-  const __m512d limit = _mm512_set1_pd(radius2), rim = _mm512_set1_pd(q.Sigma);
-  const __m512i lane = _mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0);
-  std::size_t count = 0;
-  for (int r = 0; r < q.NumRanges; ++r)
-  {
-    const std::size_t end = q.Ranges[r][1];
-    for (std::size_t i = std::max(q.Ranges[r][0], first); i < end; i += L)
-    {
-      const CandidateVector v = LoadCandidates(q, x0, y0, z0, rim, i, end);
-      const __mmask8 inside = _mm512_mask_cmp_pd_mask(v.Valid, v.R2, limit, _CMP_LT_OQ);
-      if (inside != 0)
-      {
-        const __m512i ids = _mm512_add_epi64(_mm512_set1_epi64(static_cast<long long>(i)), lane);
-        _mm512_mask_compressstoreu_epi64(index + count, inside, ids);
-        count += static_cast<std::size_t>(__builtin_popcount(inside));
-      }
-    }
-  }
-  return count;
-}
-
 RV_WIDE_TARGET void AccumulateLevelSumsWide(
   const CSRBFLevel& level, double gradientScale, const double x[3], int order, LevelSums& sums)
 {
@@ -651,23 +624,6 @@ __attribute__((target_clones("avx512f", "arch=haswell", "default"))) void Accumu
   const CSRBFLevel& level, double gradientScale, const double x[3], LevelSums& sums)
 {
   AccumulateValues(LevelQuery(level, x), gradientScale, x, sums);
-}
-
-__attribute__((target_clones("avx512f", "arch=haswell", "default"))) std::size_t CountRowPortable(
-  const LevelQuery& q, const double x[3], std::size_t first, double radius2, std::size_t* index)
-{
-  std::size_t count = 0;
-  for (int r = 0; r < q.NumRanges; ++r)
-  {
-    for (std::size_t i = std::max(q.Ranges[r][0], first); i < q.Ranges[r][1]; ++i)
-    {
-      const double ux = x[0] - q.Centers[3 * i], uy = x[1] - q.Centers[3 * i + 1],
-                   uz = x[2] - q.Centers[3 * i + 2];
-      index[count] = i; // written always, kept when inside: no unpredictable branch
-      count += ux * ux + uy * uy + uz * uz < radius2 ? 1 : 0;
-    }
-  }
-  return count;
 }
 
 __attribute__((target_clones("avx512f", "arch=haswell", "default"))) void AccumulateRowPortable(
@@ -743,25 +699,6 @@ std::size_t AccumulateLevelRow(const CSRBFLevel& level, double gradientScale, co
 #endif
   AccumulateRowPortable(q, gradientScale, x, sums, row);
   return row.Count;
-}
-
-std::size_t CountLevelRow(const CSRBFLevel& level, const double x[3], std::size_t first,
-  double radius2, std::vector<std::size_t>& index)
-{
-  const LevelQuery q(level, x);
-  const std::size_t candidates = q.NumberOfCandidates();
-  if (index.size() < candidates + L)
-  {
-    index.resize(candidates + L);
-  }
-  radius2 = std::min(radius2, level.SupportRadius * level.SupportRadius);
-#ifdef RV_HAVE_WIDE_GATHER
-  if (HasWideLevelSums() && WideGatherAllowed.load(std::memory_order_relaxed))
-  {
-    return CountRowWide(q, x, first, radius2, index.data());
-  }
-#endif
-  return CountRowPortable(q, x, first, radius2, index.data());
 }
 
 } // namespace rv

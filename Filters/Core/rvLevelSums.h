@@ -54,19 +54,12 @@ void AccumulateLevelValues(
  * |x - c_i|^2 < radius2 (at most sigma^2): with x the level's centre j and first = j + 1, the strict
  * upper triangle of row j of the level's kernel matrix, computed with the row's blend in one pass.
  * Writes the entries to index[0, count) and phi[0, count) (grown as needed: scratch to reuse across
- * calls) and returns count. |x - c_i|^2 is (u_x^2 + u_y^2) + u_z^2 with u = x - c_i, no fused
- * multiply-add, for callers that count the entries beforehand.
+ * calls) and returns count, in ascending centre order. |x - c_i|^2 is (u_x^2 + u_y^2) + u_z^2 with
+ * u = x - c_i, no fused multiply-add.
  */
 std::size_t AccumulateLevelRow(const CSRBFLevel& level, double gradientScale, const double x[3],
   std::size_t first, double radius2, std::vector<std::size_t>& index, std::vector<double>& phi,
   LevelSums& sums);
-
-/**
- * The structure pass for AccumulateLevelRow: the centres it finds for (x, first, radius2) (the same
- * distance test), in the same order, written to index[0, count) (grown as needed); returns count.
- */
-std::size_t CountLevelRow(const CSRBFLevel& level, const double x[3], std::size_t first,
-  double radius2, std::vector<std::size_t>& index);
 
 /**
  * Whether AccumulateLevelSums gathers its candidates eight at a time with AVX-512 (x86-64 CPUs that have

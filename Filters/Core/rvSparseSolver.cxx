@@ -20,14 +20,14 @@ constexpr std::size_t RowGrain = 1024;
 /// What the row kernel reads of a matrix.
 struct RowsView
 {
-  const std::uint64_t* ChunkStart;
+  const std::uint32_t* ChunkStart; ///< per row of the storage block
   const std::int16_t* Values;
   const std::uint32_t* ChunkColumn;
   const double* Diagonal;
   double Step; ///< M / QuantizationLevels
 };
 
-constexpr int Lanes = static_cast<int>(RowShaper::ChunkColumns);
+constexpr int Lanes = static_cast<int>(SparseSymmetricMatrix::ChunkColumns);
 
 /// The eight partial sums of a row added in a fixed order (the same in every version).
 inline double SumLanes(const double* s)
@@ -36,8 +36,8 @@ inline double SumLanes(const double* s)
 }
 
 /**
- * Rows [r0, r1) of one block: y_r = D_r x_r + step sum_chunks sum_t a_t x_{c+t}, and the window
- * w[c + t - r0] += a_t x_r step. Position t of a chunk goes to partial sum t; a chunk reaching past
+ * Rows [r0, r1) of one storage block (r0 its first row): y_r = D_r x_r + step sum_chunks sum_t
+ * a_t x_{c+t}, and the window w[c + t - r0] += a_t x_r step. Position t of a chunk goes to partial sum t; a chunk reaching past
  * the last row (column r0 + limit) takes only its columns before it. Portable version (cloned per
  * instruction set; the same bits in all of them: no contraction).
  */
@@ -50,7 +50,7 @@ __attribute__((target_clones("avx512f", "arch=haswell", "default"))) void Multip
   {
     const double xr = x[r] * m.Step;
     double s[Lanes] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
-    for (std::uint64_t q = m.ChunkStart[r]; q < m.ChunkStart[r + 1]; ++q)
+    for (std::uint32_t q = m.ChunkStart[r - r0]; q < m.ChunkStart[r - r0 + 1]; ++q)
     {
       const std::size_t c = m.ChunkColumn[q];
       const std::int16_t* a = m.Values + Lanes * q;
@@ -82,7 +82,7 @@ __attribute__((target("avx512f"))) void MultiplyRowsWide(const RowsView& m, std:
   {
     const __m512d xr = _mm512_set1_pd(x[r] * m.Step);
     __m512d s = _mm512_setzero_pd();
-    for (std::uint64_t q = m.ChunkStart[r]; q < m.ChunkStart[r + 1]; ++q)
+    for (std::uint32_t q = m.ChunkStart[r - r0]; q < m.ChunkStart[r - r0 + 1]; ++q)
     {
       const std::size_t c = m.ChunkColumn[q];
       const __m512d v = _mm512_cvtepi32_pd(_mm256_cvtepi16_epi32(
@@ -138,41 +138,103 @@ void AllowWideMatrixProduct(bool allow)
   WideProductAllowed.store(allow, std::memory_order_relaxed);
 }
 
+std::size_t SparseSymmetricMatrix::GetNumberOfChunks() const
+{
+  std::size_t chunks = 0;
+  for (const RowBlock& block : this->Blocks)
+  {
+    chunks += block.ChunkColumn.size();
+  }
+  return chunks;
+}
+
 std::size_t SparseSymmetricMatrix::GetMemorySize() const
 {
-  return this->ChunkStart.capacity() * sizeof(std::uint64_t) +
-    this->Values.capacity() * sizeof(std::int16_t) +
-    this->ChunkColumn.capacity() * sizeof(std::uint32_t) +
-    this->Diagonal.capacity() * sizeof(double) + this->Scratch.capacity() * sizeof(double) +
+  std::size_t bytes = this->Blocks.capacity() * sizeof(RowBlock);
+  for (const RowBlock& block : this->Blocks)
+  {
+    bytes += block.ChunkStart.capacity() * sizeof(std::uint32_t) +
+      block.Values.capacity() * sizeof(std::int16_t) +
+      block.ChunkColumn.capacity() * sizeof(std::uint32_t);
+  }
+  return bytes + this->Diagonal.capacity() * sizeof(double) +
+    this->Scratch.capacity() * sizeof(double) +
     (this->WindowEnd.capacity() + this->WindowOffset.capacity() + this->CoverStart.capacity()) *
     sizeof(std::size_t) +
     this->Cover.capacity() * sizeof(std::uint32_t);
 }
 
-void SparseSymmetricMatrix::Allocate(const std::vector<RowShape>& shapes, double maxMagnitude)
+void SparseSymmetricMatrix::RowWriter::Grow()
 {
-  const std::size_t n = shapes.size();
+  // Called only to open a chunk, so no pointer into the values survives it.
+  const std::size_t chunks = std::max<std::size_t>(1024, 2 * this->Columns->size());
+  this->Columns->resize(chunks);
+  this->Values->resize(ChunkColumns * chunks);
+}
+
+void SparseSymmetricMatrix::Assemble(const ExecutionContext& ctx, std::size_t n,
+  double maxMagnitude, const std::function<void(std::size_t r0, std::size_t r1, RowWriter& w)>& fill)
+{
   if (!(maxMagnitude > 0.0) || n >= (std::size_t(1) << 32))
   {
-    throw std::invalid_argument("rv::SparseSymmetricMatrix::Allocate: bad bound or too many rows");
+    throw std::invalid_argument("rv::SparseSymmetricMatrix::Assemble: bad bound or too many rows");
   }
   this->MaximumMagnitude = maxMagnitude;
-  this->ChunkStart.assign(n + 1, 0);
-  this->Entries = 0;
-  for (std::size_t r = 0; r < n; ++r)
-  {
-    const RowShape& shape = shapes[r];
-    if ((shape.Entries > 0) != (shape.Chunks > 0) ||
-      (shape.Entries > 0 && (shape.LastChunk <= r || shape.LastColumn >= n ||
-                              shape.LastColumn < shape.LastChunk || shape.Chunks > shape.Entries)))
+  const std::size_t storageBlocks = (n + StorageRows - 1) / StorageRows;
+  this->Blocks.assign(storageBlocks, RowBlock());
+  std::atomic<bool> bad{ false };
+  ctx.For(0, storageBlocks, 1,
+    [&](std::size_t b0, std::size_t b1)
     {
-      throw std::invalid_argument("rv::SparseSymmetricMatrix::Allocate: row outside the upper triangle");
-    }
-    this->ChunkStart[r + 1] = this->ChunkStart[r] + shape.Chunks;
-    this->Entries += shape.Entries;
+      // Reused across this range's blocks, then copied to exact size (no growth slack is kept).
+      std::vector<std::int16_t> values;
+      std::vector<std::uint32_t> columns;
+      for (std::size_t sb = b0; sb < b1; ++sb)
+      {
+        RowBlock& block = this->Blocks[sb];
+        const std::size_t r0 = sb * StorageRows, r1 = std::min(n, r0 + StorageRows);
+        block.ChunkStart.assign(r1 - r0 + 1, 0);
+        RowWriter w;
+        w.Values = &values;
+        w.Columns = &columns;
+        w.ChunkStart = block.ChunkStart.data();
+        w.Origin = r0;
+        w.Next = r0;
+        w.End = r1;
+        w.Rows = n;
+        w.Scale = QuantizationLevels / maxMagnitude;
+        fill(r0, r1, w);
+        if (w.Bad || w.Next != r1 || w.Chunks >= (std::size_t(1) << 32))
+        {
+          bad = true;
+          continue;
+        }
+        block.ChunkStart[r1 - r0] = static_cast<std::uint32_t>(w.Chunks);
+        std::size_t end = r1; // the furthest its chunks reach (at most the last row)
+        for (std::size_t q = 0; q < w.Chunks; ++q)
+        {
+          end = std::max(end, std::min(n, r0 + columns[q] + ChunkColumns));
+        }
+        block.Entries = w.Entries;
+        block.Values.assign(values.begin(), values.begin() + ChunkColumns * w.Chunks);
+        block.ChunkColumn.assign(columns.begin(), columns.begin() + w.Chunks);
+        block.End = end;
+      }
+    });
+  if (bad)
+  {
+    *this = SparseSymmetricMatrix();
+    throw std::invalid_argument(
+      "rv::SparseSymmetricMatrix::Assemble: a row's columns are not ascending within (row, n)");
+  }
+  this->Entries = 0;
+  for (const RowBlock& block : this->Blocks)
+  {
+    this->Entries += block.Entries;
   }
   this->Diagonal.assign(n, 0.0);
-  this->BlockRows = 16384;
+  // Product blocks: whole storage blocks, 16,384 rows, doubled until the windows total at most 4 n.
+  this->BlockRows = 8 * StorageRows;
   std::size_t total = 0;
   while (true)
   {
@@ -183,12 +245,9 @@ void SparseSymmetricMatrix::Allocate(const std::vector<RowShape>& shapes, double
     {
       const std::size_t r0 = b * this->BlockRows, r1 = std::min(n, r0 + this->BlockRows);
       std::size_t end = r1;
-      for (std::size_t r = r0; r < r1; ++r)
+      for (std::size_t sb = r0 / StorageRows; sb * StorageRows < r1; ++sb)
       {
-        if (shapes[r].Chunks > 0)
-        {
-          end = std::max(end, std::min(n, shapes[r].LastChunk + RowShaper::ChunkColumns));
-        }
+        end = std::max(end, this->Blocks[sb].End);
       }
       this->WindowEnd[b] = end;
       total += end - r0;
@@ -205,8 +264,6 @@ void SparseSymmetricMatrix::Allocate(const std::vector<RowShape>& shapes, double
   {
     this->WindowOffset[b + 1] = this->WindowOffset[b] + (this->WindowEnd[b] - b * this->BlockRows);
   }
-  this->Values.resize(RowShaper::ChunkColumns * this->ChunkStart[n]);
-  this->ChunkColumn.resize(this->ChunkStart[n]);
   this->CoverStart.assign(blocks + 1, 0);
   this->Cover.clear();
   for (std::size_t c = 0; c < blocks; ++c)
@@ -223,18 +280,6 @@ void SparseSymmetricMatrix::Allocate(const std::vector<RowShape>& shapes, double
   this->Scratch.assign(total, 0.0);
 }
 
-SparseSymmetricMatrix::RowWriter SparseSymmetricMatrix::GetRowWriter(std::size_t r) const
-{
-  RowWriter w;
-  // The writer writes through its pointers: the entries are the matrix's, the view is const.
-  auto* self = const_cast<SparseSymmetricMatrix*>(this);
-  w.Value = self->Values.data() + RowShaper::ChunkColumns * this->ChunkStart[r];
-  w.ChunkColumn = self->ChunkColumn.data() + this->ChunkStart[r];
-  w.Origin = (r / this->BlockRows) * this->BlockRows;
-  w.Scale = QuantizationLevels / this->MaximumMagnitude;
-  return w;
-}
-
 double SparseSymmetricMatrix::StoredValue(double a) const
 {
   return Quantize(a * (QuantizationLevels / this->MaximumMagnitude)) *
@@ -245,12 +290,11 @@ void SparseSymmetricMatrix::Multiply(const ExecutionContext& ctx, const double* 
 {
   if (this->BlockRows == 0)
   {
-    throw std::logic_error("rv::SparseSymmetricMatrix::Multiply before Allocate");
+    throw std::logic_error("rv::SparseSymmetricMatrix::Multiply before Assemble");
   }
   const std::size_t n = this->GetNumberOfRows();
   const std::size_t blocks = this->WindowEnd.size();
-  const RowsView view{ this->ChunkStart.data(), this->Values.data(), this->ChunkColumn.data(),
-    this->Diagonal.data(), this->MaximumMagnitude / QuantizationLevels };
+  const double step = this->MaximumMagnitude / QuantizationLevels;
   // Per block: y_i = D_ii x_i + sum_j U_ij x_j for its rows, and its window w_j = sum_i U_ij x_i.
   ctx.For(0, blocks, 1,
     [&](std::size_t b0, std::size_t b1)
@@ -260,7 +304,14 @@ void SparseSymmetricMatrix::Multiply(const ExecutionContext& ctx, const double* 
         const std::size_t r0 = b * this->BlockRows, r1 = std::min(n, r0 + this->BlockRows);
         double* w = this->Scratch.data() + this->WindowOffset[b]; // w[j - r0], j in [r0, WindowEnd)
         std::fill(w, w + (this->WindowEnd[b] - r0), 0.0);
-        MultiplyRows(view, r0, r1, n - r0, x, w, y);
+        for (std::size_t sb = r0 / StorageRows; sb * StorageRows < r1; ++sb)
+        {
+          const RowBlock& block = this->Blocks[sb];
+          const std::size_t s0 = sb * StorageRows, s1 = std::min(n, s0 + StorageRows);
+          const RowsView view{ block.ChunkStart.data(), block.Values.data(), block.ChunkColumn.data(),
+            this->Diagonal.data(), step };
+          MultiplyRows(view, s0, s1, n - s0, x, w + (s0 - r0), y);
+        }
       }
     });
   // Then y_j += the windows holding j, in block order.

@@ -9,77 +9,29 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace rv
 {
 
 /**
- * The shape of one row of a SparseSymmetricMatrix: its entries (columns ascending) in chunks of
- * eight consecutive columns. A column falls in the open chunk when it lies within its eight columns,
- * else it opens a chunk at itself; the chunk's columns without an entry hold stored zeros. Both
- * assembly passes feed a row's columns through a RowShaper, so the counting pass and the RowWriter
- * agree on the layout by construction.
- */
-struct RowShape
-{
-  std::uint32_t Entries = 0;  ///< columns added
-  std::uint32_t Chunks = 0;
-  std::size_t LastChunk = 0;  ///< first column of the last chunk (valid when Chunks > 0)
-  std::size_t LastColumn = 0; ///< largest column added (valid when Entries > 0)
-
-  bool operator==(const RowShape& o) const
-  {
-    return Entries == o.Entries && Chunks == o.Chunks && LastChunk == o.LastChunk &&
-      LastColumn == o.LastColumn;
-  }
-  bool operator!=(const RowShape& o) const { return !(*this == o); }
-};
-
-/// Builds a RowShape from a row's ascending columns (the one rule both passes apply).
-class RowShaper
-{
-public:
-  static constexpr std::size_t ChunkColumns = 8;
-  static constexpr std::size_t OpensChunk = ~std::size_t(0);
-
-  /// Adds the next column (greater than the previous one); returns its position in the open chunk,
-  /// or OpensChunk if it opens a new one (at position 0).
-  std::size_t Add(std::size_t column)
-  {
-    ++this->Shape.Entries;
-    this->Shape.LastColumn = column;
-    if (this->Shape.Chunks > 0 && column - this->Shape.LastChunk < ChunkColumns)
-    {
-      return column - this->Shape.LastChunk;
-    }
-    ++this->Shape.Chunks;
-    this->Shape.LastChunk = column;
-    return OpensChunk;
-  }
-
-  const RowShape& GetShape() const { return this->Shape; }
-
-private:
-  RowShape Shape;
-};
-
-/**
  * A symmetric matrix stored as its strict upper triangle plus its diagonal: half the entries of full
  * storage, so half the memory and half the memory traffic of a product, which is what a CG
  * iteration costs.
  *
- * Rows as chunks of eight consecutive columns (RowShape): a chunk is its first column (a 32-bit offset
- * from its row block's first row) and eight 16-bit values, 20 bytes, so a product reads x and writes
- * the transposed part's window eight columns at a time with one loop per row (the previous format,
- * one indexed entry at a time, took ~3.5 cycles per entry; variable-length runs instead of chunks
- * mispredicted a branch per run and were no faster). Kernel matrices of a spatially sorted fit level
- * have their entries in contiguous stretches of the centre order: the 5e5-vertex benchmark's finest
- * level holds 78.5 entries per upper row in 15.0 chunks (301 bytes instead of 314 at 4 bytes per
- * entry); one product there took 0.0267 s instead of 0.0424 s on one thread and 0.0122 s instead of
- * 0.0209 s on two (throwaway timers in the CG loop); 2e6 vertices, 2 threads: 0.050 s per finest-level
- * product instead of 0.095-0.11 s.
- * - values as 16-bit fixed point: a_ij in [-M, M] (M = the bound given to Allocate) is stored as
+ * Rows as chunks of eight consecutive columns: a column falls in the row's open chunk when it lies
+ * within its eight columns, else it opens a chunk at itself; the chunk's columns without an entry hold
+ * stored zeros. A chunk is its first column (a 32-bit offset from its row block's first row) and eight
+ * 16-bit values, 20 bytes, so a product reads x and writes the transposed part's window eight columns
+ * at a time with one loop per row (the previous format, one indexed entry at a time, took ~3.5 cycles
+ * per entry; variable-length runs instead of chunks mispredicted a branch per run and were no faster).
+ * Kernel matrices of a spatially sorted fit level have their entries in contiguous stretches of the
+ * centre order: the 5e5-vertex benchmark's finest level holds 78.5 entries per upper row in 15.0
+ * chunks (301 bytes instead of 314 at 4 bytes per entry); one product there took 0.0267 s instead of
+ * 0.0424 s on one thread and 0.0122 s instead of 0.0209 s on two (throwaway timers in the CG loop);
+ * 2e6 vertices, 2 threads: 0.050 s per finest-level product instead of 0.095-0.11 s.
+ * - values as 16-bit fixed point: a_ij in [-M, M] (M = the bound given to Assemble) is stored as
  *   q = round(32767 a_ij / M), clamped to [-32767, 32767] (Quantize), so the rounding is at most M / 65534
  *   (7.6e-6 of a kernel matrix's largest possible entry phi(0) = 1). Measured on the fits of the test
  *   suite (sphere, ellipsoid, Fig. 5 surface at 2e4 and 1e5 vertices, the noisy 2e4 mesh): every
@@ -98,14 +50,18 @@ private:
  * 5e5-vertex benchmark fit: windows of 1.58 n in all for the finest level, 1.0-1.3 n for the
  * coarser ones).
  *
- * Construction, in two passes over the rows (rows may be filled concurrently, each by one thread):
+ * Construction in one pass over the rows, in blocks of StorageRows rows filled concurrently (each
+ * block by one thread, its rows in order, into a reused buffer copied to exact size):
  * @code
- *   RowShaper s; for (j : row r's columns, ascending) s.Add(j); shapes[r] = s.GetShape();
- *   A.Allocate(shapes, M);             // every row's shape; |values| <= M
- *   A.Diagonal[r] = ...;               // sized (zeros) by Allocate
- *   SparseSymmetricMatrix::RowWriter w = A.GetRowWriter(r);
- *   w.Add(j, a_rj);                    // the same columns in the same order
+ *   A.Assemble(ctx, n, M, [&](std::size_t r0, std::size_t r1, SparseSymmetricMatrix::RowWriter& w) {
+ *     for (std::size_t r = r0; r < r1; ++r) {
+ *       w.BeginRow(r);
+ *       w.Add(j, a_rj); ... }});       // row r's strict-upper entries, columns ascending, |a| <= M
+ *   A.Diagonal[r] = ...;               // sized (zeros) by Assemble
  * @endcode
+ * (The previous two-pass construction, a counting pass before the fill: the 2e6-vertex benchmark's
+ * three finest assemblies took 4.65 and 4.75 s on 2 threads, against 4.09 and 3.84 s in one pass,
+ * interleaved runs.)
  */
 class SparseSymmetricMatrix
 {
@@ -131,45 +87,86 @@ public:
    */
   static double ZeroCodeBound(double maxMagnitude) { return 0.49 * maxMagnitude / QuantizationLevels; }
 
-  /// Writes one row in the compact form: a plain view (cheap to copy). Add the columns given to
-  /// the row's RowShaper, in the same order.
-  struct RowWriter
+  /// Rows per storage block (the unit of filling; product blocks are whole numbers of them).
+  static constexpr std::size_t StorageRows = 2048;
+  static constexpr std::size_t ChunkColumns = 8;
+
+  /// Appends a storage block's rows (see Assemble): BeginRow for each row in order, then its
+  /// entries with columns strictly ascending, after the row, below n.
+  class RowWriter
   {
-    std::int16_t* Value = nullptr;       ///< the row's chunks' values, eight per chunk
-    std::uint32_t* ChunkColumn = nullptr; ///< their first columns - Origin
-    std::size_t Origin = 0;              ///< the block's first row
-    double Scale = 0.0;                  ///< QuantizationLevels / M
-    RowShaper Shaper;
-    std::int16_t* Chunk = nullptr;       ///< the open chunk's values
+  public:
+    void BeginRow(std::size_t r)
+    {
+      this->Open = false;
+      if (r != this->Next || r >= this->End)
+      {
+        this->Bad = true;
+        this->Last = this->Rows; // and its entries are refused
+        return;
+      }
+      this->Next = r + 1;
+      this->Last = r;
+      this->ChunkStart[r - this->Origin] = static_cast<std::uint32_t>(this->Chunks);
+    }
 
     void Add(std::size_t column, double value)
     {
-      std::size_t t = this->Shaper.Add(column);
-      if (t == RowShaper::OpensChunk)
+      if (!(column > this->Last && column < this->Rows))
       {
-        this->Chunk = this->Value;
-        this->Value += RowShaper::ChunkColumns;
-        std::fill(this->Chunk, this->Value, std::int16_t(0));
-        *this->ChunkColumn++ = static_cast<std::uint32_t>(column - this->Origin);
-        t = 0;
+        this->Bad = true; // reported by Assemble, nothing written
+        return;
       }
-      this->Chunk[t] = Quantize(value * this->Scale);
+      this->Last = column;
+      ++this->Entries;
+      if (!this->Open || column - this->Chunk >= ChunkColumns)
+      {
+        if (this->Chunks == this->Columns->size())
+        {
+          this->Grow();
+        }
+        this->Open = true;
+        this->Chunk = column;
+        (*this->Columns)[this->Chunks] = static_cast<std::uint32_t>(column - this->Origin);
+        this->Current = this->Values->data() + ChunkColumns * this->Chunks++;
+        std::fill(this->Current, this->Current + ChunkColumns, std::int16_t(0));
+      }
+      this->Current[column - this->Chunk] = Quantize(value * this->Scale);
     }
+
+  private:
+    friend class SparseSymmetricMatrix;
+    void Grow();
+    std::vector<std::int16_t>* Values = nullptr; ///< the filling thread's buffers
+    std::vector<std::uint32_t>* Columns = nullptr;
+    std::uint32_t* ChunkStart = nullptr; ///< the block's
+    std::size_t Chunks = 0;
+    std::int16_t* Current = nullptr;     ///< the open chunk's values
+    std::size_t Origin = 0;              ///< the storage block's first row
+    std::size_t Next = 0;                ///< the row BeginRow expects
+    std::size_t End = 0;                 ///< one past the block's last row
+    std::size_t Rows = 0;
+    double Scale = 0.0;                  ///< QuantizationLevels / M
+    std::size_t Last = ~std::size_t(0);  ///< the row, then the last column added (none before BeginRow)
+    std::size_t Chunk = 0;               ///< first column of the open chunk
+    bool Open = false;
+    bool Bad = false;
+    std::size_t Entries = 0;
   };
 
-  /// A_jj (also the Jacobi preconditioner); Allocate sizes it to the rows, zero-filled.
+  /// A_jj (also the Jacobi preconditioner); Assemble sizes it to the rows, zero-filled.
   std::vector<double> Diagonal;
 
   /**
-   * Sets the structure of an n x n matrix, n = shapes.size() < 2^32: row r's shape (from a RowShaper
-   * fed its strict-upper columns, all in (r, n)), values within [-maxMagnitude, maxMagnitude]
-   * (maxMagnitude > 0). Allocates the rows (uninitialised: every row must then be written
-   * completely, as its shape says) and the product's blocks and windows.
+   * Builds an n x n matrix (n < 2^32) whose off-diagonal values lie in [-maxMagnitude, maxMagnitude]
+   * (maxMagnitude > 0): fill(r0, r1, w) is called once per storage block [r0, r1), concurrently
+   * for different blocks, and writes each of its rows r in order: w.BeginRow(r), then w.Add(j, a_rj)
+   * for its strict-upper entries. Throws std::invalid_argument (after the pass) if a row is missing
+   * or out of order, or a column is out of order or outside (r, n). The diagonal is sized to n,
+   * zero-filled.
    */
-  void Allocate(const std::vector<RowShape>& shapes, double maxMagnitude);
-
-  /// The writer of row r (after Allocate).
-  RowWriter GetRowWriter(std::size_t r) const;
+  void Assemble(const ExecutionContext& ctx, std::size_t n, double maxMagnitude,
+    const std::function<void(std::size_t r0, std::size_t r1, RowWriter& w)>& fill);
 
   /// The value a is stored as (the fixed-point rounding above).
   double StoredValue(double a) const;
@@ -179,19 +176,26 @@ public:
   /// zeros filling their chunks.
   std::size_t GetNumberOfNonZeros() const { return this->Diagonal.size() + 2 * this->Entries; }
   /// Chunks of the strict upper triangle (eight stored values each).
-  std::size_t GetNumberOfChunks() const { return this->ChunkStart.empty() ? 0 : this->ChunkStart.back(); }
+  std::size_t GetNumberOfChunks() const;
   std::size_t GetMemorySize() const;
 
   /// y = A x. Uses the matrix's scratch windows: not for concurrent calls on one matrix.
   void Multiply(const ExecutionContext& ctx, const double* x, double* y) const;
 
 private:
-  std::vector<std::uint64_t> ChunkStart; ///< size rows + 1: row r's chunks
-  BigVector<std::int16_t> Values;        ///< eight per chunk
-  BigVector<std::uint32_t> ChunkColumn;  ///< per chunk: first column - its block's first row
+  /// StorageRows consecutive rows (fewer in the last block).
+  struct RowBlock
+  {
+    std::vector<std::uint32_t> ChunkStart; ///< per row of the block, and the total at the end
+    BigVector<std::int16_t> Values;        ///< eight per chunk
+    BigVector<std::uint32_t> ChunkColumn;  ///< per chunk: first column - the block's first row
+    std::size_t End = 0;                   ///< one past the last column its chunks cover (<= n)
+    std::size_t Entries = 0;
+  };
+  std::vector<RowBlock> Blocks;
   std::size_t Entries = 0;
   double MaximumMagnitude = 1.0;
-  std::size_t BlockRows = 0;              ///< 0 until Allocate()
+  std::size_t BlockRows = 0;              ///< rows per product block; 0 until Assemble()
   std::vector<std::size_t> WindowEnd;     ///< per block: one past the last column it reaches
   std::vector<std::size_t> WindowOffset;  ///< per block: its window's start in Scratch
   std::vector<std::size_t> CoverStart;    ///< per block c: Cover[CoverStart[c], CoverStart[c + 1])

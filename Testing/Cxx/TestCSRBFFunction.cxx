@@ -279,11 +279,7 @@ TEST_F(CSRBFFunctionTest, KernelRowsAreTheBruteForceEntriesWithTheValueSums)
             rv::AccumulateLevelRow(level, model->GradientScale, x, first, radius2, index, phi, sums);
           rv::AccumulateLevelValues(level, model->GradientScale, x, values);
           ASSERT_EQ(std::memcmp(&sums, &values, sizeof(rv::LevelSums)), 0); // the same value sums
-          // The structure pass finds the same centres in the same order, ascending (as the matrix
-          // rows need them).
-          std::vector<std::size_t> counted;
-          ASSERT_EQ(rv::CountLevelRow(level, x, first, radius2, counted), count);
-          ASSERT_TRUE(std::equal(index.begin(), index.begin() + count, counted.begin()));
+          // In ascending centre order, as the matrix rows need them.
           for (std::size_t e = 1; e < count; ++e)
             ASSERT_LT(index[e - 1], index[e]);
           // Brute force: every centre i >= first within the cut, each once, with psi(r / sigma).

@@ -13,20 +13,19 @@ namespace
 rv::SparseSymmetricMatrix Tridiagonal(std::size_t n, double shift)
 {
   rv::SparseSymmetricMatrix A;
-  std::vector<rv::RowShape> shapes(n);
-  for (std::size_t i = 0; i + 1 < n; ++i)
-  {
-    rv::RowShaper s;
-    s.Add(i + 1);
-    shapes[i] = s.GetShape();
-  }
-  A.Allocate(shapes, 1.0); // -1 is stored exactly (the bound itself)
+  // -1 is stored exactly (the bound itself)
+  A.Assemble(rv::ExecutionContext(), n, 1.0,
+    [n](std::size_t r0, std::size_t r1, rv::SparseSymmetricMatrix::RowWriter& w)
+    {
+      for (std::size_t i = r0; i < r1; ++i)
+      {
+        w.BeginRow(i);
+        if (i + 1 < n)
+          w.Add(i + 1, -1.0);
+      }
+    });
   for (std::size_t i = 0; i < n; ++i)
-  {
-    if (i + 1 < n)
-      A.GetRowWriter(i).Add(i + 1, -1.0);
     A.Diagonal[i] = 2.0 + shift;
-  }
   return A;
 }
 
@@ -100,20 +99,48 @@ TEST(SparseSolverTest, ReportsNonConvergenceAndAbort)
   EXPECT_FALSE(aborted.Converged);
 }
 
-TEST(SparseSolverTest, RowShaperPacksAscendingColumnsIntoChunksOfEight)
+TEST(SparseSolverTest, RowsArePackedIntoChunksOfEightColumns)
 {
-  rv::RowShaper s;
-  EXPECT_EQ(s.Add(10), rv::RowShaper::OpensChunk);
-  EXPECT_EQ(s.Add(11), 1u);
-  EXPECT_EQ(s.Add(17), 7u); // the chunk's last column
-  EXPECT_EQ(s.Add(18), rv::RowShaper::OpensChunk);
-  EXPECT_EQ(s.Add(40), rv::RowShaper::OpensChunk);
-  EXPECT_EQ(s.Add(41), 1u);
-  const rv::RowShape shape = s.GetShape();
-  EXPECT_EQ(shape.Entries, 6u);
-  EXPECT_EQ(shape.Chunks, 3u);
-  EXPECT_EQ(shape.LastChunk, 40u);
-  EXPECT_EQ(shape.LastColumn, 41u);
+  // Row 0: columns 10, 11, 17 share a chunk (17 is its last column), 18 opens one, 40 and 41 a third.
+  rv::SparseSymmetricMatrix A;
+  A.Assemble(rv::ExecutionContext(), 50, 1.0,
+    [](std::size_t r0, std::size_t r1, rv::SparseSymmetricMatrix::RowWriter& w)
+    {
+      for (std::size_t r = r0; r < r1; ++r)
+      {
+        w.BeginRow(r);
+        if (r == 0)
+          for (std::size_t j : { 10, 11, 17, 18, 40, 41 })
+            w.Add(j, 0.5);
+      }
+    });
+  EXPECT_EQ(A.GetNumberOfChunks(), 3u);
+  EXPECT_EQ(A.GetNumberOfNonZeros(), 50u + 12u);
+  // Columns out of order, on or before the diagonal, or past the last row are refused, and so are
+  // rows skipped or begun twice.
+  for (const int bad : { 0, 3, 50, -1, -2 })
+  {
+    rv::SparseSymmetricMatrix B;
+    EXPECT_THROW(B.Assemble(rv::ExecutionContext(), 50, 1.0,
+                   [bad](std::size_t r0, std::size_t r1, rv::SparseSymmetricMatrix::RowWriter& w)
+                   {
+                     for (std::size_t r = r0; r < r1; ++r)
+                     {
+                       if (bad == -1 && r == 7)
+                         continue; // skipped
+                       w.BeginRow(r);
+                       if (bad == -2 && r == 7)
+                         w.BeginRow(r); // twice
+                       if (r == 3 && bad >= 0)
+                       {
+                         w.Add(5, 1.0);
+                         w.Add(bad == 3 ? 4 : static_cast<std::size_t>(bad), 1.0);
+                       }
+                     }
+                   }),
+      std::invalid_argument)
+      << bad;
+  }
 }
 
 TEST(SparseSolverTest, HalfStorageProductMatchesTheFullMatrixForAnyThreadCount)
@@ -129,7 +156,7 @@ TEST(SparseSolverTest, HalfStorageProductMatchesTheFullMatrixForAnyThreadCount)
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::uniform_int_distribution<std::size_t> farReach(1, 20000), nearReach(1, 60), count(0, 12);
   std::vector<std::vector<std::pair<std::size_t, double>>> upper(n);
-  std::vector<rv::RowShape> shapes(n);
+  std::vector<double> diagonal(n);
   std::size_t entries = 0;
   for (std::size_t i = 0; i < n; ++i)
   {
@@ -143,24 +170,23 @@ TEST(SparseSolverTest, HalfStorageProductMatchesTheFullMatrixForAnyThreadCount)
     }
     std::sort(columns.begin(), columns.end());
     columns.erase(std::unique(columns.begin(), columns.end()), columns.end());
-    rv::RowShaper shaper;
     for (std::size_t j : columns)
-    {
       upper[i].emplace_back(j, bound * u(rng));
-      shaper.Add(j);
-    }
-    shapes[i] = shaper.GetShape();
     entries += columns.size();
+    diagonal[i] = 3.0 + u(rng);
   }
   rv::SparseSymmetricMatrix A;
-  A.Allocate(shapes, bound);
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    rv::SparseSymmetricMatrix::RowWriter w = A.GetRowWriter(i);
-    for (const auto& [j, v] : upper[i])
-      w.Add(j, v);
-    A.Diagonal[i] = 3.0 + u(rng);
-  }
+  A.Assemble(Threaded(3), n, bound,
+    [&](std::size_t r0, std::size_t r1, rv::SparseSymmetricMatrix::RowWriter& w)
+    {
+      for (std::size_t i = r0; i < r1; ++i)
+      {
+        w.BeginRow(i);
+        for (const auto& [j, v] : upper[i])
+          w.Add(j, v);
+      }
+    });
+  A.Diagonal = diagonal;
   EXPECT_EQ(A.GetNumberOfNonZeros(), n + 2 * entries);
   EXPECT_LT(A.GetNumberOfChunks(), entries * 3 / 4); // clustered rows share chunks
   std::vector<double> x(n), expected(n, 0.0);
@@ -201,15 +227,12 @@ TEST(SparseSolverTest, HalfStorageProductMatchesTheFullMatrixForAnyThreadCount)
     ASSERT_EQ(y1[i], y3[i]) << i;
     ASSERT_EQ(y1[i], yp[i]) << i;
   }
-  // A product before Allocate is refused, and so is a shape outside the strict upper triangle.
+  // A product before Assemble is refused, and so is a bound that is not positive.
   rv::SparseSymmetricMatrix unfinished;
   unfinished.Diagonal = { 1.0 };
   double one = 1.0, out = 0.0;
   EXPECT_THROW(unfinished.Multiply(rv::ExecutionContext(), &one, &out), std::logic_error);
-  rv::RowShaper diagonal, beyond;
-  diagonal.Add(0);
-  beyond.Add(2);
-  EXPECT_THROW(unfinished.Allocate({ diagonal.GetShape(), rv::RowShape() }, 1.0), std::invalid_argument);
-  EXPECT_THROW(unfinished.Allocate({ beyond.GetShape(), rv::RowShape() }, 1.0), std::invalid_argument);
-  EXPECT_THROW(unfinished.Allocate({ rv::RowShape() }, 0.0), std::invalid_argument);
+  EXPECT_THROW(unfinished.Assemble(rv::ExecutionContext(), 1, 0.0,
+                 [](std::size_t, std::size_t, rv::SparseSymmetricMatrix::RowWriter&) {}),
+    std::invalid_argument);
 }
