@@ -2,6 +2,7 @@
 #ifndef rvExecution_h
 #define rvExecution_h
 
+#include <array>
 #include <cstddef>
 #include <functional>
 #include <vector>
@@ -55,35 +56,52 @@ struct ExecutionContext
 };
 
 /**
- * Sum of term(i) for i in [0, n), computed in fixed blocks of `block` terms (each block summed in order,
- * then the block sums in order), so the result is bitwise identical whatever the thread count. term is
- * called exactly once per i, so it may also update element i of arrays (a fused pass).
+ * The N sums of term(i)[0..N-1] for i in [0, n), term returning std::array<double, N>, computed in
+ * fixed blocks of `block` terms (each block summed in order, then the block sums in order), so the
+ * results are bitwise identical whatever the thread count. term is called exactly once per i, so it
+ * may also update element i of arrays (a fused pass).
  */
-template <typename Term>
-double DeterministicSum(const ExecutionContext& ctx, std::size_t n, Term term, std::size_t block = 2048)
+template <std::size_t N, typename Term>
+std::array<double, N> DeterministicSums(
+  const ExecutionContext& ctx, std::size_t n, Term term, std::size_t block = 2048)
 {
   const std::size_t numBlocks = (n + block - 1) / block;
-  std::vector<double> partial(numBlocks, 0.0);
+  std::vector<std::array<double, N>> partial(numBlocks);
   ctx.For(0, numBlocks, 1,
     [&](std::size_t b0, std::size_t b1)
     {
       for (std::size_t b = b0; b < b1; ++b)
       {
-        double s = 0.0;
+        std::array<double, N> s{};
         const std::size_t end = (b + 1) * block < n ? (b + 1) * block : n;
         for (std::size_t i = b * block; i < end; ++i)
         {
-          s += term(i);
+          const std::array<double, N> t = term(i);
+          for (std::size_t k = 0; k < N; ++k)
+          {
+            s[k] += t[k];
+          }
         }
         partial[b] = s;
       }
     });
-  double total = 0.0;
-  for (double p : partial)
+  std::array<double, N> total{};
+  for (const std::array<double, N>& p : partial)
   {
-    total += p;
+    for (std::size_t k = 0; k < N; ++k)
+    {
+      total[k] += p[k];
+    }
   }
   return total;
+}
+
+/// DeterministicSums of one term (term returns a double).
+template <typename Term>
+double DeterministicSum(const ExecutionContext& ctx, std::size_t n, Term term, std::size_t block = 2048)
+{
+  return DeterministicSums<1>(
+    ctx, n, [&term](std::size_t i) { return std::array<double, 1>{ term(i) }; }, block)[0];
 }
 
 } // namespace rv

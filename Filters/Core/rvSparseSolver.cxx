@@ -348,19 +348,18 @@ ConjugateGradientReport SolveJacobiPCG(const ExecutionContext& ctx, const Sparse
     report.Converged = true;
     return report;
   }
-  std::vector<double> r(b), z(n), p(n), q(n);
-  // z = D^-1 r (Jacobi) with r.z in one pass, here and after every step.
-  auto precondition = [&]()
-  {
-    return DeterministicSum(ctx, n,
-      [&](std::size_t i)
+  std::vector<double> r(b), p(n), q(n);
+  // Jacobi: z = D^-1 r is not stored; r.z comes with |r|^2 from the pass that updates r, and the
+  // direction update recomputes z_i = r_i / D_i (the same bits as a stored z).
+  double rz = DeterministicSum(ctx, n, [&](std::size_t i) { return r[i] * (r[i] / A.Diagonal[i]); });
+  ctx.For(0, n, RowGrain,
+    [&](std::size_t i0, std::size_t i1)
+    {
+      for (std::size_t i = i0; i < i1; ++i)
       {
-        z[i] = r[i] / A.Diagonal[i];
-        return r[i] * z[i];
-      });
-  };
-  double rz = precondition();
-  p = z;
+        p[i] = r[i] / A.Diagonal[i];
+      }
+    });
   double rNorm = bNorm;
   double reported = 0.0;
   for (int it = 0; it < maxIterations; ++it)
@@ -377,16 +376,16 @@ ConjugateGradientReport SolveJacobiPCG(const ExecutionContext& ctx, const Sparse
       break; // breakdown: A is not positive definite on p (cannot happen for Phi + rho I, rho > 0)
     }
     const double alpha = rz / pq;
-    // The updates fused with the reductions that read them (one pass instead of two; the same bits:
-    // DeterministicSum calls the term once per index, in fixed blocks).
+    // The updates fused with the reductions that read them: one pass for x, r, |r|^2 and r.z.
     report.Iterations = it + 1;
-    rNorm = std::sqrt(DeterministicSum(ctx, n,
+    const std::array<double, 2> sums = DeterministicSums<2>(ctx, n,
       [&](std::size_t i)
       {
         x[i] += alpha * p[i];
         r[i] -= alpha * q[i];
-        return r[i] * r[i];
-      }));
+        return std::array<double, 2>{ r[i] * r[i], r[i] * (r[i] / A.Diagonal[i]) };
+      });
+    rNorm = std::sqrt(sums[0]);
     if (rNorm <= tolerance * bNorm)
     {
       report.Converged = true;
@@ -402,7 +401,7 @@ ConjugateGradientReport SolveJacobiPCG(const ExecutionContext& ctx, const Sparse
         ctx.ReportProgress(fraction);
       }
     }
-    const double rzNew = precondition();
+    const double rzNew = sums[1];
     const double beta = rzNew / rz;
     rz = rzNew;
     ctx.For(0, n, RowGrain,
@@ -410,7 +409,7 @@ ConjugateGradientReport SolveJacobiPCG(const ExecutionContext& ctx, const Sparse
       {
         for (std::size_t i = i0; i < i1; ++i)
         {
-          p[i] = z[i] + beta * p[i];
+          p[i] = r[i] / A.Diagonal[i] + beta * p[i];
         }
       });
   }
