@@ -219,7 +219,10 @@ int main(int argc, char** argv)
     vtkNew<vtkXMLPolyDataWriter> writer;
     writer->SetFileName(writeMesh.c_str());
     writer->SetInputData(mesh);
+    // Raw appended data, as ParaView writes .vtp files (vtkXMLWriter's default encodes it in base64,
+    // which made reading the 2e6-vertex mesh 2-2.7 s of base64 decoding, one thread).
     writer->SetDataModeToAppended();
+    writer->EncodeAppendedDataOff();
     writer->SetCompressorTypeToNone();
     if (!writer->Write())
       return 2;

@@ -267,8 +267,11 @@ bool WritePolyData(vtkPolyData* data, const std::string& file)
   vtkNew<vtkXMLPolyDataWriter> writer;
   writer->SetInputData(data);
   writer->SetFileName(file.c_str());
+  // Raw appended data (no base64, as ParaView writes .vtp) compressed with LZ4: at 2e6 vertices the
+  // 24 MB of lines took ~1 s to write with base64 and zlib, one thread.
   writer->SetDataModeToAppended();
-  writer->SetCompressorTypeToZLib();
+  writer->EncodeAppendedDataOff();
+  writer->SetCompressorTypeToLZ4();
   return writer->Write() == 1;
 }
 
