@@ -20,6 +20,44 @@
 namespace vtkRidgeValleyMesh
 {
 
+namespace
+{
+/**
+ * The polygons read straight from the cell array's offsets and connectivity when every one is a
+ * triangle (the usual mesh): the same triangles, degenerate ones skipped and counted, as the cell
+ * iterator below gives, without its per-cell calls (4e6 triangles: ~0.25 s serial in the fitter and
+ * again in the extractor). Returns false, with nothing changed, if some polygon is not a triangle.
+ */
+template <typename ArrayT>
+bool ReadAllTriangles(ArrayT* offsets, ArrayT* connectivity, vtkIdType cells,
+  std::vector<std::int64_t>& tris, TriangleStatistics& stats)
+{
+  const auto* off = offsets->GetPointer(0);
+  const auto* conn = connectivity->GetPointer(0);
+  for (vtkIdType c = 0; c <= cells; ++c)
+  {
+    if (off[c] != 3 * c)
+    {
+      return false;
+    }
+  }
+  tris.resize(3 * static_cast<std::size_t>(cells));
+  std::size_t kept = 0;
+  for (vtkIdType c = 0; c < cells; ++c)
+  {
+    const std::int64_t a = conn[3 * c], b = conn[3 * c + 1], d = conn[3 * c + 2];
+    tris[kept] = a;
+    tris[kept + 1] = b;
+    tris[kept + 2] = d;
+    kept += (a == b || b == d || a == d) ? 0 : 3;
+  }
+  tris.resize(kept);
+  stats.Triangles = static_cast<vtkIdType>(kept / 3);
+  stats.Degenerate = cells - stats.Triangles;
+  return true;
+}
+} // namespace
+
 std::vector<std::int64_t> ExtractTriangles(vtkPolyData* mesh, TriangleStatistics* stats)
 {
   TriangleStatistics local;
@@ -36,7 +74,15 @@ std::vector<std::int64_t> ExtractTriangles(vtkPolyData* mesh, TriangleStatistics
     tris.push_back(c);
     return true;
   };
-  if (vtkCellArray* polys = mesh->GetPolys())
+  vtkCellArray* polys = mesh->GetPolys();
+  const vtkIdType numPolys = polys ? polys->GetNumberOfCells() : 0;
+  const bool direct = numPolys > 0 &&
+    (polys->IsStorage64Bit()
+        ? ReadAllTriangles(polys->GetOffsetsArray64(), polys->GetConnectivityArray64(), numPolys,
+            tris, local)
+        : ReadAllTriangles(polys->GetOffsetsArray32(), polys->GetConnectivityArray32(), numPolys,
+            tris, local));
+  if (polys && !direct)
   {
     tris.reserve(3 * static_cast<std::size_t>(polys->GetNumberOfCells()));
     auto it = vtk::TakeSmartPointer(polys->NewIterator());
