@@ -7,6 +7,7 @@
 #include "vtkRidgeValleyAccuracy.h"
 #include "vtkRidgeValleyArrayNames.h"
 #include "vtkRidgeValleyLines.h"
+#include "vtkRidgeValleyMesh.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -269,6 +270,48 @@ TEST_F(RobustnessTest, DuplicateTrianglesNonManifoldFinsAndSeveralComponents)
     out->GetPoint(i, p);
     pts->GetPoint(tip, t);
     EXPECT_GT(std::sqrt(vtkMath::Distance2BetweenPoints(p, t)), 0.1);
+  }
+}
+
+TEST(TriangleExtractionTest, AllTriangleArraysGiveWhatTheCellIteratorGives)
+{
+  // All triangles (read from the arrays directly, 64- and 32-bit storage), one of them degenerate,
+  // against the same cells with a quad appended (the cell iterator's path): the same triangles first.
+  for (const bool storage64 : { true, false })
+  {
+    vtkNew<vtkCellArray> triangles, mixed;
+    if (storage64)
+    {
+      triangles->Use64BitStorage();
+      mixed->Use64BitStorage();
+    }
+    else
+    {
+      triangles->Use32BitStorage();
+      mixed->Use32BitStorage();
+    }
+    const vtkIdType cells[4][3] = { { 0, 1, 2 }, { 2, 1, 3 }, { 3, 3, 4 }, { 4, 2, 3 } };
+    for (const auto& c : cells)
+    {
+      triangles->InsertNextCell(3, c);
+      mixed->InsertNextCell(3, c);
+    }
+    const vtkIdType quad[4] = { 0, 2, 4, 5 };
+    mixed->InsertNextCell(4, quad);
+    vtkNew<vtkPolyData> a, b;
+    a->SetPolys(triangles);
+    b->SetPolys(mixed);
+    vtkRidgeValleyMesh::TriangleStatistics sa, sb;
+    const std::vector<std::int64_t> ta = vtkRidgeValleyMesh::ExtractTriangles(a, &sa);
+    const std::vector<std::int64_t> tb = vtkRidgeValleyMesh::ExtractTriangles(b, &sb);
+    EXPECT_EQ(ta, (std::vector<std::int64_t>{ 0, 1, 2, 2, 1, 3, 4, 2, 3 }));
+    ASSERT_EQ(tb.size(), ta.size() + 6);
+    EXPECT_TRUE(std::equal(ta.begin(), ta.end(), tb.begin()));
+    EXPECT_EQ(sa.Triangles, 3);
+    EXPECT_EQ(sa.Degenerate, 1);
+    EXPECT_EQ(sb.Triangles, 3);
+    EXPECT_EQ(sb.Degenerate, 1);
+    EXPECT_EQ(sb.Triangulated, 2);
   }
 }
 
