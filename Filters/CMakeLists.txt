@@ -64,8 +64,8 @@ vtk_module_link(RidgeValley::Filters PRIVATE Eigen3::Eigen)
 # so every clone and every derivative order rounds alike. -fno-math-errno lets sqrt vectorise (its
 # arguments are sums of squares; errno is never read).
 set_source_files_properties(Core/rvLevelSums.cxx PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno")
-# The assembly's counting pass for subsets tests distances in rvCSRBFFit.cxx and must round as the
-# kernel rows of rvLevelSums.cxx do (also when built with -march flags that have FMA).
+# The fit's own arithmetic (right-hand sides, piece selection) without contraction too, so that it
+# rounds alike under any -march flags.
 set_source_files_properties(Core/rvCSRBFFit.cxx PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 # The matrix product's row kernel is cloned for several instruction sets too and must round alike.
 set_source_files_properties(Core/rvSparseSolver.cxx PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

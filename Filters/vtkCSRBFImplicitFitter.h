@@ -36,8 +36,9 @@
  * FitLevelIterations, FitLevelRelativeResidual, FitLevelConverged, FitLevelSeconds (assembly and
  * solve), FitLevelAssemblySeconds (of which matrix and right-hand side),
  * FitLevelSupportRadius (one tuple per level), and FitBoundingCube (origin, edge). The non-zeros are
- * those stored: kernel values below half a step of the matrix's 16-bit fixed point (r > 0.901 sigma)
- * are exact zeros and left out (rv::SparseSymmetricMatrix::ZeroCodeBound).
+ * the entries assembled: kernel values below half a step of the matrix's 16-bit fixed point
+ * (r > 0.901 sigma) are exact zeros and left out (rv::SparseSymmetricMatrix::ZeroCodeBound), and the
+ * zeros the matrix stores in its chunks' gaps are not counted.
  * GetImplicitFunction() returns the fitted function, rebuilt from this output after every update.
  *
  * Errors (empty output): no points; no normals and no triangles to estimate them; fewer than 4 usable
