@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 namespace rv
@@ -308,8 +309,17 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
     SparseSymmetricMatrix A;
     std::vector<double> rhs;
     const auto tAssemble = Clock::now();
-    AssembleLevel(ctx, model, k, params.Regularization, partitioned ? &rows : nullptr,
-      previousAtCenter.empty() ? nullptr : previousAtCenter.data(), A, rhs);
+    try
+    {
+      AssembleLevel(ctx, model, k, params.Regularization, partitioned ? &rows : nullptr,
+        previousAtCenter.empty() ? nullptr : previousAtCenter.data(), A, rhs);
+    }
+    catch (const std::exception& e)
+    {
+      // Rows come in ascending candidate order, so this is an internal error, reported, not thrown.
+      result.Error = "internal error assembling level " + std::to_string(k + 1) + ": " + e.what();
+      return result;
+    }
     previousAtCenter = std::vector<double>();
     report.AssemblySeconds = SecondsSince(tAssemble);
     report.NumberOfNonZeros = A.GetNumberOfNonZeros();

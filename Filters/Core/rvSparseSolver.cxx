@@ -225,7 +225,8 @@ void SparseSymmetricMatrix::Assemble(const ExecutionContext& ctx, std::size_t n,
   {
     *this = SparseSymmetricMatrix();
     throw std::invalid_argument(
-      "rv::SparseSymmetricMatrix::Assemble: a row's columns are not ascending within (row, n)");
+      "rv::SparseSymmetricMatrix::Assemble: a row missing or out of order, or its columns not "
+      "ascending within (row, n)");
   }
   this->Entries = 0;
   for (const RowBlock& block : this->Blocks)
