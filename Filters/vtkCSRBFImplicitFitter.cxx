@@ -392,6 +392,7 @@ int vtkCSRBFImplicitFitter::RequestData(
   rv::CSRBFFitParameters params;
   params.SupportFactor = this->SupportFactor;
   params.FinestSupportFactor = this->FinestSupportFactor;
+  params.RepresentativeFitRadius = this->RepresentativeFitRadius;
   params.Regularization = this->Regularization;
   params.MaximumLevel = this->MaximumLevel;
   params.SolverTolerance = this->SolverTolerance;
@@ -512,6 +513,7 @@ void vtkCSRBFImplicitFitter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumLevel: " << this->MaximumLevel << "\n";
   os << indent << "SupportFactor: " << this->SupportFactor << "\n";
   os << indent << "FinestSupportFactor: " << this->FinestSupportFactor << "\n";
+  os << indent << "RepresentativeFitRadius: " << this->RepresentativeFitRadius << "\n";
   os << indent << "Regularization: " << this->Regularization << "\n";
   os << indent << "SolverTolerance: " << this->SolverTolerance << "\n";
   os << indent << "MaximumIterations: " << this->MaximumIterations << "\n";

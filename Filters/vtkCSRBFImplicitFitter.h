@@ -120,6 +120,21 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Where the centres of the clustered levels sit (rvPointHierarchy.h, PointOctree::Cluster): on a
+   * weighted least-squares quadric of the input points within this many cell edges of the cell's
+   * centroid, with the quadric's normal (default 1.5, range 0..8); 0 places them on the input point
+   * nearest the centroid with the normalised normal sum. A cell with fewer than 12 points in reach
+   * keeps the nearest point. Measured on the Fig. 5 surface (TestRidgeAccuracy), 86,688 vertices:
+   * valley precision 0.959 with 0, 0.960 with 1, 1.000 with 1.5 and 2; with vertex noise of 0.1 % of
+   * the diagonal and NoiseAdaptive, T >= 1 ridge precision 0.92 -> 0.99 (README, Accuracy).
+   */
+  static constexpr double DefaultRepresentativeFitRadius = 1.5;
+  vtkSetClampMacro(RepresentativeFitRadius, double, 0.0, 8.0);
+  vtkGetMacro(RepresentativeFitRadius, double);
+  ///@}
+
+  ///@{
   /// rho of the regularised systems (Phi + rho I), relative to phi(0) = 1 (default 0.1, the paper's).
   vtkSetClampMacro(Regularization, double, 0.0, 100.0);
   vtkGetMacro(Regularization, double);
@@ -168,6 +183,7 @@ protected:
   int MaximumLevel = 16;
   double SupportFactor = 4.0;
   double FinestSupportFactor = 8.0;
+  double RepresentativeFitRadius = DefaultRepresentativeFitRadius;
   double Regularization = 0.1;
   double SolverTolerance = 1e-4;
   int MaximumIterations = 2000;

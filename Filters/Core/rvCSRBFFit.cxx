@@ -190,6 +190,8 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
   std::vector<OrientedPoints> levels(numLevels);
   std::vector<std::size_t> dropped(numLevels, 0);
   std::vector<std::vector<std::size_t>> representatives(numLevels); // input point of each centre
+  std::vector<std::vector<unsigned char>> fitted(numLevels); // centres placed on a local quadric
+  std::vector<ClusteredLevel> clustered(numLevels);
   const int numClustered = capped ? numLevels : numLevels - 1;
   ctx.For(0, static_cast<std::size_t>(numClustered) + 1, 1,
     [&](std::size_t t0, std::size_t t1)
@@ -203,10 +205,22 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
         }
         else
         {
-          levels[k] = tree.Cluster(points, normals, k + 1, &dropped[k], &representatives[k]);
+          clustered[k] = tree.Cluster(points, normals, k + 1);
         }
       }
     });
+  // The centres onto local quadrics: a pass per level over its centres, each through ctx.
+  ClusterOptions clusterOptions;
+  clusterOptions.FitRadius = params.RepresentativeFitRadius;
+  for (int k = 0; k < numClustered; ++k)
+  {
+    tree.PlaceOnQuadrics(k + 1, clusterOptions, clustered[k], ctx);
+    levels[k] = std::move(clustered[k].Centers);
+    representatives[k] = std::move(clustered[k].NearestPoint);
+    fitted[k] = std::move(clustered[k].Fitted);
+    dropped[k] = clustered[k].Dropped;
+    clustered[k] = ClusteredLevel();
+  }
   // Progress: each level's share is proportional to its number of centres (its cost).
   double totalWork = 0.0;
   for (int k = 0; k < numClustered; ++k)
@@ -296,14 +310,36 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
     std::vector<double> previousAtCenter;
     if (!partitioned && k > 0)
     {
+      // A centre on an input point takes that point's running sum; a centre placed on a local
+      // quadric is evaluated (levels 1..k-1 in the running sums' order, so the same bits as if it
+      // were an input point).
       previousAtCenter.resize(order.size());
-      for (std::size_t j = 0; j < order.size(); ++j)
-      {
-        previousAtCenter[j] = sumAtPoint[representatives[k][order[j]]];
-      }
+      const std::vector<unsigned char>& moved = fitted[k];
+      const double* centers = model.Levels[k].Centers.data();
+      ctx.For(0, order.size(), 256,
+        [&](std::size_t j0, std::size_t j1)
+        {
+          for (std::size_t j = j0; j < j1; ++j)
+          {
+            const std::size_t i = order[j];
+            if (moved.empty() || !moved[i])
+            {
+              previousAtCenter[j] = sumAtPoint[representatives[k][i]];
+              continue;
+            }
+            double sum = 0.0;
+            for (int l = 0; l < k; ++l)
+            {
+              sum += model.FitLevelValue(l, centers + 3 * j);
+            }
+            previousAtCenter[j] = sum;
+          }
+        });
     }
     representatives[k].clear();
     representatives[k].shrink_to_fit();
+    fitted[k].clear();
+    fitted[k].shrink_to_fit();
     report.SolvedCenters = partitioned ? rows.size() : report.NumberOfCenters;
 
     SparseSymmetricMatrix A;

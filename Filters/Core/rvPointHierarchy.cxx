@@ -2,6 +2,9 @@
 
 #include "rvCellGrid.h"
 
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -96,9 +99,231 @@ std::uint64_t Spread3(std::uint64_t v)
   v = (v | (v << 2)) & 0x1249249249249249ULL;
   return v;
 }
+
+/// The occupied cells of one depth: Morton key and point range [Begin[c], Begin[c + 1]) in sorted
+/// order, with an open-addressing table from key to cell.
+class LevelCells
+{
+public:
+  LevelCells(const std::vector<std::uint64_t>& codes, int shift)
+  {
+    for (std::size_t j = 0; j < codes.size(); ++j)
+    {
+      if (j == 0 || (codes[j] >> shift) != (codes[j - 1] >> shift))
+      {
+        this->Keys.push_back(codes[j] >> shift);
+        this->Begin.push_back(j);
+      }
+    }
+    this->Begin.push_back(codes.size());
+    std::size_t size = 16;
+    while (size < 2 * this->Keys.size())
+    {
+      size *= 2;
+    }
+    this->Mask = size - 1;
+    this->Table.assign(size, Empty);
+    for (std::size_t c = 0; c < this->Keys.size(); ++c)
+    {
+      std::size_t h = Hash(this->Keys[c]) & this->Mask;
+      while (this->Table[h] != Empty)
+      {
+        h = (h + 1) & this->Mask;
+      }
+      this->Table[h] = c;
+    }
+  }
+  std::size_t Size() const { return this->Keys.size(); }
+  /// Cell of a key, or Empty.
+  std::size_t Find(std::uint64_t key) const
+  {
+    std::size_t h = Hash(key) & this->Mask;
+    while (this->Table[h] != Empty && this->Keys[this->Table[h]] != key)
+    {
+      h = (h + 1) & this->Mask;
+    }
+    return this->Table[h];
+  }
+  static constexpr std::size_t Empty = ~std::size_t(0);
+  std::vector<std::uint64_t> Keys;
+  std::vector<std::size_t> Begin;
+
+private:
+  static std::size_t Hash(std::uint64_t key)
+  {
+    key ^= key >> 33;
+    key *= 0xff51afd7ed558ccdULL;
+    key ^= key >> 33;
+    return static_cast<std::size_t>(key);
+  }
+  std::vector<std::size_t> Table;
+  std::size_t Mask = 0;
+};
+
+/// Cell coordinate at `depth` of a coordinate value, as PointOctree's codes compute it (clamped).
+long long CellCoordinate(double x, double origin, double scale, int depth)
+{
+  const double f = (x - origin) * scale;
+  const auto maxCell = (std::uint64_t(1) << PointOctree::MaxDepth) - 1;
+  const std::uint64_t c = f <= 0.0 ? 0 : std::min(static_cast<std::uint64_t>(f), maxCell);
+  return static_cast<long long>(c >> (PointOctree::MaxDepth - depth));
+}
+
+/**
+ * The quadric placement of PointOctree::PlaceOnQuadrics (see the header) around centroid c with frame
+ * normal n, `sorted` the points in Morton order, `cells` the occupied cells of depth cellDepth (their
+ * ranges index `sorted`): on success writes the centre and its normal and returns true.
+ */
+bool FitQuadric(const double* sorted, const LevelCells& cells,
+  const BoundingCube& cube, int cellDepth, const double c[3], const double n[3], double R,
+  double minWeight, double centre[3], double normal[3])
+{
+  // Tangent frame (u, v, n).
+  double u[3];
+  if (std::fabs(n[0]) < 0.6)
+  {
+    u[0] = 0.0;
+    u[1] = n[2];
+    u[2] = -n[1];
+  }
+  else
+  {
+    u[0] = -n[2];
+    u[1] = 0.0;
+    u[2] = n[0];
+  }
+  const double ul = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+  for (double& x : u)
+  {
+    x /= ul;
+  }
+  const double v[3] = { n[1] * u[2] - n[2] * u[1], n[2] * u[0] - n[0] * u[2], n[0] * u[1] - n[1] * u[0] };
+
+  const double scale = std::ldexp(1.0, PointOctree::MaxDepth) / cube.Edge;
+  const double w = cube.CellSize(cellDepth);
+  long long lo[3], hi[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    lo[a] = CellCoordinate(c[a] - R, cube.Origin[a], scale, cellDepth);
+    hi[a] = CellCoordinate(c[a] + R, cube.Origin[a], scale, cellDepth);
+  }
+  const double R2 = R * R;
+  const double inverseR = 1.0 / R;
+  const double inverseR2 = 1.0 / R2;
+  // Weighted moments sum w x^i y^j (i + j <= 4) and sum w z x^i y^j (i + j <= 2), x and y scaled
+  // by 1 / R: the normal equations of the basis (1, x, y, x^2, x y, y^2) are made of them.
+  double m00 = 0, m10 = 0, m01 = 0, m20 = 0, m11 = 0, m02 = 0, m30 = 0, m21 = 0, m12 = 0, m03 = 0;
+  double m40 = 0, m31 = 0, m22 = 0, m13 = 0, m04 = 0;
+  double z00 = 0, z10 = 0, z01 = 0, z20 = 0, z11 = 0, z02 = 0;
+  for (long long k = lo[2]; k <= hi[2]; ++k)
+  {
+    const double bz = cube.Origin[2] + static_cast<double>(k) * w;
+    const double gz = std::max(0.0, std::max(bz - c[2], c[2] - (bz + w)));
+    for (long long j = lo[1]; j <= hi[1]; ++j)
+    {
+      const double by = cube.Origin[1] + static_cast<double>(j) * w;
+      const double gy = std::max(0.0, std::max(by - c[1], c[1] - (by + w)));
+      for (long long i = lo[0]; i <= hi[0]; ++i)
+      {
+        // Skip cells whose box does not meet the sphere.
+        const double bx = cube.Origin[0] + static_cast<double>(i) * w;
+        const double gx = std::max(0.0, std::max(bx - c[0], c[0] - (bx + w)));
+        if (gx * gx + gy * gy + gz * gz > R2)
+        {
+          continue;
+        }
+        const std::uint64_t key = Spread3(static_cast<std::uint64_t>(i)) |
+          (Spread3(static_cast<std::uint64_t>(j)) << 1) | (Spread3(static_cast<std::uint64_t>(k)) << 2);
+        const std::size_t cell = cells.Find(key);
+        if (cell == LevelCells::Empty)
+        {
+          continue;
+        }
+        for (std::size_t q = cells.Begin[cell]; q < cells.Begin[cell + 1]; ++q)
+        {
+          const double* y = sorted + 3 * q;
+          const double d0 = y[0] - c[0], d1 = y[1] - c[1], d2 = y[2] - c[2];
+          const double r2 = d0 * d0 + d1 * d1 + d2 * d2;
+          if (!(r2 < R2))
+          {
+            continue;
+          }
+          const double x = (d0 * u[0] + d1 * u[1] + d2 * u[2]) * inverseR;
+          const double yy = (d0 * v[0] + d1 * v[1] + d2 * v[2]) * inverseR;
+          const double z = d0 * n[0] + d1 * n[1] + d2 * n[2];
+          const double t = 1.0 - r2 * inverseR2;
+          const double wt = t * t;
+          const double wx = wt * x, wy = wt * yy;
+          const double wxx = wx * x, wxy = wx * yy, wyy = wy * yy;
+          m00 += wt;
+          m10 += wx;
+          m01 += wy;
+          m20 += wxx;
+          m11 += wxy;
+          m02 += wyy;
+          m30 += wxx * x;
+          m21 += wxx * yy;
+          m12 += wxy * yy;
+          m03 += wyy * yy;
+          m40 += wxx * x * x;
+          m31 += wxx * x * yy;
+          m22 += wxx * yy * yy;
+          m13 += wxy * yy * yy;
+          m04 += wyy * yy * yy;
+          z00 += wt * z;
+          z10 += wx * z;
+          z01 += wy * z;
+          z20 += wxx * z;
+          z11 += wxy * z;
+          z02 += wyy * z;
+        }
+      }
+    }
+  }
+  // A continuous measure of the points in reach, so that rounding (e.g. after scaling the input)
+  // cannot flip the decision for a point at distance R.
+  if (!(m00 >= minWeight))
+  {
+    return false;
+  }
+  Eigen::Matrix<double, 6, 6> M;
+  M << m00, m10, m01, m20, m11, m02, //
+    m10, m20, m11, m30, m21, m12,    //
+    m01, m11, m02, m21, m12, m03,    //
+    m20, m30, m21, m40, m31, m22,    //
+    m11, m21, m12, m31, m22, m13,    //
+    m02, m12, m03, m22, m13, m04;
+  Eigen::Matrix<double, 6, 1> rhs;
+  rhs << z00, z10, z01, z20, z11, z02;
+  const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(M);
+  const auto D = ldlt.vectorD();
+  // Collinear or clustered points: the quadric is not determined.
+  if (ldlt.info() != Eigen::Success || !(D.minCoeff() > 1e-8 * D.maxCoeff()))
+  {
+    return false;
+  }
+  const Eigen::Matrix<double, 6, 1> q = ldlt.solve(rhs);
+  const double height = q[0];
+  const double m[3] = { n[0] - q[1] * inverseR * u[0] - q[2] * inverseR * v[0],
+    n[1] - q[1] * inverseR * u[1] - q[2] * inverseR * v[1],
+    n[2] - q[1] * inverseR * u[2] - q[2] * inverseR * v[2] };
+  const double ml = std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
+  // |n - b u - c v| = sqrt(1 + slope^2): a tilt of at most 60 degrees is ml <= 2.
+  if (!std::isfinite(height) || !(std::fabs(height) <= 0.5 * R) || !(ml <= 2.0))
+  {
+    return false;
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    centre[a] = c[a] + height * n[a];
+    normal[a] = m[a] / ml;
+  }
+  return true;
+}
 } // namespace
 
 PointOctree::PointOctree(const double* points, std::size_t n, const BoundingCube& cube)
+  : Cube(cube)
 {
   const double cells = std::ldexp(1.0, MaxDepth);
   const double scale = cube.Edge > 0.0 ? cells / cube.Edge : 0.0;
@@ -119,9 +344,14 @@ PointOctree::PointOctree(const double* points, std::size_t n, const BoundingCube
   std::stable_sort(this->Order.begin(), this->Order.end(),
     [&codes](std::uint32_t a, std::uint32_t b) { return codes[a] < codes[b]; });
   this->Codes.resize(n);
+  this->SortedPoints.resize(3 * n);
   for (std::size_t j = 0; j < n; ++j)
   {
     this->Codes[j] = codes[this->Order[j]];
+    for (int a = 0; a < 3; ++a)
+    {
+      this->SortedPoints[3 * j + a] = points[3 * this->Order[j] + a];
+    }
   }
 }
 
@@ -139,23 +369,17 @@ std::size_t PointOctree::CountOccupiedCells(int depth) const
   return count;
 }
 
-OrientedPoints PointOctree::Cluster(const double* points, const double* normals, int depth,
-  std::size_t* dropped, std::vector<std::size_t>* representatives) const
+ClusteredLevel PointOctree::Cluster(const double* points, const double* normals, int depth) const
 {
-  if (representatives)
-  {
-    representatives->clear();
-  }
-  OrientedPoints out;
-  std::size_t droppedCount = 0;
+  ClusteredLevel out;
   const int shift = 3 * (MaxDepth - depth);
   const std::size_t n = this->Codes.size();
   std::size_t begin = 0;
   while (begin < n)
   {
-    const std::uint64_t cell = this->Codes[begin] >> shift;
+    const std::uint64_t key = this->Codes[begin] >> shift;
     std::size_t end = begin + 1;
-    while (end < n && (this->Codes[end] >> shift) == cell)
+    while (end < n && (this->Codes[end] >> shift) == key)
     {
       ++end;
     }
@@ -174,49 +398,76 @@ OrientedPoints PointOctree::Cluster(const double* points, const double* normals,
     const double len = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
     if (len < 0.1 * count)
     {
-      ++droppedCount;
+      ++out.Dropped;
+      begin = end;
+      continue;
     }
-    else
+    for (double& x : c)
     {
-      // Representative: the cell's input point nearest to the centroid (on the surface, unlike the
-      // centroid, which a curved surface puts inside by ~h^2 kappa).
-      std::size_t best = this->Order[begin];
-      double bestD2 = std::numeric_limits<double>::max();
-      for (std::size_t j = begin; j < end; ++j)
-      {
-        const std::size_t p = this->Order[j];
-        double d2 = 0.0;
-        for (int a = 0; a < 3; ++a)
-        {
-          const double d = points[3 * p + a] - c[a] / count;
-          d2 += d * d;
-        }
-        // Only a clearly closer point replaces the current one: near-ties (symmetric meshes have
-        // exact ones) keep the first point in Morton order, so that rounding, e.g. after scaling the
-        // input, cannot change the choice.
-        if (d2 < bestD2 * (1.0 - 1e-9))
-        {
-          bestD2 = d2;
-          best = p;
-        }
-      }
-      if (representatives)
-      {
-        representatives->push_back(best);
-      }
+      x /= count;
+    }
+    // The cell's input point nearest to the centroid. Only a clearly closer point replaces the
+    // current one: near-ties (symmetric meshes have exact ones) keep the first point in Morton
+    // order, so that rounding, e.g. after scaling the input, cannot change the choice.
+    std::size_t best = this->Order[begin];
+    double bestD2 = std::numeric_limits<double>::max();
+    for (std::size_t j = begin; j < end; ++j)
+    {
+      const std::size_t p = this->Order[j];
+      double d2 = 0.0;
       for (int a = 0; a < 3; ++a)
       {
-        out.Points.push_back(points[3 * best + a]);
-        out.Normals.push_back(s[a] / len);
+        const double d = points[3 * p + a] - c[a];
+        d2 += d * d;
       }
+      if (d2 < bestD2 * (1.0 - 1e-9))
+      {
+        bestD2 = d2;
+        best = p;
+      }
+    }
+    out.NearestPoint.push_back(best);
+    out.Fitted.push_back(0);
+    for (int a = 0; a < 3; ++a)
+    {
+      out.Centers.Points.push_back(points[3 * best + a]);
+      out.Centers.Normals.push_back(s[a] / len);
+      out.Centroids.push_back(c[a]);
     }
     begin = end;
   }
-  if (dropped)
-  {
-    *dropped = droppedCount;
-  }
   return out;
+}
+
+void PointOctree::PlaceOnQuadrics(int depth, const ClusterOptions& options,
+  ClusteredLevel& level, const ExecutionContext& ctx) const
+{
+  const std::size_t numCenters = level.Centers.Size();
+  if (!(options.FitRadius > 0.0) || !(this->Cube.Edge > 0.0) || level.Centroids.size() != 3 * numCenters)
+  {
+    return;
+  }
+  // Points in reach are found through the cells one depth coarser (edge 2 w): a ball of radius
+  // 1.5 w meets at most 3 of them per axis, each a contiguous run of points, so a centre looks up
+  // ~15 cells instead of ~40 of its own depth (the lookups, cache misses, dominated the cost).
+  const int lookupDepth = depth - 1;
+  const LevelCells cells(this->Codes, 3 * (MaxDepth - lookupDepth));
+  const double R = options.FitRadius * this->Cube.CellSize(depth);
+  // Coarse levels have few centres, each with many points in reach: one centre per job there.
+  ctx.For(0, numCenters, numCenters < 8192 ? 1 : 256,
+    [&](std::size_t c0, std::size_t c1)
+    {
+      for (std::size_t i = c0; i < c1; ++i)
+      {
+        double* centre = &level.Centers.Points[3 * i];
+        double* normal = &level.Centers.Normals[3 * i];
+        const double sumNormal[3] = { normal[0], normal[1], normal[2] };
+        level.Fitted[i] = FitQuadric(this->SortedPoints.data(), cells, this->Cube, lookupDepth,
+                            &level.Centroids[3 * i], sumNormal, R, options.MinimumFitWeight, centre, normal)
+          ? 1
+          : 0;
+      }
+    });
 }
 
 } // namespace rv

@@ -14,6 +14,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
+#include "vtkMath.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkSampleFunction.h"
@@ -77,11 +78,23 @@ TEST_F(CSRBFFunctionTest, AnalyticDerivativesMatchFiniteDifferences)
 {
   auto fitter = FitEllipsoid();
   vtkCSRBFImplicitFunction* f = fitter->GetImplicitFunction();
-  const double points[][3] = { { 1.0, 0.0, 0.0 }, { 0.1, 0.69, 0.05 }, { 0.3, 0.3, 0.4 },
-    { 0.0, 0.0, 0.5 } };
+  // Near the surface, at least 100 h from every centre: at a centre the 5th derivative of the C^4
+  // kernel jumps, so a central difference of the 3rd derivatives straddling one (a centre within h)
+  // is not even O(h) accurate there.
+  const double points[][3] = { { 0.995, 0.013, 0.007 }, { 0.1, 0.69, 0.05 }, { 0.3, 0.3, 0.4 },
+    { 0.004, 0.011, 0.497 } };
   const double h = 1e-5;
+  vtkPolyData* centres = fitter->GetOutput();
   for (const auto& p : points)
   {
+    double nearest = 1e300;
+    for (vtkIdType i = 0; i < centres->GetNumberOfPoints(); ++i)
+    {
+      double c[3];
+      centres->GetPoint(i, c);
+      nearest = std::min(nearest, std::sqrt(vtkMath::Distance2BetweenPoints(c, p)));
+    }
+    ASSERT_GT(nearest, 100 * h);
     rv::Jet j, jp, jm;
     f->EvaluateJet(p, 4, j);
     for (int a = 0; a < 3; ++a)
@@ -98,11 +111,9 @@ TEST_F(CSRBFFunctionTest, AnalyticDerivativesMatchFiniteDifferences)
         for (int c = 0; c < 3; ++c)
         {
           EXPECT_NEAR((jp.H(b, c) - jm.H(b, c)) / (2 * h), j.T(a, b, c), 1e-4 * (1 + std::abs(j.T(a, b, c))));
-          // Some points are kernel centres, where the 5th derivative of the C^4 kernel jumps: the
-          // central difference of the 3rd derivatives is then only O(h) accurate.
           for (int d = 0; d < 3; ++d)
             EXPECT_NEAR((jp.T(b, c, d) - jm.T(b, c, d)) / (2 * h), j.Q(a, b, c, d),
-              1e-2 * (1 + std::abs(j.Q(a, b, c, d))));
+              1e-4 * (1 + std::abs(j.Q(a, b, c, d))));
         }
       }
     }

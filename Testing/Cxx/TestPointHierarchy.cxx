@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iostream>
+#include <random>
 #include <vector>
 
 TEST(PointHierarchyTest, BoundingCubeIsCentredOnTheBox)
@@ -27,9 +30,11 @@ TEST(PointHierarchyTest, RepresentativesAreInputPointsNearestTheCentroidWithNorm
   const rv::BoundingCube cube = rv::ComputeBoundingCube(pts, 7);
   const rv::PointOctree tree(pts, 7, cube);
   EXPECT_EQ(tree.CountOccupiedCells(1), 4u);
-  std::size_t dropped = 0;
-  const rv::OrientedPoints level1 = tree.Cluster(pts, nrm, 1, &dropped);
-  EXPECT_EQ(dropped, 1u); // the cancelling pair
+  const rv::ClusteredLevel clustered = tree.Cluster(pts, nrm, 1);
+  const rv::OrientedPoints& level1 = clustered.Centers;
+  EXPECT_EQ(clustered.Dropped, 1u); // the cancelling pair
+  EXPECT_EQ(clustered.NearestPoint, (std::vector<std::size_t>{ 2, 6, 3 }));
+  EXPECT_EQ(clustered.Fitted, (std::vector<unsigned char>{ 0, 0, 0 }));
   ASSERT_EQ(level1.Size(), 3u);
   // Morton order: octant (0,0,0) first; its centroid (0.2067, 0.1533, 0.1) is nearest (0.22, 0.16, 0.1).
   EXPECT_EQ(level1.Points[0], 0.22);
@@ -56,3 +61,118 @@ TEST(PointHierarchyTest, SpacingOfAUniformGridIsItsPitch)
   const double s = rv::EstimatePointSpacing(pts.data(), pts.size() / 3, 0.55);
   EXPECT_NEAR(s, 0.1, 0.005);
 }
+
+namespace
+{
+/// n points on the unit sphere (a Fibonacci spiral) with outward normals, radii perturbed by N(0, sigma).
+void SampleSphere(std::size_t n, double sigma, std::vector<double>& pts, std::vector<double>& nrm)
+{
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0.0, sigma);
+  const double golden = 3.14159265358979323846 * (3.0 - std::sqrt(5.0));
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const double z = 1.0 - 2.0 * (static_cast<double>(i) + 0.5) / static_cast<double>(n);
+    const double r = std::sqrt(1.0 - z * z);
+    const double phi = golden * static_cast<double>(i);
+    const double d[3] = { r * std::cos(phi), r * std::sin(phi), z };
+    const double radius = 1.0 + (sigma > 0.0 ? noise(rng) : 0.0);
+    for (int a = 0; a < 3; ++a)
+    {
+      pts.push_back(radius * d[a]);
+      nrm.push_back(d[a]);
+    }
+  }
+}
+
+struct CentreErrors
+{
+  double MaxRadial = 0.0, RmsRadial = 0.0, MaxNormalAngle = 0.0;
+  std::size_t Fitted = 0, Total = 0;
+};
+
+CentreErrors MeasureCentres(const rv::ClusteredLevel& level)
+{
+  CentreErrors e;
+  const rv::OrientedPoints& c = level.Centers;
+  e.Total = c.Size();
+  for (std::size_t i = 0; i < c.Size(); ++i)
+  {
+    const double* x = &c.Points[3 * i];
+    const double* n = &c.Normals[3 * i];
+    const double r = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+    e.MaxRadial = std::max(e.MaxRadial, std::abs(r - 1.0));
+    e.RmsRadial += (r - 1.0) * (r - 1.0);
+    const double cosine = (x[0] * n[0] + x[1] * n[1] + x[2] * n[2]) / r;
+    e.MaxNormalAngle = std::max(e.MaxNormalAngle, std::acos(std::min(1.0, cosine)));
+    e.Fitted += level.Fitted[i];
+  }
+  e.RmsRadial = std::sqrt(e.RmsRadial / static_cast<double>(std::max<std::size_t>(1, e.Total)));
+  return e;
+}
+} // namespace
+
+TEST(PointHierarchyTest, QuadricCentresLieOnTheSurfaceWithItsNormals)
+{
+  // 60,000 points on the unit sphere; depth 4 cells (edge 0.125) hold ~30 points each.
+  std::vector<double> pts, nrm;
+  SampleSphere(60000, 0.0, pts, nrm);
+  const rv::BoundingCube cube = rv::ComputeBoundingCube(pts.data(), pts.size() / 3);
+  const rv::PointOctree tree(pts.data(), pts.size() / 3, cube);
+  rv::ClusterOptions fit;
+  fit.FitRadius = 1.5;
+  const rv::ClusteredLevel level = tree.Cluster(pts.data(), nrm.data(), 4);
+  rv::ClusteredLevel placed = level;
+  tree.PlaceOnQuadrics(4, fit, placed);
+  const CentreErrors nearest = MeasureCentres(level);
+  const CentreErrors quadric = MeasureCentres(placed);
+  std::cout << "sphere, depth 4, " << quadric.Total << " cells: nearest point max |r - 1| " << nearest.MaxRadial
+            << ", normal " << nearest.MaxNormalAngle << " rad; quadric " << quadric.MaxRadial << ", "
+            << quadric.MaxNormalAngle << " rad\n";
+  EXPECT_EQ(nearest.Fitted, 0u);
+  EXPECT_EQ(quadric.Total, nearest.Total);
+  EXPECT_EQ(quadric.Fitted, quadric.Total); // every cell has enough points in reach
+  // Exact points of the sphere with averaged normals (angles up to half a cell) ...
+  EXPECT_LT(nearest.MaxRadial, 1e-12);
+  EXPECT_GT(nearest.MaxNormalAngle, 0.01);
+  // ... against points within the quadric's O(R^4) of it, with its normals.
+  EXPECT_LT(quadric.MaxRadial, 3e-5); // measured 1.0e-5
+  EXPECT_LT(quadric.MaxNormalAngle, 1e-6); // measured 6e-8
+}
+
+TEST(PointHierarchyTest, QuadricCentresAverageOutNoise)
+{
+  // Radial noise sigma = 0.005: the nearest input point carries all of it, the quadric through
+  // ~100 points in reach a fraction.
+  std::vector<double> pts, nrm;
+  SampleSphere(60000, 0.005, pts, nrm);
+  const rv::BoundingCube cube = rv::ComputeBoundingCube(pts.data(), pts.size() / 3);
+  const rv::PointOctree tree(pts.data(), pts.size() / 3, cube);
+  rv::ClusterOptions fit;
+  fit.FitRadius = 1.5;
+  const rv::ClusteredLevel level = tree.Cluster(pts.data(), nrm.data(), 4);
+  rv::ClusteredLevel placed = level;
+  tree.PlaceOnQuadrics(4, fit, placed);
+  const CentreErrors nearest = MeasureCentres(level);
+  const CentreErrors quadric = MeasureCentres(placed);
+  std::cout << "noisy sphere, depth 4: rms |r - 1| nearest point " << nearest.RmsRadial << ", quadric "
+            << quadric.RmsRadial << "\n";
+  EXPECT_NEAR(nearest.RmsRadial, 0.005, 0.001);
+  EXPECT_LT(quadric.RmsRadial, 0.2 * nearest.RmsRadial); // measured 0.12
+  // Too few points in reach (depth 7: ~0.5 per cell) keep the nearest point.
+  rv::ClusteredLevel fine = tree.Cluster(pts.data(), nrm.data(), 7);
+  tree.PlaceOnQuadrics(7, fit, fine);
+  const CentreErrors fineErrors = MeasureCentres(fine);
+  std::cout << "depth 7: " << fineErrors.Fitted << " of " << fineErrors.Total << " fitted\n";
+  EXPECT_LT(fineErrors.Fitted, fineErrors.Total / 10);
+  for (std::size_t i = 0; i < fine.Centers.Size(); ++i)
+  {
+    if (!fine.Fitted[i])
+    {
+      const std::size_t p = fine.NearestPoint[i];
+      ASSERT_EQ(fine.Centers.Points[3 * i], pts[3 * p]);
+      ASSERT_EQ(fine.Centers.Points[3 * i + 2], pts[3 * p + 2]);
+    }
+  }
+}
+

@@ -15,7 +15,9 @@
 #include "vtkTransform.h"
 #include "vtkTransformPolyDataFilter.h"
 
+#include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <map>
 
 using RidgeInvariantsTest = rvtest::Test;
@@ -132,8 +134,12 @@ TEST_F(RidgeInvariantsTest, RigidRotationKeepsTheSalientLinesOfScans)
 
 TEST_F(RidgeInvariantsTest, LinesAndStrengthsAreScaleIndependent)
 {
-  // Scaling the mesh scales the lines and leaves the strengths (dimensionless) unchanged, down to
-  // rounding, from 1e-6 to 1e6 (every tolerance of the pipeline is relative to the mesh size).
+  // Scaling the mesh scales the lines and leaves the strengths (dimensionless) unchanged, from 1e-6
+  // to 1e6 (every tolerance of the pipeline is relative to the mesh size), down to the fit's storage:
+  // the matrices hold 16-bit codes (rvSparseSolver.h), and a rounding difference of the scaled
+  // centres (~1e-15 relative) can move an entry across a code's half step, which changes the
+  // coefficients by ~1e-6 and the lines by as much. Measured: at most 4.7e-6 (points, relative to
+  // the surface's size 1) and 1.2e-6 (strengths).
   vtkNew<vtkPolynomialImplicitFunction> f;
   f->SetToDodecahedronLike();
   vtkSmartPointer<vtkPolyData> mesh = rvtest::MeshImplicit(f, Figure5Bounds, 60);
@@ -147,17 +153,26 @@ TEST_F(RidgeInvariantsTest, LinesAndStrengthsAreScaleIndependent)
     ASSERT_EQ(b->GetNumberOfCells(), a->GetNumberOfCells()) << factor;
     ASSERT_EQ(b->GetNumberOfPoints(), a->GetNumberOfPoints()) << factor;
     vtkDataArray* sb = b->GetCellData()->GetArray(names::Strength);
+    double strengthDifference = 0.0, pointDifference = 0.0;
     for (vtkIdType c = 0; c < a->GetNumberOfCells(); ++c)
-      EXPECT_NEAR(sb->GetComponent(c, 0), sa->GetComponent(c, 0), 1e-6 * (1 + sa->GetComponent(c, 0)))
-        << factor;
-    for (vtkIdType p = 0; p < a->GetNumberOfPoints(); p += 7)
+    {
+      strengthDifference = std::max(strengthDifference,
+        std::abs(sb->GetComponent(c, 0) - sa->GetComponent(c, 0)) / (1 + sa->GetComponent(c, 0)));
+    }
+    for (vtkIdType p = 0; p < a->GetNumberOfPoints(); ++p)
     {
       double pa[3], pb[3];
       a->GetPoint(p, pa);
       b->GetPoint(p, pb);
       for (int q = 0; q < 3; ++q)
-        EXPECT_NEAR(pb[q] / factor, pa[q], 1e-6) << factor;
+      {
+        pointDifference = std::max(pointDifference, std::abs(pb[q] / factor - pa[q]));
+      }
     }
+    std::cout << "scale " << factor << ": largest point difference " << pointDifference
+              << ", strength " << strengthDifference << "\n";
+    EXPECT_LT(pointDifference, 2e-5) << factor;
+    EXPECT_LT(strengthDifference, 2e-5) << factor;
   }
 }
 
@@ -205,3 +220,4 @@ TEST_F(RidgeInvariantsTest, StrengthOfTheEllipsoidEquatorIsTheIntegralOfItsCurva
   std::cout << "equator strength " << lineStrength[equator] << ", exact " << exact << "\n";
   EXPECT_NEAR(lineStrength[equator], exact, 0.01 * exact);
 }
+
