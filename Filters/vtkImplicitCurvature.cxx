@@ -4,6 +4,7 @@
 #include "rvCSRBFModel.h"
 #include "rvCurvature.h"
 #include "rvPointHierarchy.h"
+#include "rvRidgeTracing.h"
 #include "rvSampledLevels.h"
 #include "vtkCSRBFImplicitFunction.h"
 #include "vtkDifferentiableImplicitFunction.h"
@@ -214,6 +215,11 @@ int vtkImplicitCurvature::RequestData(
   // derivative error of evaluating anywhere within the tolerance band (see the README for the
   // measured effect). Finite-difference jets keep evaluating (their start is first order only).
   params.TaylorRadius = (csrbf && csrbf->GetModel()) || differentiable ? 10.0 * params.Tolerance : 0.0;
+  // With SecondDerivativesAtCrossingsOnly the first pass evaluates to 3rd order everywhere and a
+  // second pass the 4th-order de/dt at the vertices that need it.
+  const bool crossingsOnly = this->ComputeSecondDerivatives && this->SecondDerivativesAtCrossingsOnly;
+  rv::SurfacePointParameters firstPass = params;
+  firstPass.SecondDerivatives = params.SecondDerivatives && !crossingsOnly;
 
   auto normals = MakeArray(names::Normals, 3, n);
   auto kmax = MakeArray(names::MaxCurvature, 1, n);
@@ -252,6 +258,20 @@ int vtkImplicitCurvature::RequestData(
   // Failure classes, counted per vertex and summarised once.
   std::vector<unsigned char> failure(n, 0); // 1 non-finite, 2 projection, 3 directions
   const double nan = std::numeric_limits<double>::quiet_NaN();
+  // One vertex's surface point, through the sampled levels when there are any.
+  auto evaluate = [&](const double* v, const rv::SurfacePointParameters& pass)
+  {
+    if (sampled)
+    {
+      // Every evaluation of this vertex's projection expands the sampled levels from the samples
+      // of the vertex's cells: one smooth function for the whole Newton iteration.
+      const rv::SampledLevels* s = sampled.get();
+      const rv::JetFunction anchored = [s, v](const double* x, int order, rv::Jet& jet)
+      { s->EvaluateJet(x, order, jet, v); };
+      return rv::EvaluateSurfacePoint(anchored, v, pass);
+    }
+    return rv::EvaluateSurfacePoint(jets, v, pass);
+  };
   auto body = [&](std::size_t begin, std::size_t end)
   {
     for (std::size_t k = begin; k < end; ++k)
@@ -266,19 +286,7 @@ int vtkImplicitCurvature::RequestData(
       }
       else
       {
-        if (sampled)
-        {
-          // Every evaluation of this vertex's projection expands the sampled levels from the samples
-          // of the vertex's cells: one smooth function for the whole Newton iteration.
-          const rv::SampledLevels* s = sampled.get();
-          const rv::JetFunction anchored = [s, v](const double* x, int order, rv::Jet& jet)
-          { s->EvaluateJet(x, order, jet, v); };
-          sp = rv::EvaluateSurfacePoint(anchored, v, params);
-        }
-        else
-        {
-          sp = rv::EvaluateSurfacePoint(jets, v, params);
-        }
+        sp = evaluate(v, firstPass);
         failure[i] = !sp.Projection.Converged ? 2 : (!sp.Curvature.Valid ? 3 : 0);
       }
       const rv::SurfaceCurvature& c = sp.Curvature;
@@ -294,8 +302,8 @@ int vtkImplicitCurvature::RequestData(
       emin->SetValue(id, haveDirections ? c.EMin : nan);
       if (demax)
       {
-        demax->SetValue(id, haveDirections ? c.DEMax : nan);
-        demin->SetValue(id, haveDirections ? c.DEMin : nan);
+        demax->SetValue(id, haveDirections && firstPass.SecondDerivatives ? c.DEMax : nan);
+        demin->SetValue(id, haveDirections && firstPass.SecondDerivatives ? c.DEMin : nan);
       }
       distance->SetValue(id, failure[i] == 1 ? nan : sp.Projection.Distance);
       valid->SetValue(id, failure[i] == 0 ? 1 : 0);
@@ -317,6 +325,67 @@ int vtkImplicitCurvature::RequestData(
     }
     ctx.For(b, std::min(total, b + block), 64, body);
     ctx.ReportProgress(static_cast<double>(std::min(total, b + block)) / total);
+  }
+
+  if (crossingsOnly)
+  {
+    // The vertices of the edges where the extractor's analytic test reads de/dt: both ends of an
+    // edge passing rv::ZeroCrossingCondition for ridges or valleys.
+    const std::vector<std::int64_t> triangles = vtkRidgeValleyMesh::ExtractTriangles(input);
+    rv::RidgeInput in;
+    in.KMax = kmax->GetPointer(0);
+    in.KMin = kmin->GetPointer(0);
+    in.TMax = tmax->GetPointer(0);
+    in.TMin = tmin->GetPointer(0);
+    in.EMax = emax->GetPointer(0);
+    in.EMin = emin->GetPointer(0);
+    std::vector<unsigned char> needed(total, 0);
+    for (std::size_t t = 0; 3 * t < triangles.size(); ++t)
+    {
+      for (int side = 0; side < 3; ++side)
+      {
+        const std::int64_t a = triangles[3 * t + side], b = triangles[3 * t + (side + 1) % 3];
+        if (failure[a] != 0 || failure[b] != 0)
+        {
+          continue;
+        }
+        double e1, e2, t2[3];
+        if (rv::ZeroCrossingCondition(in, true, a, b, e1, e2, t2) ||
+          rv::ZeroCrossingCondition(in, false, a, b, e1, e2, t2))
+        {
+          needed[a] = needed[b] = 1;
+        }
+      }
+    }
+    std::vector<std::uint32_t> secondVisit;
+    for (std::uint32_t i : visit)
+    {
+      if (needed[i])
+      {
+        secondVisit.push_back(i);
+      }
+    }
+    this->NumberOfSecondDerivativePoints = static_cast<vtkIdType>(secondVisit.size());
+    if (ctx.Aborted())
+    {
+      return 1;
+    }
+    ctx.For(0, secondVisit.size(), 16,
+      [&](std::size_t begin, std::size_t end)
+      {
+        for (std::size_t k = begin; k < end; ++k)
+        {
+          const std::size_t i = secondVisit[k];
+          const rv::SurfacePoint sp = evaluate(&points[3 * i], params);
+          const bool ok = sp.Projection.Converged && sp.Curvature.Valid;
+          demax->SetValue(static_cast<vtkIdType>(i), ok ? sp.Curvature.DEMax : nan);
+          demin->SetValue(static_cast<vtkIdType>(i), ok ? sp.Curvature.DEMin : nan);
+        }
+      });
+  }
+  else
+  {
+    this->NumberOfSecondDerivativePoints = demax ? n : 0;
   }
 
   vtkIdType counts[4] = { 0, 0, 0, 0 };
@@ -365,6 +434,8 @@ void vtkImplicitCurvature::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumIterations: " << this->MaximumIterations << "\n";
   os << indent << "MaximumProjectionDistance: " << this->MaximumProjectionDistance << "\n";
   os << indent << "ProjectPoints: " << (this->ProjectPoints ? "On" : "Off") << "\n";
+  os << indent << "SecondDerivativesAtCrossingsOnly: " << (this->SecondDerivativesAtCrossingsOnly ? "On" : "Off")
+     << "\n";
   os << indent << "ComputeSecondDerivatives: " << (this->ComputeSecondDerivatives ? "On" : "Off")
      << "\n";
   os << indent << "FiniteDifferenceStep: " << this->FiniteDifferenceStep << "\n";

@@ -119,6 +119,25 @@ public:
 
   ///@{
   /**
+   * With ComputeSecondDerivatives, compute de/dt only where the analytic test of
+   * vtkRidgeValleyExtractor reads it (default off): at both vertices of every mesh edge whose ends
+   * are both ridge-dominated (k_max > |k_min|) or both valley-dominated and whose e changes sign
+   * along it (after the extractor's flip of t at the second end). Elsewhere the two arrays hold NaN.
+   * The other arrays are those of a run without second derivatives; the de/dt values are bitwise
+   * those of a full run. The 4th-derivative evaluations are the expensive part (with the noisy-mesh
+   * fit of vtkRidgeValleyLines, support factor 8, ~15x the rest of the curvature stage), and on the
+   * Fig. 5 meshes ~10-20 % of the vertices qualify.
+   */
+  vtkSetMacro(SecondDerivativesAtCrossingsOnly, bool);
+  vtkGetMacro(SecondDerivativesAtCrossingsOnly, bool);
+  vtkBooleanMacro(SecondDerivativesAtCrossingsOnly, bool);
+  ///@}
+
+  /// Vertices whose de/dt the last update computed (all with ComputeSecondDerivatives alone).
+  vtkGetMacro(NumberOfSecondDerivativePoints, vtkIdType);
+
+  ///@{
+  /**
    * Sample the coarse levels of a CS-RBF fit (default on): each coarse level is evaluated to 4th order
    * once per cell of a grid of spacing = its support radius / 24 and Taylor-expanded to the points in
    * the cell (rv::SampledLevels). Measured on the fitted 163,842-vertex ellipsoid: mean relative k error
@@ -168,6 +187,8 @@ protected:
   double MaximumProjectionDistance = 0.05;
   bool ProjectPoints = false;
   bool ComputeSecondDerivatives = false;
+  bool SecondDerivativesAtCrossingsOnly = false;
+  vtkIdType NumberOfSecondDerivativePoints = 0;
   bool SampleCoarseLevels = true;
   double FiniteDifferenceStep = 1e-3;
   vtkIdType NumberOfInvalidPoints = 0;

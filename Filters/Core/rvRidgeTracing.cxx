@@ -79,6 +79,42 @@ double Dot3(const double* a, const double* b)
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
+} // namespace
+
+bool ZeroCrossingCondition(const RidgeInput& in, bool ridge, std::int64_t v1, std::int64_t v2,
+  double& e1, double& e2, double t2[3])
+{
+  const double* K = ridge ? in.KMax : in.KMin;
+  const double* Kother = ridge ? in.KMin : in.KMax;
+  const double* T = ridge ? in.TMax : in.TMin;
+  const double* E = ridge ? in.EMax : in.EMin;
+  // Condition (3), dominance part.
+  for (std::int64_t v : { v1, v2 })
+  {
+    if (ridge ? !(K[v] > std::abs(Kother[v])) : !(K[v] < -std::abs(Kother[v])))
+    {
+      return false;
+    }
+  }
+  const double* t1 = T + 3 * v1;
+  for (int a = 0; a < 3; ++a)
+  {
+    t2[a] = T[3 * v2 + a];
+  }
+  e1 = E[v1];
+  e2 = E[v2];
+  if (Dot3(t1, t2) < 0.0)
+  {
+    t2[0] = -t2[0];
+    t2[1] = -t2[1];
+    t2[2] = -t2[2];
+    e2 = -e2;
+  }
+  return e1 * e2 < 0.0;
+}
+
+namespace
+{
 /// A crossing candidate on one edge for one class.
 struct Crossing
 {
@@ -99,30 +135,12 @@ Crossing TestEdge(const RidgeInput& in, const RidgeParameters& p, const std::vec
     return c;
   }
   const double* K = ridge ? in.KMax : in.KMin;
-  const double* Kother = ridge ? in.KMin : in.KMax;
   const double* T = ridge ? in.TMax : in.TMin;
-  const double* E = ridge ? in.EMax : in.EMin;
   const double* DE = ridge ? in.DEMax : in.DEMin;
-  // Condition (3), dominance part.
-  for (std::int64_t v : { v1, v2 })
-  {
-    if (ridge ? !(K[v] > std::abs(Kother[v])) : !(K[v] < -std::abs(Kother[v])))
-    {
-      return c;
-    }
-  }
   const double* t1 = T + 3 * v1;
-  double t2[3] = { T[3 * v2], T[3 * v2 + 1], T[3 * v2 + 2] };
-  const double e1 = E[v1];
-  double e2 = E[v2];
-  if (Dot3(t1, t2) < 0.0)
-  {
-    t2[0] = -t2[0];
-    t2[1] = -t2[1];
-    t2[2] = -t2[2];
-    e2 = -e2;
-  }
-  if (!(e1 * e2 < 0.0))
+  double t2[3];
+  double e1, e2;
+  if (!ZeroCrossingCondition(in, ridge, v1, v2, e1, e2, t2))
   {
     return c;
   }

@@ -101,6 +101,15 @@ struct RidgeLines
 RidgeLines TraceRidges(const RidgeInput& in, const RidgeParameters& params, const ExecutionContext& ctx);
 
 /**
+ * Steps 1-2 of TraceRidges for edge (v1, v2) and one class (ridge or valley), without the validity
+ * checks: both ends dominated and e changing sign once t(v2), e(v2) are flipped when t(v1) . t(v2) < 0.
+ * Returns whether it holds, with e1, e2 and t2 after the flip. Only the curvature, direction and e
+ * arrays of `in` are read (vtkImplicitCurvature uses it to find where de/dt is needed).
+ */
+bool ZeroCrossingCondition(const RidgeInput& in, bool ridge, std::int64_t v1, std::int64_t v2,
+  double& e1, double& e2, double t2[3]);
+
+/**
  * What one piece of a partitioned mesh needs from the other pieces to find the whole mesh's boundary
  * and to bridge gaps across piece borders. An edge on the border between two pieces has one triangle
  * on each, so locally it looks like a boundary edge; it is not one. The functions are collective:

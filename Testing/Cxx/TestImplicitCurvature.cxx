@@ -9,6 +9,7 @@
 #include "vtkImplicitCurvature.h"
 #include "vtkPolynomialImplicitFunction.h"
 #include "vtkRidgeValleyArrayNames.h"
+#include "vtkRidgeValleyExtractor.h"
 
 #include "vtkDataArray.h"
 #include "vtkPointData.h"
@@ -294,5 +295,65 @@ TEST_F(ImplicitCurvatureTest, BadInputIsReportedClearly)
     EXPECT_EQ(Array(curv->GetOutput(), names::IsValid)->GetComponent(0, 0), 0.0);
     EXPECT_EQ(Array(curv->GetOutput(), names::IsValid)->GetComponent(1, 0), 1.0);
     EXPECT_EQ(curv->GetNumberOfInvalidPoints(), 1);
+  }
+}
+
+TEST_F(ImplicitCurvatureTest, SecondDerivativesAtCrossingsOnlyGiveTheSameLines)
+{
+  // de/dt only where the extractor's analytic test reads it: the same values there as a full run,
+  // NaN elsewhere, and, with exact jets (the other arrays are then the same too), the same lines.
+  vtkNew<vtkPolynomialImplicitFunction> f;
+  f->SetToDodecahedronLike();
+  vtkSmartPointer<vtkPolyData> mesh = rvtest::MeshImplicit(f, rvtest::Figure5Bounds, 60);
+  vtkSmartPointer<vtkPolyData> out[2];
+  vtkSmartPointer<vtkPolyData> lines[2];
+  vtkIdType evaluated[2];
+  for (int only = 0; only < 2; ++only)
+  {
+    vtkNew<vtkImplicitCurvature> curv;
+    curv->SetInputData(mesh);
+    curv->SetImplicitFunction(f);
+    curv->ComputeSecondDerivativesOn();
+    curv->SetSecondDerivativesAtCrossingsOnly(only == 1);
+    vtkNew<vtkRidgeValleyExtractor> extract;
+    extract->SetInputConnection(curv->GetOutputPort());
+    extract->SetDerivativeTest(1);
+    extract->Update();
+    out[only] = curv->GetOutput();
+    lines[only] = extract->GetOutput();
+    evaluated[only] = curv->GetNumberOfSecondDerivativePoints();
+  }
+  const vtkIdType n = mesh->GetNumberOfPoints();
+  EXPECT_EQ(evaluated[0], n);
+  std::cout << "de/dt at " << evaluated[1] << " of " << n << " vertices\n";
+  EXPECT_GT(evaluated[1], 0);
+  EXPECT_LT(evaluated[1], n / 3);
+  for (const char* name : { names::MaxCurvatureSecondDerivative, names::MinCurvatureSecondDerivative })
+  {
+    vtkDataArray* full = out[0]->GetPointData()->GetArray(name);
+    vtkDataArray* some = out[1]->GetPointData()->GetArray(name);
+    ASSERT_NE(full, nullptr);
+    ASSERT_NE(some, nullptr);
+    vtkIdType finite = 0;
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      if (std::isfinite(some->GetTuple1(i)))
+      {
+        ++finite;
+        ASSERT_EQ(some->GetTuple1(i), full->GetTuple1(i)) << name << " " << i;
+      }
+    }
+    EXPECT_EQ(finite, evaluated[1]) << name;
+  }
+  ASSERT_GT(lines[0]->GetNumberOfCells(), 10);
+  ASSERT_EQ(lines[1]->GetNumberOfPoints(), lines[0]->GetNumberOfPoints());
+  ASSERT_EQ(lines[1]->GetNumberOfCells(), lines[0]->GetNumberOfCells());
+  for (vtkIdType p = 0; p < lines[0]->GetNumberOfPoints(); ++p)
+  {
+    double a[3], b[3];
+    lines[0]->GetPoint(p, a);
+    lines[1]->GetPoint(p, b);
+    ASSERT_EQ(a[0], b[0]) << p;
+    ASSERT_EQ(a[2], b[2]) << p;
   }
 }
