@@ -42,6 +42,7 @@ namespace
 constexpr double NoisySigma = 0.04;
 constexpr double NoisyRegularization = 2.0;
 constexpr double NoisySupportFactor = 8.0;
+constexpr double NoisyRepresentativeFitRadius = 4.0;
 constexpr double SigmaPerCell = 0.05;
 constexpr int CoarsestAdaptiveLevel = 5;
 constexpr vtkIdType NoiseSamples = 4000;
@@ -208,6 +209,8 @@ int vtkRidgeValleyLines::RequestData(
     this->Fitter->SetSupportFactor(noisy ? std::max(this->SupportFactor, NoisySupportFactor) : this->SupportFactor);
     this->Fitter->SetRegularization(
       noisy ? std::max(this->Regularization, NoisyRegularization) : this->Regularization);
+    this->Fitter->SetRepresentativeFitRadius(noisy ? NoisyRepresentativeFitRadius
+                                                   : vtkCSRBFImplicitFitter::DefaultRepresentativeFitRadius);
   };
   configureFit(decided && this->Noise.Noisy);
   // A noise decision may fit twice; the fitter's warnings about the input (points without a usable
@@ -292,9 +295,14 @@ int vtkRidgeValleyLines::RequestData(
     }
     evaluationLevel = k;
   }
+  // On a noisy mesh the analytic test: the finite-difference test (4) on the edge's end values
+  // breaks the lines of the smoothed F_k into pieces that a threshold drops (Fig. 5 with 0.1 % noise,
+  // 86,688 vertices: T >= 1 ridge recall 0.79 -> 0.94; see the class description).
+  const int derivativeTest = (this->NoiseAdaptive && this->Noise.Noisy) ? 1 : this->DerivativeTest;
   this->CurvatureStage->SetEvaluationLevel(evaluationLevel);
   this->CurvatureStage->SetPrecision(this->Precision);
-  this->CurvatureStage->SetComputeSecondDerivatives(this->DerivativeTest == 1);
+  this->CurvatureStage->SetComputeSecondDerivatives(derivativeTest == 1);
+  this->CurvatureStage->SetSecondDerivativesAtCrossingsOnly(true); // all the extractor reads
   timed(1, this->CurvatureStage);
   if (aborted(this->CurvatureStage))
   {
@@ -302,7 +310,7 @@ int vtkRidgeValleyLines::RequestData(
   }
   this->Extractor->SetExtractRidges(this->ExtractRidges);
   this->Extractor->SetExtractValleys(this->ExtractValleys);
-  this->Extractor->SetDerivativeTest(this->DerivativeTest);
+  this->Extractor->SetDerivativeTest(derivativeTest);
   this->Extractor->SetUmbilicTolerance(this->UmbilicTolerance);
   this->Extractor->SetBoundaryRings(this->BoundaryRings);
   this->Extractor->SetBridgeGaps(this->BridgeGaps);

@@ -190,14 +190,30 @@ TEST_F(RidgeAccuracyTest, Figure5At1e5VerticesWithDefaults)
   vtkNew<vtkRidgeValleyLines> lines;
   lines->SetInputData(mesh);
   lines->Update();
-  // Measured: ridges precision 0.988 recall 0.999; valleys 0.960 / 0.999 (the same with and without
-  // gap bridging). The valleys of this
-  // surface are weak (T 0.1-0.3, e_min close to zero along them), and their precision here depends on
-  // arbitrary choices: breaking exact ties between equidistant cluster points three different ways
-  // gave 0.88, 0.96 and 1.00 (extra short valley pieces beside the true ones). So the 0.98 target
-  // holds robustly for ridges at this resolution, not yet for these valleys.
+  // Measured: ridges precision 0.993 recall 1.000; valleys 1.000 / 1.000. The valleys of this surface
+  // are weak (T 0.1-0.3, e_min close to zero along them); with the cluster centres on the input
+  // points nearest the centroids (RepresentativeFitRadius 0) their precision was 0.959 (extra short
+  // valley pieces beside the true ones), and breaking exact ties between equidistant points three
+  // different ways gave 0.88, 0.96 and 1.00. The centres on local quadrics remove that arbitrariness.
   ExpectAccurate(lines->GetOutput(), Figure5Reference(f), vtkRidgeValleyAccuracy::Diagonal(mesh), "fig5-1e5", 0.98,
-    0.98, 0.85);
+    0.98);
+  // The previous placement, for the record of what the quadrics changed.
+  vtkNew<vtkCSRBFImplicitFitter> fit;
+  fit->SetInputData(mesh);
+  fit->SetRepresentativeFitRadius(0.0);
+  vtkNew<vtkImplicitCurvature> curv;
+  curv->SetInputData(mesh);
+  curv->SetInputConnection(1, fit->GetOutputPort());
+  vtkNew<vtkRidgeValleyExtractor> extract;
+  extract->SetInputConnection(curv->GetOutputPort());
+  vtkNew<vtkRidgeStrengthFilter> strength;
+  strength->SetInputConnection(extract->GetOutputPort());
+  strength->Update();
+  double c[5];
+  vtkRidgeValleyAccuracy::Compare(strength->GetOutput(), Figure5Reference(f), 2,
+    0.005 * vtkRidgeValleyAccuracy::Diagonal(mesh), 0.0, 0.0, c);
+  std::cout << "fig5-1e5 centres on the nearest input points: valleys precision " << c[0] << " recall " << c[1] << "\n";
+  EXPECT_LT(c[0], 0.98);
 }
 
 namespace
@@ -209,11 +225,11 @@ struct NoisyRun
 };
 
 /// Ridges with T >= 1 on both sides, the paper's Fig. 5 surface with Gaussian vertex noise.
-NoisyRun RunNoisy(int resolution, double noise, bool adaptive)
+NoisyRun RunNoisy(int resolution, double noise, bool adaptive, int seed = 1)
 {
   vtkNew<vtkPolynomialImplicitFunction> f;
   f->SetToDodecahedronLike();
-  vtkSmartPointer<vtkPolyData> mesh = rvtest::MeshImplicit(f, Bounds, resolution, noise);
+  vtkSmartPointer<vtkPolyData> mesh = rvtest::MeshImplicit(f, Bounds, resolution, noise, seed);
   const double diagonal = vtkRidgeValleyAccuracy::Diagonal(mesh);
   vtkNew<vtkRidgeValleyLines> lines;
   lines->SetInputData(mesh);
@@ -249,28 +265,32 @@ NoisyRun RunNoisy(int resolution, double noise, bool adaptive)
 
 TEST_F(RidgeAccuracyTest, NoiseAdaptationOnA2e4VertexNoisyMesh)
 {
-  // sigma = 0.1 % of the diagonal (0.12 mesh spacings). Measured: defaults precision 0.19 recall 0.15;
-  // adaptive: sigma estimated within 1 %, level 5 of 6, precision 0.894 recall 0.797 (seed 7: 0.918 /
-  // 0.814). Short of the 0.90 / 0.90 target; see the README.
+  // sigma = 0.1 % of the diagonal (0.12 mesh spacings). Measured: defaults precision 0.18 recall 0.15;
+  // adaptive: sigma estimated within 4 %, level 5 of 6, precision 0.977 recall 0.898 (seed 7: 0.976 /
+  // 0.911): at the 0.90 recall, not robustly above it; see the README.
   const NoisyRun plain = RunNoisy(80, 0.001, false);
   const NoisyRun adaptive = RunNoisy(80, 0.001, true);
+  const NoisyRun seed7 = RunNoisy(80, 0.001, true, 7);
   EXPECT_LT(plain.Precision, 0.4);
   EXPECT_EQ(plain.Level, 0);
   EXPECT_NEAR(adaptive.SigmaOverTrue, 1.0, 0.1);
   EXPECT_EQ(adaptive.Level, 5);
-  EXPECT_GE(adaptive.Precision, 0.85);
-  EXPECT_GE(adaptive.Recall, 0.75);
+  for (const NoisyRun& run : { adaptive, seed7 })
+  {
+    EXPECT_GE(run.Precision, 0.95);
+    EXPECT_GE(run.Recall, 0.88);
+  }
 }
 
 TEST_F(RidgeAccuracyTest, NoiseAdaptationOnA1e5VertexNoisyMesh)
 {
-  // sigma = 0.1 % of the diagonal (0.23 spacings). Measured: sigma estimate / true 1.02, level 5 of 7,
-  // precision 0.921 recall 0.777 (seed 7: 0.927 / 0.782); with sigma = 0.05 %: 0.981 / 0.852.
+  // sigma = 0.1 % of the diagonal (0.23 spacings). Measured: sigma estimate / true 0.99, level 5 of 7,
+  // precision 0.986 recall 0.938 (the target: 0.90 / 0.90).
   const NoisyRun adaptive = RunNoisy(170, 0.001, true);
   EXPECT_NEAR(adaptive.SigmaOverTrue, 1.0, 0.1);
   EXPECT_EQ(adaptive.Level, 5);
-  EXPECT_GE(adaptive.Precision, 0.88);
-  EXPECT_GE(adaptive.Recall, 0.74);
+  EXPECT_GE(adaptive.Precision, 0.95);
+  EXPECT_GE(adaptive.Recall, 0.92);
 }
 
 TEST_F(RidgeAccuracyTest, NoiseAdaptationLeavesCleanMeshesAlone)
@@ -321,3 +341,4 @@ TEST_F(RidgeAccuracyTest, NoiseAdaptationWarnsOncePerUpdate)
   EXPECT_EQ(warnings, 1);
   EXPECT_GT(lines->GetOutput()->GetFieldData()->GetArray("EvaluationLevel")->GetTuple1(0), 0.0);
 }
+
