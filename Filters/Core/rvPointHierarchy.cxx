@@ -176,7 +176,7 @@ long long CellCoordinate(double x, double origin, double scale, int depth)
  */
 bool FitQuadric(const double* sorted, const LevelCells& cells,
   const BoundingCube& cube, int cellDepth, const double c[3], const double n[3], double R,
-  double minWeight, double centre[3], double normal[3])
+  std::size_t stride, double minWeight, double centre[3], double normal[3])
 {
   // Tangent frame (u, v, n).
   double u[3];
@@ -239,7 +239,9 @@ bool FitQuadric(const double* sorted, const LevelCells& cells,
         {
           continue;
         }
-        for (std::size_t q = cells.Begin[cell]; q < cells.Begin[cell + 1]; ++q)
+        // Every stride-th point in Morton order (stride 1 but on coarse levels).
+        const std::size_t first = (cells.Begin[cell] + stride - 1) / stride * stride;
+        for (std::size_t q = first; q < cells.Begin[cell + 1]; q += stride)
         {
           const double* y = sorted + 3 * q;
           const double d0 = y[0] - c[0], d1 = y[1] - c[1], d2 = y[2] - c[2];
@@ -282,7 +284,7 @@ bool FitQuadric(const double* sorted, const LevelCells& cells,
   }
   // A continuous measure of the points in reach, so that rounding (e.g. after scaling the input)
   // cannot flip the decision for a point at distance R.
-  if (!(m00 >= minWeight))
+  if (!(m00 * static_cast<double>(stride) >= minWeight))
   {
     return false;
   }
@@ -453,6 +455,11 @@ void PointOctree::PlaceOnQuadrics(int depth, const ClusterOptions& options,
   const int lookupDepth = depth - 1;
   const LevelCells cells(this->Codes, 3 * (MaxDepth - lookupDepth));
   const double R = options.FitRadius * this->Cube.CellSize(depth);
+  // Coarse levels reach ~10^5 points per centre: a regular subsample of about 4096 in reach
+  // determines the quadric as well (a ball of radius 1.5 cell edges holds ~7 cells' points).
+  const double perCell = static_cast<double>(this->Codes.size()) / static_cast<double>(numCenters);
+  const double inReach = 7.0 * perCell * (options.FitRadius / 1.5) * (options.FitRadius / 1.5);
+  const std::size_t stride = std::max<std::size_t>(1, static_cast<std::size_t>(inReach / 4096.0));
   // Coarse levels have few centres, each with many points in reach: one centre per job there.
   ctx.For(0, numCenters, numCenters < 8192 ? 1 : 256,
     [&](std::size_t c0, std::size_t c1)
@@ -463,7 +470,7 @@ void PointOctree::PlaceOnQuadrics(int depth, const ClusterOptions& options,
         double* normal = &level.Centers.Normals[3 * i];
         const double sumNormal[3] = { normal[0], normal[1], normal[2] };
         level.Fitted[i] = FitQuadric(this->SortedPoints.data(), cells, this->Cube, lookupDepth,
-                            &level.Centroids[3 * i], sumNormal, R, options.MinimumFitWeight, centre, normal)
+                            &level.Centroids[3 * i], sumNormal, R, stride, options.MinimumFitWeight, centre, normal)
           ? 1
           : 0;
       }
