@@ -110,22 +110,37 @@ CentreErrors MeasureCentres(const rv::ClusteredLevel& level)
   e.RmsRadial = std::sqrt(e.RmsRadial / static_cast<double>(std::max<std::size_t>(1, e.Total)));
   return e;
 }
+
+/// A sampled unit sphere's octree with the errors of its depth-4 centres, nearest input points and
+/// on quadrics of 1.5 cell edges.
+struct SphereCentres
+{
+  std::vector<double> Points, Normals;
+  rv::BoundingCube Cube;
+  rv::ClusterOptions Fit;
+  CentreErrors Nearest, Quadric;
+  explicit SphereCentres(double sigma)
+  {
+    SampleSphere(60000, sigma, this->Points, this->Normals);
+    this->Cube = rv::ComputeBoundingCube(this->Points.data(), this->Points.size() / 3);
+    this->Fit.FitRadius = 1.5;
+    const rv::PointOctree tree = this->Tree();
+    const rv::ClusteredLevel level = tree.Cluster(this->Points.data(), this->Normals.data(), 4);
+    rv::ClusteredLevel placed = level;
+    tree.PlaceOnQuadrics(4, this->Fit, placed);
+    this->Nearest = MeasureCentres(level);
+    this->Quadric = MeasureCentres(placed);
+  }
+  rv::PointOctree Tree() const { return rv::PointOctree(this->Points.data(), this->Points.size() / 3, this->Cube); }
+};
 } // namespace
 
 TEST(PointHierarchyTest, QuadricCentresLieOnTheSurfaceWithItsNormals)
 {
   // 60,000 points on the unit sphere; depth 4 cells (edge 0.125) hold ~30 points each.
-  std::vector<double> pts, nrm;
-  SampleSphere(60000, 0.0, pts, nrm);
-  const rv::BoundingCube cube = rv::ComputeBoundingCube(pts.data(), pts.size() / 3);
-  const rv::PointOctree tree(pts.data(), pts.size() / 3, cube);
-  rv::ClusterOptions fit;
-  fit.FitRadius = 1.5;
-  const rv::ClusteredLevel level = tree.Cluster(pts.data(), nrm.data(), 4);
-  rv::ClusteredLevel placed = level;
-  tree.PlaceOnQuadrics(4, fit, placed);
-  const CentreErrors nearest = MeasureCentres(level);
-  const CentreErrors quadric = MeasureCentres(placed);
+  const SphereCentres sphere(0.0);
+  const CentreErrors& nearest = sphere.Nearest;
+  const CentreErrors& quadric = sphere.Quadric;
   std::cout << "sphere, depth 4, " << quadric.Total << " cells: nearest point max |r - 1| " << nearest.MaxRadial
             << ", normal " << nearest.MaxNormalAngle << " rad; quadric " << quadric.MaxRadial << ", "
             << quadric.MaxNormalAngle << " rad\n";
@@ -144,24 +159,17 @@ TEST(PointHierarchyTest, QuadricCentresAverageOutNoise)
 {
   // Radial noise sigma = 0.005: the nearest input point carries all of it, the quadric through
   // ~100 points in reach a fraction.
-  std::vector<double> pts, nrm;
-  SampleSphere(60000, 0.005, pts, nrm);
-  const rv::BoundingCube cube = rv::ComputeBoundingCube(pts.data(), pts.size() / 3);
-  const rv::PointOctree tree(pts.data(), pts.size() / 3, cube);
-  rv::ClusterOptions fit;
-  fit.FitRadius = 1.5;
-  const rv::ClusteredLevel level = tree.Cluster(pts.data(), nrm.data(), 4);
-  rv::ClusteredLevel placed = level;
-  tree.PlaceOnQuadrics(4, fit, placed);
-  const CentreErrors nearest = MeasureCentres(level);
-  const CentreErrors quadric = MeasureCentres(placed);
+  const SphereCentres sphere(0.005);
+  const CentreErrors& nearest = sphere.Nearest;
+  const CentreErrors& quadric = sphere.Quadric;
   std::cout << "noisy sphere, depth 4: rms |r - 1| nearest point " << nearest.RmsRadial << ", quadric "
             << quadric.RmsRadial << "\n";
   EXPECT_NEAR(nearest.RmsRadial, 0.005, 0.001);
   EXPECT_LT(quadric.RmsRadial, 0.2 * nearest.RmsRadial); // measured 0.12
   // Too few points in reach (depth 7: ~0.5 per cell) keep the nearest point.
-  rv::ClusteredLevel fine = tree.Cluster(pts.data(), nrm.data(), 7);
-  tree.PlaceOnQuadrics(7, fit, fine);
+  const rv::PointOctree tree = sphere.Tree();
+  rv::ClusteredLevel fine = tree.Cluster(sphere.Points.data(), sphere.Normals.data(), 7);
+  tree.PlaceOnQuadrics(7, sphere.Fit, fine);
   const CentreErrors fineErrors = MeasureCentres(fine);
   std::cout << "depth 7: " << fineErrors.Fitted << " of " << fineErrors.Total << " fitted\n";
   EXPECT_LT(fineErrors.Fitted, fineErrors.Total / 10);
@@ -170,8 +178,8 @@ TEST(PointHierarchyTest, QuadricCentresAverageOutNoise)
     if (!fine.Fitted[i])
     {
       const std::size_t p = fine.NearestPoint[i];
-      ASSERT_EQ(fine.Centers.Points[3 * i], pts[3 * p]);
-      ASSERT_EQ(fine.Centers.Points[3 * i + 2], pts[3 * p + 2]);
+      ASSERT_EQ(fine.Centers.Points[3 * i], sphere.Points[3 * p]);
+      ASSERT_EQ(fine.Centers.Points[3 * i + 2], sphere.Points[3 * p + 2]);
     }
   }
 }
