@@ -49,7 +49,8 @@ Options:
   --threshold T         drop lines whose strength (integral of |k| ds) is below T (default 0)
   --smoothing N         evaluate curvature on the fit without its N finest levels (default 0)
   --noisy               noise adaptation: estimate the vertex noise; if noisy, refit smoother and
-                        trace on a coarser level chosen from it (see vtkRidgeValleyLines)
+                        trace on a coarser level chosen from it with the analytic test (see
+                        vtkRidgeValleyLines)
   --max-level N         cap the number of fitted levels (default 16)
   --ridges-only         only ridges
   --valleys-only        only valleys

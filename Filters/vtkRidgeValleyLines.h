@@ -21,9 +21,16 @@
  * not the noise (measured within 4 % of the true sigma of Gaussian vertex noise of 6-23 % of the
  * spacing). When sigma > 0.04 h (h: mean edge length) the mesh counts as noisy: the fit is redone with
  * Regularization and SupportFactor raised to at least 2 and 8 (each level averages over more centres and
- * fits them loosely), and curvature is evaluated on F_k, k the finest level below n whose octree cells
- * are at least 20 sigma wide, but none coarser than level 5 (cells of 1/32 of the bounding cube, so that
- * features of a few percent of the object's size survive). SmoothingLevels > 0 overrides that choice.
+ * fits them loosely) and the clustered centres placed on quadrics fitted over 4 cell edges instead of
+ * 1.5 (vtkCSRBFImplicitFitter::RepresentativeFitRadius: they average the noise of ~10x more points),
+ * curvature is evaluated on F_k, k the finest level below n whose octree cells are at least 20 sigma
+ * wide, but none coarser than level 5 (cells of 1/32 of the bounding cube, so that features of a few
+ * percent of the object's size survive), and the lines use the analytic derivative test (DerivativeTest
+ * 1, whatever it is set to): on the smoothed F_k the finite-difference test (4) breaks the crests into
+ * pieces that a strength threshold drops one by one (Fig. 5, 86,688 vertices, 0.1 % noise: T >= 1 ridge
+ * recall 0.79 with it, 0.94 with the analytic test). SmoothingLevels > 0 overrides the level choice.
+ * The analytic test's de/dt is computed only where the extractor reads it
+ * (vtkImplicitCurvature::SecondDerivativesAtCrossingsOnly).
  * Measured sigma / h: the clean Fig. 5 meshes 0.001 (unchanged output), igea 0.023, nefertiti 0.031
  * (unchanged), bunny 0.044, rocker arm 0.046, fandisk 0.050 (adapted; on the CAD fandisk the estimate
  * comes from its sharp edges, not from noise). See the README for the accuracy this gives.
@@ -113,7 +120,8 @@ public:
 
   ///@{
   /// Tracing options (see vtkRidgeValleyExtractor): derivative test (0 finite difference, default;
-  /// 1 analytic), umbilic tolerance (0.01), boundary rings (3), gap bridging (on).
+  /// 1 analytic; a noisy mesh under NoiseAdaptive always gets 1), umbilic tolerance (0.01), boundary
+  /// rings (3), gap bridging (on).
   vtkSetClampMacro(DerivativeTest, int, 0, 1);
   vtkGetMacro(DerivativeTest, int);
   vtkSetClampMacro(UmbilicTolerance, double, 0.0, 1.0);

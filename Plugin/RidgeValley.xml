@@ -46,6 +46,11 @@
         <DoubleRangeDomain name="range" min="2.0" max="32.0"/>
         <Documentation>Support radius of the finest level (the input points) in units of the measured point spacing (default 8).</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="RepresentativeFitRadius" command="SetRepresentativeFitRadius"
+                            number_of_elements="1" default_values="1.5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.0" max="8.0"/>
+        <Documentation>Clustered centres on a least-squares quadric of the points within this many cell edges of each cell's centroid (default 1.5); 0: the input point nearest the centroid.</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="Regularization" command="SetRegularization"
                             number_of_elements="1" default_values="0.1" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.0" max="100.0"/>
@@ -129,6 +134,11 @@
                          number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Also output the exact de/dt arrays needed by the Analytic derivative test (default off).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SecondDerivativesAtCrossingsOnly" command="SetSecondDerivativesAtCrossingsOnly"
+                         number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>With ComputeSecondDerivatives: de/dt only at the vertices of edges where the Analytic test reads it (NaN elsewhere; much faster).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="SampleCoarseLevels" command="SetSampleCoarseLevels"
                          number_of_elements="1" default_values="1" panel_visibility="advanced">
