@@ -124,9 +124,9 @@ public:
    * are both ridge-dominated (k_max > |k_min|) or both valley-dominated and whose e changes sign
    * along it (after the extractor's flip of t at the second end). Elsewhere the two arrays hold NaN.
    * The other arrays are those of a run without second derivatives; the de/dt values are bitwise
-   * those of a full run. The 4th-derivative evaluations are the expensive part (with the noisy-mesh
-   * fit of vtkRidgeValleyLines, support factor 8, ~15x the rest of the curvature stage), and on the
-   * Fig. 5 meshes ~10-20 % of the vertices qualify.
+   * those of a full run. The 4th-derivative evaluations are the expensive part: with the noisy-mesh
+   * fit of vtkRidgeValleyLines (support factor 8) the 86,688-vertex noisy Fig. 5 test took 72 s with
+   * de/dt at every vertex and 10 s with this; 24 % of the vertices of the 60^3 Fig. 5 mesh qualify.
    */
   vtkSetMacro(SecondDerivativesAtCrossingsOnly, bool);
   vtkGetMacro(SecondDerivativesAtCrossingsOnly, bool);

@@ -445,7 +445,8 @@ void PointOctree::PlaceOnQuadrics(int depth, const ClusterOptions& options,
   ClusteredLevel& level, const ExecutionContext& ctx) const
 {
   const std::size_t numCenters = level.Centers.Size();
-  if (!(options.FitRadius > 0.0) || !(this->Cube.Edge > 0.0) || level.Centroids.size() != 3 * numCenters)
+  if (numCenters == 0 || depth < 1 || !(options.FitRadius > 0.0) || !(this->Cube.Edge > 0.0) ||
+    level.Centroids.size() != 3 * numCenters)
   {
     return;
   }

@@ -93,8 +93,9 @@ public:
    * derivatives of the fit (measured in the README). A cell whose points within R weigh less than
    * `MinimumFitWeight` in total (about 12 points), an ill-conditioned fit (collinear points), a fitted
    * point more than R / 2 from the centroid or a normal turned by more than 60 degrees from n keeps
-   * the nearest input point and the normal sum (Fitted 0). Centres are independent: the loop runs
-   * through ctx, with the same result for any number of threads.
+   * the nearest input point and the normal sum (Fitted 0). Where more than ~4,096 points are in
+   * reach (coarse levels), every k-th point in Morton order is used, about 4,096 of them. Centres
+   * are independent: the loop runs through ctx, with the same result for any number of threads.
    */
   void PlaceOnQuadrics(int depth, const ClusterOptions& options,
     ClusteredLevel& level, const ExecutionContext& ctx = ExecutionContext()) const;
