@@ -11,6 +11,16 @@
 namespace rv
 {
 
+/// A 64-bit mix (the first half of MurmurHash3's finaliser) for the open-addressing tables of
+/// CellGrid and the octree's cell lookup (rvPointHierarchy.cxx).
+inline std::uint64_t MixBits(std::uint64_t key)
+{
+  key ^= key >> 33;
+  key *= 0xff51afd7ed558ccdULL;
+  key ^= key >> 33;
+  return key;
+}
+
 /**
  * A uniform grid over a set of points for fixed-radius neighbour queries: ForEachNearbyRange(x) covers
  * every point within Radius of x (and some beyond it; the caller tests the distance).
@@ -177,13 +187,7 @@ private:
     return static_cast<std::uint64_t>(k) * static_cast<std::uint64_t>(this->Dims[1]) +
       static_cast<std::uint64_t>(j);
   }
-  static std::uint64_t Hash(std::uint64_t key)
-  {
-    key ^= key >> 33;
-    key *= 0xff51afd7ed558ccdULL;
-    key ^= key >> 33;
-    return key;
-  }
+  static std::uint64_t Hash(std::uint64_t key) { return MixBits(key); }
   const Slot* Find(std::uint64_t key) const
   {
     std::size_t h = static_cast<std::size_t>(Hash(key)) & this->Mask;

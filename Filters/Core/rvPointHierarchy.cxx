@@ -100,6 +100,15 @@ std::uint64_t Spread3(std::uint64_t v)
   return v;
 }
 
+/// Cell coordinate at PointOctree::MaxDepth of a coordinate value (scale: cells per unit), clamped
+/// to the cube.
+std::uint64_t FinestCell(double x, double origin, double scale)
+{
+  const double f = (x - origin) * scale;
+  const auto maxCell = (std::uint64_t(1) << PointOctree::MaxDepth) - 1;
+  return f <= 0.0 ? 0 : std::min(static_cast<std::uint64_t>(f), maxCell);
+}
+
 /// The occupied cells of one depth: Morton key and point range [Begin[c], Begin[c + 1]) in sorted
 /// order, with an open-addressing table from key to cell.
 class LevelCells
@@ -149,13 +158,7 @@ public:
   std::vector<std::size_t> Begin;
 
 private:
-  static std::size_t Hash(std::uint64_t key)
-  {
-    key ^= key >> 33;
-    key *= 0xff51afd7ed558ccdULL;
-    key ^= key >> 33;
-    return static_cast<std::size_t>(key);
-  }
+  static std::size_t Hash(std::uint64_t key) { return static_cast<std::size_t>(MixBits(key)); }
   std::vector<std::size_t> Table;
   std::size_t Mask = 0;
 };
@@ -163,10 +166,7 @@ private:
 /// Cell coordinate at `depth` of a coordinate value, as PointOctree's codes compute it (clamped).
 long long CellCoordinate(double x, double origin, double scale, int depth)
 {
-  const double f = (x - origin) * scale;
-  const auto maxCell = (std::uint64_t(1) << PointOctree::MaxDepth) - 1;
-  const std::uint64_t c = f <= 0.0 ? 0 : std::min(static_cast<std::uint64_t>(f), maxCell);
-  return static_cast<long long>(c >> (PointOctree::MaxDepth - depth));
+  return static_cast<long long>(FinestCell(x, origin, scale) >> (PointOctree::MaxDepth - depth));
 }
 
 /**
@@ -327,17 +327,14 @@ bool FitQuadric(const double* sorted, const LevelCells& cells,
 PointOctree::PointOctree(const double* points, std::size_t n, const BoundingCube& cube)
   : Cube(cube)
 {
-  const double cells = std::ldexp(1.0, MaxDepth);
-  const double scale = cube.Edge > 0.0 ? cells / cube.Edge : 0.0;
-  const auto maxCell = static_cast<std::uint64_t>(cells) - 1;
+  const double scale = cube.Edge > 0.0 ? std::ldexp(1.0, MaxDepth) / cube.Edge : 0.0;
   std::vector<std::uint64_t> codes(n);
   for (std::size_t p = 0; p < n; ++p)
   {
     std::uint64_t c[3];
     for (int a = 0; a < 3; ++a)
     {
-      const double f = (points[3 * p + a] - cube.Origin[a]) * scale;
-      c[a] = f <= 0.0 ? 0 : std::min(static_cast<std::uint64_t>(f), maxCell);
+      c[a] = FinestCell(points[3 * p + a], cube.Origin[a], scale);
     }
     codes[p] = Spread3(c[0]) | (Spread3(c[1]) << 1) | (Spread3(c[2]) << 2);
   }
