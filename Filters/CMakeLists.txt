@@ -45,6 +45,7 @@ set(core_headers
   Core/rvPointHierarchy.h
   Core/rvPolynomial.h
   Core/rvProjection.h
+  Core/rvRadixSort.h
   Core/rvRidgeTracing.h
   Core/rvSampledLevels.h
   Core/rvSparseSolver.h

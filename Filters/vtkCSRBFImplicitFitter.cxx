@@ -175,7 +175,7 @@ rv::CSRBFModel PieceOfModel(const rv::CSRBFFitResult& fit, int rank, std::vector
         inPiece.push_back(j);
       }
     }
-    const std::vector<std::size_t> order = piece.AddLevel(level.SupportRadius, centers, normals);
+    const rv::BigVector<std::size_t> order = piece.AddLevel(level.SupportRadius, centers, normals);
     for (std::size_t j = 0; j < order.size(); ++j)
     {
       const std::size_t c = inPiece[order[j]];
@@ -307,34 +307,54 @@ int vtkCSRBFImplicitFitter::RequestData(
   // Keep finite points with a usable normal.
   std::vector<double> fitPoints, fitNormals;
   std::vector<int> fitOwner;
-  fitPoints.reserve(points.size());
-  fitNormals.reserve(points.size());
   vtkIdType nonFinite = 0, noNormal = 0;
+  std::vector<unsigned char> keep(numPoints, 0);
   for (vtkIdType i = 0; i < numPoints; ++i)
   {
     const double* p = &points[3 * i];
     if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
     {
       ++nonFinite;
-      continue;
     }
-    if (!usable[i])
+    else if (!usable[i])
     {
       ++noNormal;
-      continue;
     }
-    fitPoints.insert(fitPoints.end(), p, p + 3);
-    fitNormals.insert(fitNormals.end(), &normals[3 * i], &normals[3 * i] + 3);
-    if (controller)
+    else
     {
-      fitOwner.push_back(owner[i]);
+      keep[i] = 1;
+    }
+  }
+  if (nonFinite == 0 && noNormal == 0)
+  {
+    // The usual case: every point is fitted, no copy (at 2e6 points 96 MB written anew).
+    fitPoints = std::move(points);
+    fitNormals = std::move(normals);
+    fitOwner = std::move(owner);
+  }
+  else
+  {
+    const std::size_t kept = static_cast<std::size_t>(numPoints - nonFinite - noNormal);
+    fitPoints.resize(3 * kept);
+    fitNormals.resize(3 * kept);
+    std::size_t j = 0;
+    for (vtkIdType i = 0; i < numPoints; ++i)
+    {
+      if (keep[i])
+      {
+        std::copy(&points[3 * i], &points[3 * i] + 3, &fitPoints[3 * j]);
+        std::copy(&normals[3 * i], &normals[3 * i] + 3, &fitNormals[3 * j]);
+        if (controller)
+        {
+          fitOwner.push_back(owner[i]);
+        }
+        ++j;
+      }
     }
   }
   nonFinite += gatheredNonFinite;
-  points.clear();
-  points.shrink_to_fit();
-  normals.clear();
-  normals.shrink_to_fit();
+  points = std::vector<double>();
+  normals = std::vector<double>();
   const std::size_t n = fitPoints.size() / 3;
   if (n < 4)
   {

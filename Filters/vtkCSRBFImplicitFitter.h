@@ -26,7 +26,7 @@
  * partition-of-unity blend of the local linear approximations g_i(x) = s n_i . (x - c_i) (see
  * vtkCSRBFImplicitFunction), Wendland's C^4 kernel of support radius
  * sigma_k = SupportFactor sqrt(3) h_k, and the regularised system (Phi_k + Regularization I) lambda =
- * -F_{k-1}(c) - Q_k(c) solved by Jacobi-preconditioned conjugate gradients to SolverTolerance.
+ * -F_{k-1}(c) - Q_k(c) solved by conjugate gradients preconditioned by the row sums to SolverTolerance.
  * The finest level's support is FinestSupportFactor times the measured point spacing instead.
  * Internally all scales follow the paper's normalisation (bounding-cube diagonal d = 20 sqrt 3, via
  * the gradient scale s = 20 / a); the function evaluates in the input's own coordinates.

@@ -255,8 +255,8 @@ bool vtkCSRBFImplicitFunction::SetFitData(vtkPolyData* fit)
   for (auto& entry : byLevel)
   {
     LevelData& data = entry.second;
-    const std::vector<std::size_t> order = model->AddLevel(data.Radius, data.Centers, data.Normals);
-    std::vector<double>& lambda = model->Levels.back().Coefficients;
+    const rv::BigVector<std::size_t> order = model->AddLevel(data.Radius, data.Centers, data.Normals);
+    rv::BigVector<double>& lambda = model->Levels.back().Coefficients;
     for (std::size_t j = 0; j < order.size(); ++j)
     {
       lambda[j] = data.Coefficients[order[j]];

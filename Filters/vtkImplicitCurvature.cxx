@@ -250,7 +250,7 @@ int vtkImplicitCurvature::RequestData(
   {
     x = std::isfinite(x) ? x : 0.0;
   }
-  const std::vector<std::uint32_t> visit =
+  const rv::BigVector<std::uint32_t> visit =
     rv::PointOctree(ordered.data(), static_cast<std::size_t>(n), cube).GetMortonOrder();
   ordered.clear();
   ordered.shrink_to_fit();

@@ -241,14 +241,7 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
         k > 0 ? params.SupportFactor * std::sqrt(3.0) * cube.CellSize(k) : inputSupport;
       inputSupport = std::min(params.FinestSupportFactor * result.PointSpacing, 0.9 * coarser);
     }
-    levels[k].Points.assign(points, points + 3 * n);
-    levels[k].Normals.assign(normals, normals + 3 * n);
-    totalWork += static_cast<double>(n);
-    representatives[k].resize(n); // the input points themselves
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      representatives[k][i] = i;
-    }
+    totalWork += static_cast<double>(n); // its centres: the input points themselves
   }
   const bool partitioned = partition && partition->Owner && partition->AllGather;
   // Serial fits keep sum_{l<k} O_l at every input point, adding each level once it is solved: every
@@ -278,11 +271,12 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
     {
       report.SupportRadius = inputSupport;
     }
-    const std::vector<std::size_t> order =
-      model.AddLevel(report.SupportRadius, levels[k].Points, levels[k].Normals);
+    const BigVector<std::size_t> order = report.InputPoints
+      ? model.AddLevel(report.SupportRadius, points, normals, n)
+      : model.AddLevel(report.SupportRadius, levels[k].Points, levels[k].Normals);
     if (report.InputPoints)
     {
-      result.FinestPointIds = order;
+      result.FinestPointIds.assign(order.begin(), order.end());
     }
     levels[k] = OrientedPoints(); // the model holds the (sorted) copy now
     report.NumberOfCenters = model.Levels[k].GetNumberOfCenters();
@@ -295,7 +289,7 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
       owner.resize(order.size());
       for (std::size_t j = 0; j < order.size(); ++j)
       {
-        owner[j] = partition->Owner[representatives[k][order[j]]];
+        owner[j] = partition->Owner[report.InputPoints ? order[j] : representatives[k][order[j]]];
       }
       rows = SelectPieceCenters(ctx, model.Levels[k].Centers.data(), order.size(), owner.data(),
         partition->Piece, ownPoints, partition->HaloFactor * report.SupportRadius);
@@ -324,7 +318,7 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
             const std::size_t i = order[j];
             if (moved.empty() || !moved[i])
             {
-              previousAtCenter[j] = sumAtPoint[representatives[k][i]];
+              previousAtCenter[j] = sumAtPoint[report.InputPoints ? i : representatives[k][i]];
               continue;
             }
             double sum = 0.0;
@@ -371,9 +365,13 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
     levelCtx.Progress = [&ctx, doneWork, share, totalWork](double f)
     { ctx.ReportProgress(doneWork / totalWork + share * std::min(1.0, std::max(0.0, f))); };
     std::vector<double> solution;
-    std::vector<double>& x = partitioned ? solution : model.Levels[k].Coefficients;
-    const ConjugateGradientReport cg =
-      SolveJacobiPCG(levelCtx, A, rhs, x, params.SolverTolerance, params.MaximumIterations);
+    if (partitioned)
+    {
+      solution.resize(rows.size());
+    }
+    double* x = partitioned ? solution.data() : model.Levels[k].Coefficients.data();
+    const ConjugateGradientReport cg = SolveDiagonalPCG(levelCtx, A, rhs.data(), x,
+      params.SolverTolerance, params.MaximumIterations, DiagonalPreconditioner::RowSums);
     if (cg.Aborted)
     {
       result.Aborted = true;
@@ -409,7 +407,7 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
           std::to_string(k + 1);
         return result;
       }
-      std::vector<double>& coefficients = model.Levels[k].Coefficients;
+      BigVector<double>& coefficients = model.Levels[k].Coefficients;
       for (std::size_t j = 0; j < owner.size(); ++j)
       {
         coefficients[j] = all[next[owner[j]]++];

@@ -103,9 +103,10 @@ struct CSRBFFitResult
  *   (Phi_k + rho I) lambda = -F_{k-1}(c_j) - Q_k(c_j),   (Phi_k)_ji = psi(|c_j - c_i| / sigma_k)
  *
  * with Q_k the partition-of-unity blend of the level's local linear approximations (CSRBFLevel), by
- * Jacobi-preconditioned CG, so that F_k(c_j) = -rho lambda_j ~ 0 at the level's centres. Points and
- * normals must be finite and the normals unit length and consistently oriented (outwards); the caller
- * validates input (the VTK filter does). Work runs through ctx (threads, progress, abort).
+ * CG preconditioned by the row sums (DiagonalPreconditioner::RowSums), so that
+ * F_k(c_j) = -rho lambda_j ~ 0 at the level's centres. Points and normals must be finite and the
+ * normals unit length and consistently oriented (outwards); the caller validates input (the VTK
+ * filter does). Work runs through ctx (threads, progress, abort).
  */
 CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t n,
   const CSRBFFitParameters& params, const ExecutionContext& ctx, const CSRBFPartition* partition = nullptr);

@@ -6,13 +6,18 @@
 namespace rv
 {
 
-std::vector<std::size_t> CSRBFModel::AddLevel(
+BigVector<std::size_t> CSRBFModel::AddLevel(
   double supportRadius, const std::vector<double>& centers, const std::vector<double>& normals)
+{
+  return this->AddLevel(supportRadius, centers.data(), normals.data(), centers.size() / 3);
+}
+
+BigVector<std::size_t> CSRBFModel::AddLevel(
+  double supportRadius, const double* centers, const double* normals, std::size_t n)
 {
   CSRBFLevel level;
   level.SupportRadius = supportRadius;
-  const std::size_t n = centers.size() / 3;
-  std::vector<std::size_t> order = level.Grid.Build(centers.data(), n, supportRadius);
+  BigVector<std::size_t> order = level.Grid.Build(centers, n, supportRadius);
   level.Centers.resize(3 * n);
   level.Normals.resize(3 * n);
   level.Coefficients.assign(n, 0.0);

@@ -30,9 +30,10 @@ namespace rv
 struct CSRBFLevel
 {
   double SupportRadius = 0.0;
-  std::vector<double> Centers;      ///< 3 per centre
-  std::vector<double> Normals;      ///< 3 per centre, unit length
-  std::vector<double> Coefficients; ///< lambda_i, one per centre
+  // (BigVectors: huge pages; see rvUninitializedAllocator.h)
+  BigVector<double> Centers;      ///< 3 per centre
+  BigVector<double> Normals;      ///< 3 per centre, unit length
+  BigVector<double> Coefficients; ///< lambda_i, one per centre
   CellGrid Grid;                    ///< neighbour grid of radius SupportRadius over Centers
 
   std::size_t GetNumberOfCenters() const { return this->Coefficients.size(); }
@@ -62,8 +63,11 @@ public:
    * bucket; the permutation (sorted position j holds input centre order[j]) is returned so callers can
    * reorder per-centre data of their own.
    */
-  std::vector<std::size_t> AddLevel(
+  BigVector<std::size_t> AddLevel(
     double supportRadius, const std::vector<double>& centers, const std::vector<double>& normals);
+  /// The same for n centres and normals (3 doubles each) given by pointers.
+  BigVector<std::size_t> AddLevel(
+    double supportRadius, const double* centers, const double* normals, std::size_t n);
 
   int GetNumberOfLevels() const { return static_cast<int>(this->Levels.size()); }
   std::size_t GetNumberOfCenters() const;

@@ -1,5 +1,7 @@
 #include "rvCellGrid.h"
 
+#include "rvRadixSort.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -9,14 +11,14 @@
 namespace rv
 {
 
-std::vector<std::size_t> CellGrid::Build(const double* points, std::size_t n, double radius)
+BigVector<std::size_t> CellGrid::Build(const double* points, std::size_t n, double radius)
 {
   *this = CellGrid();
-  std::vector<std::size_t> order(n);
-  std::iota(order.begin(), order.end(), std::size_t(0));
   if (n == 0 || !(radius > 0.0))
   {
-    return order;
+    BigVector<std::size_t> identity(n);
+    std::iota(identity.begin(), identity.end(), std::size_t(0));
+    return identity;
   }
   double lo[3], hi[3];
   for (int a = 0; a < 3; ++a)
@@ -46,7 +48,7 @@ std::vector<std::size_t> CellGrid::Build(const double* points, std::size_t n, do
   }
 
   // Bucket key, row-major over z, y, x: a row of buckets along x is a run of consecutive keys.
-  std::vector<std::uint64_t> keys(n);
+  BigVector<std::uint64_t> keys(n); // (huge pages)
   for (std::size_t p = 0; p < n; ++p)
   {
     long long c[3];
@@ -58,8 +60,7 @@ std::vector<std::size_t> CellGrid::Build(const double* points, std::size_t n, do
     keys[p] = this->RowKey(c[1], c[2]) * static_cast<std::uint64_t>(this->Dims[0]) +
       static_cast<std::uint64_t>(c[0]);
   }
-  std::stable_sort(order.begin(), order.end(),
-    [&keys](std::size_t a, std::size_t b) { return keys[a] < keys[b]; });
+  BigVector<std::size_t> order = SortedOrder<std::size_t>(keys.data(), n);
 
   const std::uint64_t dx = static_cast<std::uint64_t>(this->Dims[0]);
   std::size_t rows = 0;
@@ -106,7 +107,7 @@ std::vector<std::size_t> CellGrid::Build(const double* points, std::size_t n, do
 
 std::vector<double> CellGrid::BuildSorted(const double* points, std::size_t n, double radius)
 {
-  const std::vector<std::size_t> order = this->Build(points, n, radius);
+  const BigVector<std::size_t> order = this->Build(points, n, radius);
   std::vector<double> sorted(3 * n);
   for (std::size_t j = 0; j < n; ++j)
   {

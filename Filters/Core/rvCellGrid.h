@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "rvUninitializedAllocator.h"
+
 namespace rv
 {
 
@@ -44,7 +46,7 @@ public:
 
   /// Builds the grid over n points (xyz interleaved) for queries of the given radius and returns the
   /// sorting permutation: sorted position j holds input point order[j].
-  std::vector<std::size_t> Build(const double* points, std::size_t n, double radius);
+  BigVector<std::size_t> Build(const double* points, std::size_t n, double radius);
 
   /// Builds the grid and returns the points themselves in grid order (what the ranges index).
   std::vector<double> BuildSorted(const double* points, std::size_t n, double radius);

@@ -1,5 +1,7 @@
 #include "rvPointHierarchy.h"
 
+#include "rvRadixSort.h"
+
 #include "rvCellGrid.h"
 
 #include <Eigen/Cholesky>
@@ -114,7 +116,7 @@ std::uint64_t FinestCell(double x, double origin, double scale)
 class LevelCells
 {
 public:
-  LevelCells(const std::vector<std::uint64_t>& codes, int shift)
+  LevelCells(const BigVector<std::uint64_t>& codes, int shift)
   {
     for (std::size_t j = 0; j < codes.size(); ++j)
     {
@@ -328,7 +330,7 @@ PointOctree::PointOctree(const double* points, std::size_t n, const BoundingCube
   : Cube(cube)
 {
   const double scale = cube.Edge > 0.0 ? std::ldexp(1.0, MaxDepth) / cube.Edge : 0.0;
-  std::vector<std::uint64_t> codes(n);
+  BigVector<std::uint64_t> codes(n);
   for (std::size_t p = 0; p < n; ++p)
   {
     std::uint64_t c[3];
@@ -338,10 +340,7 @@ PointOctree::PointOctree(const double* points, std::size_t n, const BoundingCube
     }
     codes[p] = Spread3(c[0]) | (Spread3(c[1]) << 1) | (Spread3(c[2]) << 2);
   }
-  this->Order.resize(n);
-  std::iota(this->Order.begin(), this->Order.end(), 0U);
-  std::stable_sort(this->Order.begin(), this->Order.end(),
-    [&codes](std::uint32_t a, std::uint32_t b) { return codes[a] < codes[b]; });
+  this->Order = SortedOrder<std::uint32_t>(codes.data(), n);
   this->Codes.resize(n);
   this->SortedPoints.resize(3 * n);
   for (std::size_t j = 0; j < n; ++j)
@@ -373,6 +372,13 @@ ClusteredLevel PointOctree::Cluster(const double* points, const double* normals,
   ClusteredLevel out;
   const int shift = 3 * (MaxDepth - depth);
   const std::size_t n = this->Codes.size();
+  // Sized once: growing by doubling copies and first-touches each array about twice.
+  const std::size_t cells = this->CountOccupiedCells(depth);
+  out.NearestPoint.reserve(cells);
+  out.Fitted.reserve(cells);
+  out.Centers.Points.reserve(3 * cells);
+  out.Centers.Normals.reserve(3 * cells);
+  out.Centroids.reserve(3 * cells);
   std::size_t begin = 0;
   while (begin < n)
   {
@@ -389,7 +395,7 @@ ClusteredLevel PointOctree::Cluster(const double* points, const double* normals,
       const std::size_t p = this->Order[j];
       for (int a = 0; a < 3; ++a)
       {
-        c[a] += points[3 * p + a];
+        c[a] += this->SortedPoints[3 * j + a]; // points[3 p + a], read in order
         s[a] += normals[3 * p + a];
       }
     }
@@ -416,7 +422,7 @@ ClusteredLevel PointOctree::Cluster(const double* points, const double* normals,
       double d2 = 0.0;
       for (int a = 0; a < 3; ++a)
       {
-        const double d = points[3 * p + a] - c[a];
+        const double d = this->SortedPoints[3 * j + a] - c[a];
         d2 += d * d;
       }
       if (d2 < bestD2 * (1.0 - 1e-9))

@@ -3,6 +3,7 @@
 #define rvPointHierarchy_h
 
 #include "rvExecution.h"
+#include "rvUninitializedAllocator.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -66,7 +67,7 @@ public:
   PointOctree(const double* points, std::size_t n, const BoundingCube& cube);
 
   /// Point indices in Morton order (spatially coherent: neighbouring entries are close in space).
-  const std::vector<std::uint32_t>& GetMortonOrder() const { return this->Order; }
+  const BigVector<std::uint32_t>& GetMortonOrder() const { return this->Order; }
 
   /// Number of non-empty cells at depth d (1..MaxDepth).
   std::size_t CountOccupiedCells(int depth) const;
@@ -101,9 +102,10 @@ public:
     ClusteredLevel& level, const ExecutionContext& ctx = ExecutionContext()) const;
 
 private:
-  std::vector<std::uint64_t> Codes;     ///< sorted Morton codes
-  std::vector<std::uint32_t> Order;     ///< point index of each sorted code
-  std::vector<double> SortedPoints;     ///< the points in that order (3 per point)
+  // (BigVectors: huge pages, see rvUninitializedAllocator.h)
+  BigVector<std::uint64_t> Codes;       ///< sorted Morton codes
+  BigVector<std::uint32_t> Order;       ///< point index of each sorted code
+  BigVector<double> SortedPoints;       ///< the points in that order (3 per point)
   BoundingCube Cube;
 };
 

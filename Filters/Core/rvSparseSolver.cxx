@@ -143,20 +143,15 @@ std::size_t SparseSymmetricMatrix::GetNumberOfChunks() const
   std::size_t chunks = 0;
   for (const RowBlock& block : this->Blocks)
   {
-    chunks += block.ChunkColumn.size();
+    chunks += block.Chunks;
   }
   return chunks;
 }
 
 std::size_t SparseSymmetricMatrix::GetMemorySize() const
 {
-  std::size_t bytes = this->Blocks.capacity() * sizeof(RowBlock);
-  for (const RowBlock& block : this->Blocks)
-  {
-    bytes += block.ChunkStart.capacity() * sizeof(std::uint32_t) +
-      block.Values.capacity() * sizeof(std::int16_t) +
-      block.ChunkColumn.capacity() * sizeof(std::uint32_t);
-  }
+  const std::size_t bytes = this->Blocks.capacity() * sizeof(RowBlock) +
+    (this->Storage ? this->Storage->GetMemorySize() : 0);
   return bytes + this->Diagonal.capacity() * sizeof(double) +
     this->Scratch.capacity() * sizeof(double) +
     (this->WindowEnd.capacity() + this->WindowOffset.capacity() + this->CoverStart.capacity()) *
@@ -182,6 +177,7 @@ void SparseSymmetricMatrix::Assemble(const ExecutionContext& ctx, std::size_t n,
   this->MaximumMagnitude = maxMagnitude;
   const std::size_t storageBlocks = (n + StorageRows - 1) / StorageRows;
   this->Blocks.assign(storageBlocks, RowBlock());
+  this->Storage = std::make_unique<HugePageArena>();
   std::atomic<bool> bad{ false };
   ctx.For(0, storageBlocks, 1,
     [&](std::size_t b0, std::size_t b1)
@@ -193,11 +189,13 @@ void SparseSymmetricMatrix::Assemble(const ExecutionContext& ctx, std::size_t n,
       {
         RowBlock& block = this->Blocks[sb];
         const std::size_t r0 = sb * StorageRows, r1 = std::min(n, r0 + StorageRows);
-        block.ChunkStart.assign(r1 - r0 + 1, 0);
+        block.ChunkStart = static_cast<std::uint32_t*>(
+          this->Storage->Allocate((r1 - r0 + 1) * sizeof(std::uint32_t)));
+        std::fill(block.ChunkStart, block.ChunkStart + (r1 - r0 + 1), 0u);
         RowWriter w;
         w.Values = &values;
         w.Columns = &columns;
-        w.ChunkStart = block.ChunkStart.data();
+        w.ChunkStart = block.ChunkStart;
         w.Origin = r0;
         w.Next = r0;
         w.End = r1;
@@ -216,8 +214,13 @@ void SparseSymmetricMatrix::Assemble(const ExecutionContext& ctx, std::size_t n,
           end = std::max(end, std::min(n, r0 + columns[q] + ChunkColumns));
         }
         block.Entries = w.Entries;
-        block.Values.assign(values.begin(), values.begin() + ChunkColumns * w.Chunks);
-        block.ChunkColumn.assign(columns.begin(), columns.begin() + w.Chunks);
+        block.Chunks = w.Chunks;
+        block.Values = static_cast<std::int16_t*>(
+          this->Storage->Allocate(ChunkColumns * w.Chunks * sizeof(std::int16_t)));
+        block.ChunkColumn =
+          static_cast<std::uint32_t*>(this->Storage->Allocate(w.Chunks * sizeof(std::uint32_t)));
+        std::copy(values.begin(), values.begin() + ChunkColumns * w.Chunks, block.Values);
+        std::copy(columns.begin(), columns.begin() + w.Chunks, block.ChunkColumn);
         block.End = end;
       }
     });
@@ -309,7 +312,7 @@ void SparseSymmetricMatrix::Multiply(const ExecutionContext& ctx, const double* 
         {
           const RowBlock& block = this->Blocks[sb];
           const std::size_t s0 = sb * StorageRows, s1 = std::min(n, s0 + StorageRows);
-          const RowsView view{ block.ChunkStart.data(), block.Values.data(), block.ChunkColumn.data(),
+          const RowsView view{ block.ChunkStart, block.Values, block.ChunkColumn,
             this->Diagonal.data(), step };
           MultiplyRows(view, s0, s1, n - s0, x, w + (s0 - r0), y);
         }
@@ -337,28 +340,45 @@ void SparseSymmetricMatrix::Multiply(const ExecutionContext& ctx, const double* 
     });
 }
 
-ConjugateGradientReport SolveJacobiPCG(const ExecutionContext& ctx, const SparseSymmetricMatrix& A,
-  const std::vector<double>& b, std::vector<double>& x, double tolerance, int maxIterations)
+ConjugateGradientReport SolveDiagonalPCG(const ExecutionContext& ctx, const SparseSymmetricMatrix& A,
+  const double* b, double* x, double tolerance, int maxIterations,
+  DiagonalPreconditioner preconditioner)
 {
   ConjugateGradientReport report;
   const std::size_t n = A.GetNumberOfRows();
-  x.assign(n, 0.0);
+  std::fill(x, x + n, 0.0);
   const double bNorm = std::sqrt(DeterministicSum(ctx, n, [&](std::size_t i) { return b[i] * b[i]; }));
   if (bNorm == 0.0)
   {
     report.Converged = true;
     return report;
   }
-  std::vector<double> r(b), p(n), q(n);
-  // Jacobi: z = D^-1 r is not stored; r.z comes with |r|^2 from the pass that updates r, and the
+  // (BigVectors: huge pages, and p and q need no zero-fill: both are written before they are read)
+  BigVector<double> r(b, b + n), p(n), q(n);
+  BigVector<double> rowSums;
+  if (preconditioner == DiagonalPreconditioner::RowSums)
+  {
+    const BigVector<double> ones(n, 1.0);
+    rowSums.resize(n);
+    A.Multiply(ctx, ones.data(), rowSums.data());
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      if (!(rowSums[i] > 0.0 && std::isfinite(rowSums[i])))
+      {
+        rowSums[i] = A.Diagonal[i];
+      }
+    }
+  }
+  const double* D = rowSums.empty() ? A.Diagonal.data() : rowSums.data();
+  // z = D^-1 r is not stored; r.z comes with |r|^2 from the pass that updates r, and the
   // direction update recomputes z_i = r_i / D_i (the same bits as a stored z).
-  double rz = DeterministicSum(ctx, n, [&](std::size_t i) { return r[i] * (r[i] / A.Diagonal[i]); });
+  double rz = DeterministicSum(ctx, n, [&](std::size_t i) { return r[i] * (r[i] / D[i]); });
   ctx.For(0, n, RowGrain,
     [&](std::size_t i0, std::size_t i1)
     {
       for (std::size_t i = i0; i < i1; ++i)
       {
-        p[i] = r[i] / A.Diagonal[i];
+        p[i] = r[i] / D[i];
       }
     });
   double rNorm = bNorm;
@@ -384,7 +404,7 @@ ConjugateGradientReport SolveJacobiPCG(const ExecutionContext& ctx, const Sparse
       {
         x[i] += alpha * p[i];
         r[i] -= alpha * q[i];
-        return std::array<double, 2>{ r[i] * r[i], r[i] * (r[i] / A.Diagonal[i]) };
+        return std::array<double, 2>{ r[i] * r[i], r[i] * (r[i] / D[i]) };
       });
     rNorm = std::sqrt(sums[0]);
     if (rNorm <= tolerance * bNorm)
@@ -410,12 +430,12 @@ ConjugateGradientReport SolveJacobiPCG(const ExecutionContext& ctx, const Sparse
       {
         for (std::size_t i = i0; i < i1; ++i)
         {
-          p[i] = r[i] / A.Diagonal[i] + beta * p[i];
+          p[i] = r[i] / D[i] + beta * p[i];
         }
       });
   }
   // Report the true residual, not the recurrence's (they drift apart in long runs).
-  A.Multiply(ctx, x.data(), q.data());
+  A.Multiply(ctx, x, q.data());
   rNorm = std::sqrt(DeterministicSum(ctx, n,
     [&](std::size_t i)
     {

@@ -1,4 +1,4 @@
-// RidgeValley numerical core (no VTK): sparse symmetric positive definite matrices and Jacobi-PCG.
+// RidgeValley numerical core (no VTK): sparse symmetric positive definite matrices and diagonally preconditioned CG.
 #ifndef rvSparseSolver_h
 #define rvSparseSolver_h
 
@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <vector>
 
 namespace rv
@@ -184,14 +185,17 @@ public:
 
 private:
   /// StorageRows consecutive rows (fewer in the last block).
+  /// Its arrays live in Storage.
   struct RowBlock
   {
-    std::vector<std::uint32_t> ChunkStart; ///< per row of the block, and the total at the end
-    BigVector<std::int16_t> Values;        ///< eight per chunk
-    BigVector<std::uint32_t> ChunkColumn;  ///< per chunk: first column - the block's first row
-    std::size_t End = 0;                   ///< one past the last column its chunks cover (<= n)
+    std::uint32_t* ChunkStart = nullptr;  ///< per row of the block, and the total at the end
+    std::int16_t* Values = nullptr;       ///< eight per chunk
+    std::uint32_t* ChunkColumn = nullptr; ///< per chunk: first column - the block's first row
+    std::size_t Chunks = 0;
+    std::size_t End = 0;                  ///< one past the last column its chunks cover (<= n)
     std::size_t Entries = 0;
   };
+  std::unique_ptr<HugePageArena> Storage; ///< every block's arrays (huge pages)
   std::vector<RowBlock> Blocks;
   std::size_t Entries = 0;
   double MaximumMagnitude = 1.0;
@@ -200,7 +204,7 @@ private:
   std::vector<std::size_t> WindowOffset;  ///< per block: its window's start in Scratch
   std::vector<std::size_t> CoverStart;    ///< per block c: Cover[CoverStart[c], CoverStart[c + 1])
   std::vector<std::uint32_t> Cover;       ///< the blocks b <= c whose window reaches block c, ascending
-  mutable std::vector<double> Scratch;
+  mutable BigVector<double> Scratch;
 };
 
 /// Tests and benchmarks: allow (default) or forbid the AVX-512 product rows, process-wide (the
@@ -215,14 +219,39 @@ struct ConjugateGradientReport
   bool Aborted = false;
 };
 
+/// The diagonal D of a diagonal preconditioner (CG then works with D^-1 A).
+enum class DiagonalPreconditioner
+{
+  MatrixDiagonal, ///< Jacobi: D = diag(A)
+  /**
+   * D_i = (A 1)_i, A's row sums: for a matrix with nonnegative entries, as a kernel matrix Phi + rho I,
+   * its absolute row sums (a row whose sum is not positive and finite takes its diagonal). Phi + rho I
+   * has the constant diagonal 1 + rho, so Jacobi only rescales it; the row sums follow the local
+   * sampling density, and equilibrating them cut the finest level's CG iterations of the 2e6-vertex
+   * benchmark fit from 88 to 60 (5e5: 58 to 50) at the same tolerance. Costs one product.
+   */
+  RowSums,
+};
+
 /**
- * Solves A x = b by conjugate gradients with the Jacobi (diagonal) preconditioner, starting from x = 0,
- * until |b - A x| <= tolerance |b| or maxIterations. Reductions are deterministic (DeterministicSum).
+ * Solves A x = b by conjugate gradients with a diagonal preconditioner, starting from x = 0, until
+ * |b - A x| <= tolerance |b| or maxIterations. Reductions are deterministic (DeterministicSum).
  * ctx.AbortRequested is polled once per iteration, and ctx.Progress receives the fraction of the
  * residual reduction achieved so far, log(|r| / |b|) / log(tolerance), once per iteration.
  */
-ConjugateGradientReport SolveJacobiPCG(const ExecutionContext& ctx, const SparseSymmetricMatrix& A,
-  const std::vector<double>& b, std::vector<double>& x, double tolerance, int maxIterations);
+ConjugateGradientReport SolveDiagonalPCG(const ExecutionContext& ctx, const SparseSymmetricMatrix& A,
+  const double* b, double* x, double tolerance, int maxIterations,
+  DiagonalPreconditioner preconditioner = DiagonalPreconditioner::MatrixDiagonal);
+
+/// The same with b of A's size and x resized to it.
+inline ConjugateGradientReport SolveDiagonalPCG(const ExecutionContext& ctx,
+  const SparseSymmetricMatrix& A, const std::vector<double>& b, std::vector<double>& x,
+  double tolerance, int maxIterations,
+  DiagonalPreconditioner preconditioner = DiagonalPreconditioner::MatrixDiagonal)
+{
+  x.resize(A.GetNumberOfRows());
+  return SolveDiagonalPCG(ctx, A, b.data(), x.data(), tolerance, maxIterations, preconditioner);
+}
 
 } // namespace rv
 

@@ -1,9 +1,11 @@
 #include "rvCellGrid.h"
+#include "rvRadixSort.h"
 
 #include <cmath>
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <numeric>
 #include <random>
 #include <set>
 
@@ -17,14 +19,14 @@ TEST(CellGridTest, FindsExactlyThePointsWithinTheRadius)
     x = u(rng);
   rv::CellGrid grid;
   const double h = 0.4;
-  const std::vector<std::size_t> order = grid.Build(pts.data(), n, h);
+  const auto order = grid.Build(pts.data(), n, h);
   ASSERT_EQ(order.size(), n);
   std::vector<double> sorted(3 * n);
   for (std::size_t j = 0; j < n; ++j)
     for (int a = 0; a < 3; ++a)
       sorted[3 * j + a] = pts[3 * order[j] + a];
   // The permutation is a permutation.
-  std::vector<std::size_t> check(order);
+  std::vector<std::size_t> check(order.begin(), order.end());
   std::sort(check.begin(), check.end());
   for (std::size_t j = 0; j < n; ++j)
     ASSERT_EQ(check[j], j);
@@ -99,5 +101,36 @@ TEST(CellGridTest, FloorMatchesStdFloor)
          -12345.25, 4503599627370495.0, -4503599627370495.5 })
   {
     EXPECT_EQ(rv::CellGrid::Floor(v), static_cast<long long>(std::floor(v))) << v;
+  }
+}
+
+TEST(RadixSortTest, SortedOrderIsTheStableSortOfTheIndices)
+{
+  // Keys with many ties (a few distinct values), keys differing only in high digits, and full range.
+  std::mt19937_64 rng(11);
+  for (const std::uint64_t mask : { std::uint64_t(0x7), std::uint64_t(0x7) << 50, ~std::uint64_t(0),
+         (std::uint64_t(1) << 63) - 1 })
+  {
+    for (std::size_t n : { std::size_t(0), std::size_t(1), std::size_t(2), std::size_t(5000) })
+    {
+      std::vector<std::uint64_t> keys(n);
+      for (auto& k : keys)
+      {
+        k = rng() & mask;
+      }
+      std::vector<std::uint32_t> expected(n);
+      std::iota(expected.begin(), expected.end(), 0U);
+      std::stable_sort(expected.begin(), expected.end(),
+        [&keys](std::uint32_t a, std::uint32_t b) { return keys[a] < keys[b]; });
+      const auto order = rv::SortedOrder<std::uint32_t>(keys.data(), n);
+      EXPECT_EQ(std::vector<std::uint32_t>(order.begin(), order.end()), expected)
+        << std::hex << mask << " " << n;
+    }
+  }
+  const std::vector<std::uint64_t> same(100, 42);
+  const auto identity = rv::SortedOrder<std::size_t>(same.data(), same.size());
+  for (std::size_t i = 0; i < identity.size(); ++i)
+  {
+    EXPECT_EQ(identity[i], i);
   }
 }

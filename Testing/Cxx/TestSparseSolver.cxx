@@ -1,9 +1,11 @@
 #include "rvSparseSolver.h"
+#include "rvWendland.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <thread>
 
@@ -60,7 +62,7 @@ TEST(SparseSolverTest, SolvesSPDSystemToTolerance)
     xTrue[i] = std::sin(0.1 * i);
   rv::ExecutionContext seq;
   A.Multiply(seq, xTrue.data(), b.data());
-  const auto report = rv::SolveJacobiPCG(seq, A, b, x, 1e-10, 1000);
+  const auto report = rv::SolveDiagonalPCG(seq, A, b, x, 1e-10, 1000);
   EXPECT_TRUE(report.Converged);
   EXPECT_LE(report.RelativeResidual, 1e-10);
   EXPECT_GT(report.Iterations, 1);
@@ -76,25 +78,77 @@ TEST(SparseSolverTest, ResultIsIdenticalForAnyThreadCount)
   for (std::size_t i = 0; i < n; ++i)
     b[i] = std::cos(0.37 * i);
   std::vector<double> x1, x3;
-  const auto r1 = rv::SolveJacobiPCG(rv::ExecutionContext(), A, b, x1, 1e-9, 5000);
-  const auto r3 = rv::SolveJacobiPCG(Threaded(3), A, b, x3, 1e-9, 5000);
+  const auto r1 = rv::SolveDiagonalPCG(rv::ExecutionContext(), A, b, x1, 1e-9, 5000);
+  const auto r3 = rv::SolveDiagonalPCG(Threaded(3), A, b, x3, 1e-9, 5000);
   EXPECT_EQ(r1.Iterations, r3.Iterations);
   ASSERT_EQ(x1.size(), x3.size());
   for (std::size_t i = 0; i < n; ++i)
     ASSERT_EQ(x1[i], x3[i]) << i;
 }
 
+TEST(SparseSolverTest, RowSumPreconditionerSolvesKernelSystemsOfVaryingDensity)
+{
+  // Phi + rho I of Wendland kernels on 1-D centres whose spacing grows 30-fold along the line (a
+  // constant diagonal, as the fit's matrices have): the row sums run from ~1.5 to ~20. Whether the
+  // row sums take fewer iterations than Jacobi depends on the spectrum (here 96 against 81; the
+  // 2e6-vertex benchmark's finest level 60 against 88, the scans' within +-10 %): what holds for any
+  // SPD system is the solution.
+  const std::size_t n = 3000;
+  std::vector<double> c(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const double t = static_cast<double>(i) / static_cast<double>(n - 1);
+    c[i] = t + 14.5 * t * t; // spacing (1 + 29 t) / (n - 1)
+  }
+  const double sigma = 40.0 / static_cast<double>(n - 1), rho = 0.1;
+  rv::SparseSymmetricMatrix A;
+  A.Assemble(rv::ExecutionContext(), n, 1.0,
+    [&](std::size_t r0, std::size_t r1, rv::SparseSymmetricMatrix::RowWriter& w)
+    {
+      for (std::size_t i = r0; i < r1; ++i)
+      {
+        w.BeginRow(i);
+        for (std::size_t j = i + 1; j < n && c[j] - c[i] < sigma; ++j)
+          w.Add(j, rv::WendlandC4::Value((c[j] - c[i]) / sigma));
+      }
+    });
+  std::fill(A.Diagonal.begin(), A.Diagonal.end(), 1.0 + rho);
+  std::vector<double> b(n), ones(n, 1.0), sums(n);
+  for (std::size_t i = 0; i < n; ++i)
+    b[i] = std::sin(3.0 * c[i]) + 0.1 * std::cos(977.0 * c[i]);
+  A.Multiply(rv::ExecutionContext(), ones.data(), sums.data());
+  EXPECT_LT(*std::min_element(sums.begin(), sums.end()), 5.0);
+  EXPECT_GT(*std::max_element(sums.begin(), sums.end()), 15.0);
+
+  std::vector<double> xJacobi, xRowSums;
+  const auto jacobi = rv::SolveDiagonalPCG(rv::ExecutionContext(), A, b, xJacobi, 1e-8, 5000);
+  const auto rowSums = rv::SolveDiagonalPCG(rv::ExecutionContext(), A, b, xRowSums, 1e-8, 5000,
+    rv::DiagonalPreconditioner::RowSums);
+  std::printf("kernel system, %zu rows: Jacobi %d iterations, row sums %d\n", n, jacobi.Iterations,
+    rowSums.Iterations);
+  ASSERT_TRUE(jacobi.Converged);
+  ASSERT_TRUE(rowSums.Converged);
+  EXPECT_LE(rowSums.RelativeResidual, 1e-8);
+  double scale = 0.0, difference = 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    scale = std::max(scale, std::abs(xJacobi[i]));
+    difference = std::max(difference, std::abs(xJacobi[i] - xRowSums[i]));
+  }
+  EXPECT_LT(difference, 1e-5 * scale);
+}
+
 TEST(SparseSolverTest, ReportsNonConvergenceAndAbort)
 {
   const rv::SparseSymmetricMatrix A = Tridiagonal(2000, 0.0);
   std::vector<double> b(2000, 1.0), x;
-  const auto capped = rv::SolveJacobiPCG(rv::ExecutionContext(), A, b, x, 1e-12, 5);
+  const auto capped = rv::SolveDiagonalPCG(rv::ExecutionContext(), A, b, x, 1e-12, 5);
   EXPECT_FALSE(capped.Converged);
   EXPECT_EQ(capped.Iterations, 5);
   EXPECT_GT(capped.RelativeResidual, 1e-12);
   rv::ExecutionContext abort;
   abort.AbortRequested = [] { return true; };
-  const auto aborted = rv::SolveJacobiPCG(abort, A, b, x, 1e-12, 100);
+  const auto aborted = rv::SolveDiagonalPCG(abort, A, b, x, 1e-12, 100);
   EXPECT_TRUE(aborted.Aborted);
   EXPECT_FALSE(aborted.Converged);
 }
