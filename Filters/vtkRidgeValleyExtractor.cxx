@@ -319,6 +319,7 @@ int vtkRidgeValleyExtractor::RequestData(
   params.UmbilicTolerance = this->UmbilicTolerance;
   params.BoundaryRings = this->BoundaryRings;
   params.BridgeGaps = this->BridgeGaps;
+  params.JoinGaps = this->JoinGaps;
 
   // Distributed: the points on the piece's border are shared with other pieces. They take the lowest
   // rank's values, so that every piece decides the same on a shared edge, and the boundary rings are
@@ -412,4 +413,5 @@ void vtkRidgeValleyExtractor::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "UmbilicTolerance: " << this->UmbilicTolerance << "\n";
   os << indent << "BoundaryRings: " << this->BoundaryRings << "\n";
   os << indent << "BridgeGaps: " << this->BridgeGaps << "\n";
+  os << indent << "JoinGaps: " << this->JoinGaps << "\n";
 }

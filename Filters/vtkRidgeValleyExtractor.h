@@ -40,6 +40,10 @@
  *   triangles holds exactly one other crossing, i.e. when two line ends face each other across it.
  *   Measured on the 18,888-vertex Fig. 5 mesh: 90 ridge polylines with 180 loose ends -> 32 with 64;
  *   ridge recall of the lines with T >= 1 (both sides) 0.75 -> 0.99, precision 1.00 both ways.
+ * - longer gaps (JoinGaps, default 0 = off): line ends at most JoinGaps mean edge lengths apart whose
+ *   lines point at each other (within 45 degrees of the gap) are joined by a segment, closest pairs
+ *   first (rv::JoinLineEnds). Meant for noisy meshes, where vtkRidgeValleyLines' noise adaptation
+ *   sets 3; serial runs only (a distributed run does not join).
  *
  * Output polylines with cell array FeatureType (1 ridge, 2 valley) and point arrays Curvature (k_max
  * interpolated as in the paper for ridge points, k_min for valley points; the mean of the three at a
@@ -120,6 +124,13 @@ public:
   ///@}
 
   ///@{
+  /// Join line ends facing each other across gaps of up to this many mean edge lengths (default 0:
+  /// off; see the class description). Serial runs only.
+  vtkSetClampMacro(JoinGaps, double, 0.0, 100.0);
+  vtkGetMacro(JoinGaps, double);
+  ///@}
+
+  ///@{
   /**
    * The controller of a distributed run: ParaView's (pvbatch, pvserver under MPI), by default
    * vtkMultiProcessController::GetGlobalController(). With more than one process the input is one
@@ -143,6 +154,7 @@ protected:
   double UmbilicTolerance = 0.01;
   int BoundaryRings = 3;
   bool BridgeGaps = true;
+  double JoinGaps = 0.0;
 
   vtkMultiProcessController* Controller = nullptr;
 

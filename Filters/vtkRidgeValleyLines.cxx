@@ -43,6 +43,10 @@ constexpr double NoisySigma = 0.04;
 constexpr double NoisyRegularization = 2.0;
 constexpr double NoisySupportFactor = 8.0;
 constexpr double NoisyRepresentativeFitRadius = 4.0;
+/// Line ends joined across up to this many mean edge lengths on a noisy mesh (rv::JoinLineEnds).
+/// Fig. 5, 18,888 vertices, sigma 0.1 %, T >= 1 ridge recall, seeds 1 / 7 / 3: 0.898 / 0.911 /
+/// 0.907 without, 0.908 / 0.911 / 0.907 with 2-4 (6: seed 7's precision 0.977 -> 0.972).
+constexpr double NoisyJoinGaps = 3.0;
 constexpr double SigmaPerCell = 0.05;
 constexpr int CoarsestAdaptiveLevel = 5;
 constexpr vtkIdType NoiseSamples = 4000;
@@ -314,6 +318,7 @@ int vtkRidgeValleyLines::RequestData(
   this->Extractor->SetUmbilicTolerance(this->UmbilicTolerance);
   this->Extractor->SetBoundaryRings(this->BoundaryRings);
   this->Extractor->SetBridgeGaps(this->BridgeGaps);
+  this->Extractor->SetJoinGaps((this->NoiseAdaptive && this->Noise.Noisy) ? NoisyJoinGaps : 0.0);
   timed(2, this->Extractor);
   if (aborted(this->Extractor))
   {

@@ -28,7 +28,9 @@
  * percent of the object's size survive), and the lines use the analytic derivative test (DerivativeTest
  * 1, whatever it is set to): on the smoothed F_k the finite-difference test (4) breaks the crests into
  * pieces that a strength threshold drops one by one (Fig. 5, 86,688 vertices, 0.1 % noise: T >= 1 ridge
- * recall 0.79 with it, 0.94 with the analytic test). SmoothingLevels > 0 overrides the level choice.
+ * recall 0.79 with it, 0.94 with the analytic test), and line ends facing each other across up to 3
+ * mean edge lengths are joined (vtkRidgeValleyExtractor::JoinGaps; 18,888 vertices, T >= 1 ridge
+ * recall of the first noise seed 0.898 -> 0.908). SmoothingLevels > 0 overrides the level choice.
  * The analytic test's de/dt is computed only where the extractor reads it
  * (vtkImplicitCurvature::SecondDerivativesAtCrossingsOnly).
  * Measured sigma / h: the clean Fig. 5 meshes 0.001 (unchanged output), igea 0.023, nefertiti 0.031

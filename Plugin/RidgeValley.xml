@@ -315,6 +315,11 @@
         <BooleanDomain name="bool"/>
         <Documentation>Join two line ends across a single mesh edge whose zero crossing of e fails only the extremum test (default on).</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="JoinGaps" command="SetJoinGaps"
+                            number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Join line ends that face each other (within 45 degrees) across gaps of up to this many mean edge lengths (default 0: off; the noise adaptation of Ridge Valley Lines uses 3).</Documentation>
+      </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="Ridge-Valley"/>
       </Hints>

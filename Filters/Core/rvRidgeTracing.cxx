@@ -1,5 +1,7 @@
 #include "rvRidgeTracing.h"
 
+#include "rvCellGrid.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -292,6 +294,18 @@ RidgeLines TraceRidges(const RidgeInput& in, const RidgeParameters& params, cons
   }
   const MeshEdges& edges = in.Edges ? *in.Edges : built;
   const std::size_t numEdges = edges.A.size();
+  double meanEdge = 0.0; // the unit of JoinGaps
+  if (params.JoinGaps > 0.0)
+  {
+    for (std::size_t i = 0; i < numEdges; ++i)
+    {
+      const double* a = in.Points + 3 * edges.A[i];
+      const double* b = in.Points + 3 * edges.B[i];
+      const double d[3] = { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
+      meanEdge += std::sqrt(Dot3(d, d));
+    }
+    meanEdge /= static_cast<double>(std::max<std::size_t>(1, numEdges));
+  }
 
   // Vertices usable for crossings: valid, away from umbilics and from boundaries.
   std::vector<unsigned char> computedNear;
@@ -404,9 +418,114 @@ RidgeLines TraceRidges(const RidgeInput& in, const RidgeParameters& params, cons
       }
     }
 
+    if (params.JoinGaps > 0.0 && !in.Exchange && numEdges > 0)
+    {
+      JoinLineEnds(out.Points, params.JoinGaps * meanEdge, segments);
+    }
     ChainSegments(segments, cls, out);
   }
   return out;
+}
+
+std::size_t JoinLineEnds(const std::vector<double>& points, double maxGap,
+  std::vector<std::pair<std::int64_t, std::int64_t>>& segments)
+{
+  if (!(maxGap > 0.0) || segments.empty())
+  {
+    return 0;
+  }
+  const std::size_t numPoints = points.size() / 3;
+  std::vector<int> degree(numPoints, 0);
+  std::vector<std::int64_t> neighbour(numPoints, -1);
+  for (const auto& s : segments)
+  {
+    ++degree[s.first];
+    ++degree[s.second];
+    neighbour[s.first] = s.second;
+    neighbour[s.second] = s.first;
+  }
+  // The ends and their outward directions.
+  std::vector<std::int64_t> ends;
+  std::vector<double> endPoints, directions;
+  for (std::size_t p = 0; p < numPoints; ++p)
+  {
+    if (degree[p] != 1)
+    {
+      continue;
+    }
+    const double* x = &points[3 * p];
+    const double* y = &points[3 * neighbour[p]];
+    const double d[3] = { x[0] - y[0], x[1] - y[1], x[2] - y[2] };
+    const double len = std::sqrt(Dot3(d, d));
+    if (!(len > 0.0))
+    {
+      continue;
+    }
+    ends.push_back(static_cast<std::int64_t>(p));
+    endPoints.insert(endPoints.end(), x, x + 3);
+    for (int a = 0; a < 3; ++a)
+    {
+      directions.push_back(d[a] / len);
+    }
+  }
+  if (ends.size() < 2)
+  {
+    return 0;
+  }
+  CellGrid grid;
+  const BigVector<std::size_t> order = grid.Build(endPoints.data(), ends.size(), maxGap);
+  std::vector<double> sorted(endPoints.size());
+  for (std::size_t j = 0; j < ends.size(); ++j)
+  {
+    std::copy(&endPoints[3 * order[j]], &endPoints[3 * order[j]] + 3, &sorted[3 * j]);
+  }
+  const double cosLimit = std::sqrt(0.5); // cos 45 deg
+  struct Candidate
+  {
+    double Gap;
+    std::int64_t A, B; // indices into ends, A < B
+    bool operator<(const Candidate& o) const
+    {
+      return Gap < o.Gap || (Gap == o.Gap && (A < o.A || (A == o.A && B < o.B)));
+    }
+  };
+  std::vector<Candidate> candidates;
+  for (std::size_t a = 0; a < ends.size(); ++a)
+  {
+    const double* xa = &endPoints[3 * a];
+    const double* da = &directions[3 * a];
+    grid.ForEachNearbyPoint(sorted, xa,
+      [&](std::size_t j, double d2)
+      {
+        const std::size_t b = order[j];
+        if (b <= a || d2 > maxGap * maxGap)
+        {
+          return;
+        }
+        const double* xb = &endPoints[3 * b];
+        const double* db = &directions[3 * b];
+        const double g[3] = { xb[0] - xa[0], xb[1] - xa[1], xb[2] - xa[2] };
+        const double gap = std::sqrt(d2);
+        if (Dot3(da, g) >= cosLimit * gap && -Dot3(db, g) >= cosLimit * gap)
+        {
+          candidates.push_back({ gap, static_cast<std::int64_t>(a), static_cast<std::int64_t>(b) });
+        }
+      });
+  }
+  std::sort(candidates.begin(), candidates.end());
+  std::vector<unsigned char> joined(ends.size(), 0);
+  std::size_t added = 0;
+  for (const Candidate& c : candidates)
+  {
+    if (joined[c.A] || joined[c.B])
+    {
+      continue;
+    }
+    joined[c.A] = joined[c.B] = 1;
+    segments.emplace_back(ends[c.A], ends[c.B]);
+    ++added;
+  }
+  return added;
 }
 
 std::vector<unsigned char> MarkNearBoundary(

@@ -64,6 +64,11 @@ struct RidgeParameters
   /// test (4) fails where the edge runs nearly along t or t turns quickly; such single-edge breaks cut
   /// long crests into pieces that fall below a strength threshold one by one.
   bool BridgeGaps = true;
+  /// Join line ends across gaps of up to this many mean mesh edge lengths (0: off, the default):
+  /// JoinLineEnds on each class's segment graph. For noisy meshes, where a crest is traced in pieces
+  /// a few edges apart (vtkRidgeValleyLines' noise adaptation turns it on). Serial runs only: a
+  /// partitioned run (RidgeInput::Exchange) does not join.
+  double JoinGaps = 0.0;
 };
 
 /**
@@ -139,6 +144,16 @@ std::vector<unsigned char> MarkNearBoundary(const std::int64_t* triangles, std::
   std::size_t numPoints, int rings, const BoundaryExchange* exchange = nullptr);
 std::vector<unsigned char> MarkNearBoundary(const MeshEdges& edges, std::size_t numPoints, int rings,
   const BoundaryExchange* exchange = nullptr);
+
+/**
+ * Adds to a segment graph over `points` (3 doubles per point) a segment between pairs of line ends
+ * (points of degree 1) at most maxGap apart whose lines point at each other: with d the unit
+ * direction from an end's neighbour to the end and g the gap vector from one end to the other,
+ * d_a . g >= cos 45 deg |g| and d_b . (-g) >= cos 45 deg |g|. Pairs are taken greedily by increasing
+ * gap (ties by point ids), each end at most once. Returns the number of segments added.
+ */
+std::size_t JoinLineEnds(const std::vector<double>& points, double maxGap,
+  std::vector<std::pair<std::int64_t, std::int64_t>>& segments);
 
 /**
  * Appends to `out` the polylines of a segment graph over out's points, all of class `cls`: polylines

@@ -16,6 +16,7 @@ add_executable(RidgeValleyTests
   TestFuzz.cxx
   TestImplicitCurvature.cxx
   TestJet.cxx
+  TestLineJoining.cxx
   TestPartitionedFit.cxx
   TestPartitionedTracing.cxx
   TestPointHierarchy.cxx

@@ -266,19 +266,22 @@ NoisyRun RunNoisy(int resolution, double noise, bool adaptive, int seed = 1)
 TEST_F(RidgeAccuracyTest, NoiseAdaptationOnA2e4VertexNoisyMesh)
 {
   // sigma = 0.1 % of the diagonal (0.12 mesh spacings). Measured: defaults precision 0.18 recall 0.15;
-  // adaptive: sigma estimated within 4 %, level 5 of 6, precision 0.977 recall 0.898 (seed 7: 0.976 /
-  // 0.911): at the 0.90 recall, not robustly above it; see the README.
+  // adaptive, three noise seeds (1, 7, 3): sigma estimated within 4 %, level 5 of 6, precision
+  // 0.977 / 0.977 / 0.968, recall 0.908 / 0.911 / 0.907 (without joining line ends across gaps:
+  // 0.898 / 0.911 / 0.907). The target: 0.90 / 0.90. Every detected piece, T >= 0, covers
+  // 0.96 of the reference: what is missing at T >= 1 are short isolated pieces (see the README).
   const NoisyRun plain = RunNoisy(80, 0.001, false);
   const NoisyRun adaptive = RunNoisy(80, 0.001, true);
   const NoisyRun seed7 = RunNoisy(80, 0.001, true, 7);
+  const NoisyRun seed3 = RunNoisy(80, 0.001, true, 3);
   EXPECT_LT(plain.Precision, 0.4);
   EXPECT_EQ(plain.Level, 0);
   EXPECT_NEAR(adaptive.SigmaOverTrue, 1.0, 0.1);
   EXPECT_EQ(adaptive.Level, 5);
-  for (const NoisyRun& run : { adaptive, seed7 })
+  for (const NoisyRun& run : { adaptive, seed7, seed3 })
   {
     EXPECT_GE(run.Precision, 0.95);
-    EXPECT_GE(run.Recall, 0.88);
+    EXPECT_GE(run.Recall, 0.90);
   }
 }
 
