@@ -16,11 +16,11 @@ namespace rv
 /**
  * The permutation that sorts n keys ascending with ties in index order, i.e. exactly what
  * std::stable_sort of the indices 0..n-1 by keys[i] returns: order[j] is the index of the j-th
- * smallest key. LSD radix sort on (key, index) pairs in 11-bit digits, with passes only over the
- * digits in which the keys differ (each pass stable, so ties keep index order). For the octree's
- * Morton codes and the grids' bucket keys at 2e6 points: a few tens of milliseconds instead of the
- * ~0.3 s of a comparison sort whose comparisons look keys up at random. Index must hold n - 1. The
- * buffers are BigVectors: on this VM the page faults of 4 KiB pages cost more than the sort itself.
+ * smallest key. LSD radix sort on (key, index) pairs in 8-bit digits, with passes only over the
+ * digits in which the keys differ (each pass stable, so ties keep index order): linear in n whatever
+ * the key order (standalone, 2e6 grid keys in a coherent order: 0.035 s, std::stable_sort 0.045 s).
+ * Index must hold n - 1. The buffers are BigVectors: with 4 KiB pages this VM's page faults made the
+ * same sort take 0.20 s.
  */
 template <typename Index>
 BigVector<Index> SortedOrder(const std::uint64_t* keys, std::size_t n)
