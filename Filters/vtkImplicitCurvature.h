@@ -133,6 +133,23 @@ public:
   vtkBooleanMacro(SecondDerivativesAtCrossingsOnly, bool);
   ///@}
 
+  ///@{
+  /**
+   * With ComputeSecondDerivatives on a CS-RBF fit: take F's 4th derivatives (what de/dt needs) from
+   * central differences of exact 3rd derivatives at x +- h e_d, h = sigma_k / 10^4 of the evaluated
+   * level k (rv::DifferenceFourth; the lower orders stay exact), instead of the exact 4th-order
+   * evaluation (default on). The error is O(h), not O(h^2): the C^4 kernel's 5th derivatives jump
+   * at its centres; on a 60^3 Fig. 5 fit de/dt is within 3.5e-6 (k_max) and 7.7e-5 (k_min) of the
+   * largest |de/dt|, with no sign change. Six 3rd-order evaluations cost less than one 4th-order one (generic
+   * per-centre kernel tensors). Measured on the noisy 18,888-vertex Fig. 5 meshes under
+   * vtkRidgeValleyLines' noise adaptation: the same T >= 1 ridge precision and recall to four digits
+   * for three noise seeds, and the three runs 23.7 -> 10.9 s; see the README for the scans.
+   */
+  vtkSetMacro(DifferencedFourthDerivatives, bool);
+  vtkGetMacro(DifferencedFourthDerivatives, bool);
+  vtkBooleanMacro(DifferencedFourthDerivatives, bool);
+  ///@}
+
   /// Vertices whose de/dt the last update computed (all with ComputeSecondDerivatives alone).
   vtkGetMacro(NumberOfSecondDerivativePoints, vtkIdType);
 
@@ -188,6 +205,7 @@ protected:
   bool ProjectPoints = false;
   bool ComputeSecondDerivatives = false;
   bool SecondDerivativesAtCrossingsOnly = false;
+  bool DifferencedFourthDerivatives = true;
   vtkIdType NumberOfSecondDerivativePoints = 0;
   bool SampleCoarseLevels = true;
   double FiniteDifferenceStep = 1e-3;

@@ -140,6 +140,11 @@
         <BooleanDomain name="bool"/>
         <Documentation>With ComputeSecondDerivatives: de/dt only at the vertices of edges where the Analytic test reads it (NaN elsewhere; much faster).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="DifferencedFourthDerivatives" command="SetDifferencedFourthDerivatives"
+                         number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>With ComputeSecondDerivatives on a CS-RBF fit: the 4th derivatives that de/dt needs from central differences of exact 3rd derivatives (default on; faster, same lines in the tests) instead of the exact 4th-order evaluation.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="SampleCoarseLevels" command="SetSampleCoarseLevels"
                          number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>

@@ -111,6 +111,35 @@ extern const std::array<std::array<int, 2>, 6> Sym2Indices;
 extern const std::array<std::array<int, 3>, 10> Sym3Indices;
 extern const std::array<std::array<int, 4>, 15> Sym4Indices;
 
+/**
+ * Fourth derivatives at x by central differences of third ones along the axes:
+ * F_abcd ~ (F_abc(x + h e_d) - F_abc(x - h e_d)) / (2 h), d the last index of the slot (error
+ * O(h^2) times the 6th derivatives where they exist). third(y, out) writes the third derivatives
+ * (Sym3 layout, out.Third) of the field at y into the Jet out.
+ */
+template <typename Third>
+void DifferenceFourth(Third&& third, const double x[3], double h, std::array<double, 15>& fourth)
+{
+  std::array<std::array<double, 10>, 3> plus, minus;
+  for (int d = 0; d < 3; ++d)
+  {
+    double y[3] = { x[0], x[1], x[2] };
+    Jet p, m;
+    y[d] = x[d] + h;
+    third(y, p);
+    y[d] = x[d] - h;
+    third(y, m);
+    plus[d] = p.Third;
+    minus[d] = m.Third;
+  }
+  for (std::size_t q = 0; q < Sym4Indices.size(); ++q)
+  {
+    const auto& i = Sym4Indices[q];
+    const int t = Sym3(i[0], i[1], i[2]);
+    fourth[q] = (plus[i[3]][t] - minus[i[3]][t]) / (2.0 * h);
+  }
+}
+
 } // namespace rv
 
 #endif

@@ -68,25 +68,8 @@ void CellCentre(std::uint64_t key, double h, double c[3])
 void LevelJet(const CSRBFModel& model, int k, const double x[3], double spacing, Jet& jet)
 {
   model.AccumulateLevel(k, x, 3, jet);
-  const double e = spacing / 16.0;
-  std::array<std::array<double, 10>, 3> plus, minus;
-  for (int d = 0; d < 3; ++d)
-  {
-    double y[3] = { x[0], x[1], x[2] };
-    Jet p, m;
-    y[d] = x[d] + e;
-    model.AccumulateLevel(k, y, 3, p);
-    y[d] = x[d] - e;
-    model.AccumulateLevel(k, y, 3, m);
-    plus[d] = p.Third;
-    minus[d] = m.Third;
-  }
-  for (std::size_t q = 0; q < Sym4Indices.size(); ++q)
-  {
-    const auto& i = Sym4Indices[q];
-    const int t = Sym3(i[0], i[1], i[2]);
-    jet.Fourth[q] = (plus[i[3]][t] - minus[i[3]][t]) / (2.0 * e);
-  }
+  DifferenceFourth([&](const double* y, Jet& out) { model.AccumulateLevel(k, y, 3, out); }, x,
+    spacing / 16.0, jet.Fourth);
 }
 
 /// Size (a power of two >= 2 expected, at least 16) and hash shift of an open-addressing table.

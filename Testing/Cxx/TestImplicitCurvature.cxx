@@ -357,3 +357,54 @@ TEST_F(ImplicitCurvatureTest, SecondDerivativesAtCrossingsOnlyGiveTheSameLines)
     ASSERT_EQ(a[2], b[2]) << p;
   }
 }
+
+TEST_F(ImplicitCurvatureTest, DifferencedFourthDerivativesGiveTheExactSecondDerivatives)
+{
+  // de/dt of a CS-RBF fit (the Fig. 5 surface, 60^3 grid) from differenced 4th derivatives against
+  // the exact 4th-order evaluation, at the vertices where the analytic test reads it.
+  vtkNew<vtkPolynomialImplicitFunction> f;
+  f->SetToDodecahedronLike();
+  vtkSmartPointer<vtkPolyData> mesh = rvtest::MeshImplicit(f, rvtest::Figure5Bounds, 60);
+  vtkNew<vtkCSRBFImplicitFitter> fitter;
+  fitter->SetInputData(mesh);
+  vtkSmartPointer<vtkPolyData> out[2];
+  for (int differenced = 0; differenced < 2; ++differenced)
+  {
+    vtkNew<vtkImplicitCurvature> curv;
+    curv->SetInputData(mesh);
+    curv->SetFitConnection(fitter->GetOutputPort());
+    curv->ComputeSecondDerivativesOn();
+    curv->SecondDerivativesAtCrossingsOnlyOn();
+    curv->SetDifferencedFourthDerivatives(differenced == 1);
+    curv->Update();
+    out[differenced] = curv->GetOutput();
+  }
+  for (const char* name : { names::MaxCurvatureSecondDerivative, names::MinCurvatureSecondDerivative })
+  {
+    vtkDataArray* exact = out[0]->GetPointData()->GetArray(name);
+    vtkDataArray* differenced = out[1]->GetPointData()->GetArray(name);
+    ASSERT_NE(exact, nullptr);
+    ASSERT_NE(differenced, nullptr);
+    double maxError = 0.0, scale = 0.0;
+    vtkIdType count = 0, signs = 0;
+    for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+    {
+      const double a = exact->GetTuple1(i), b = differenced->GetTuple1(i);
+      ASSERT_EQ(std::isfinite(a), std::isfinite(b)) << i;
+      if (!std::isfinite(a))
+        continue;
+      maxError = std::max(maxError, std::abs(a - b));
+      scale = std::max(scale, std::abs(a));
+      signs += (a > 0) != (b > 0) ? 1 : 0;
+      ++count;
+    }
+    std::cout << name << ": " << count << " vertices, max |differenced - exact| " << maxError
+              << " (max |de/dt| " << scale << "), " << signs << " sign changes\n";
+    // Measured: 0.047 (max |de/dt| 13,408) and 0.044 (573), no sign change; the error is O(h) with
+    // the step h (sigma / 400: 4.1, sigma / 2000: 0.62): the C^4 kernel's 5th derivatives jump at
+    // its centres.
+    ASSERT_GT(count, 100);
+    EXPECT_EQ(signs, 0);
+    EXPECT_LT(maxError, 1e-3 * scale);
+  }
+}
