@@ -77,6 +77,25 @@ BigVector<std::size_t> CellGrid::Build(const double* points, std::size_t n, doub
     }
   }
   this->BucketStart.push_back(n);
+  const std::size_t buckets = this->BucketColumn.size();
+  // Rows by index when the grid's cross-section is small (always for a surface sample: at 2e6
+  // points the finest level's is ~360^2): no hashing, and neighbouring rows are adjacent in memory.
+  const std::uint64_t rowKeys =
+    static_cast<std::uint64_t>(this->Dims[1]) * static_cast<std::uint64_t>(this->Dims[2]);
+  if (rowKeys <= 8 * static_cast<std::uint64_t>(n) + 4096 && buckets < (std::size_t(1) << 32))
+  {
+    this->RowStart.resize(rowKeys + 1);
+    std::size_t b = 0;
+    for (std::uint64_t r = 0; r <= rowKeys; ++r)
+    {
+      while (b < buckets && keys[order[this->BucketStart[b]]] / dx < r)
+      {
+        ++b;
+      }
+      this->RowStart[r] = static_cast<std::uint32_t>(b);
+    }
+    return order;
+  }
   std::size_t capacity = 16;
   while (capacity < 2 * rows)
   {
@@ -84,7 +103,6 @@ BigVector<std::size_t> CellGrid::Build(const double* points, std::size_t n, doub
   }
   this->Slots.assign(capacity, Slot());
   this->Mask = capacity - 1;
-  const std::size_t buckets = this->BucketColumn.size();
   std::size_t begin = 0;
   for (std::size_t b = 1; b <= buckets; ++b)
   {

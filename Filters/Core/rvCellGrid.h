@@ -34,8 +34,10 @@ inline std::uint64_t MixBits(std::uint64_t key)
  * (2 Subdivision + 1)^2 rows around x whose y-z cross-section comes within Radius of it and takes from
  * each only the buckets whose x-interval meets the sphere: one range per row. With Subdivision 2, 54 %
  * of the candidates of a surface sample lie within Radius, against 29 % for the 27 buckets of edge
- * Radius (measured on the 1e5-vertex Fig. 5 mesh). Occupied rows are found through an open-addressing
- * hash table, so memory is proportional to the number of points, not to the grid's volume.
+ * Radius (measured on the 1e5-vertex Fig. 5 mesh). Rows are found by index in a table over the grid's
+ * y-z cross-section when it has at most 8 n + 4096 rows (a surface sample's always has), else through
+ * an open-addressing hash table of the occupied rows, so memory stays proportional to the number of
+ * points, never to the grid's volume. Both give the same ranges.
  */
 class CellGrid
 {
@@ -64,7 +66,7 @@ public:
   template <typename Visit>
   void ForEachNearbyRange(const double x[3], Visit&& visit) const
   {
-    if (this->Slots.empty())
+    if (this->BucketColumn.empty())
     {
       return;
     }
@@ -105,17 +107,33 @@ public:
         {
           continue;
         }
-        const Slot* row = this->Find(this->RowKey(j, k));
-        if (!row)
+        std::size_t rowBegin, rowEnd; // the row's buckets
+        const std::uint64_t key = this->RowKey(j, k);
+        if (!this->RowStart.empty())
         {
-          continue;
+          rowBegin = this->RowStart[key];
+          rowEnd = this->RowStart[key + 1];
+          if (rowBegin == rowEnd)
+          {
+            continue;
+          }
+        }
+        else
+        {
+          const Slot* row = this->Find(key);
+          if (!row)
+          {
+            continue;
+          }
+          rowBegin = row->Begin;
+          rowEnd = row->End;
         }
         // The buckets of this row whose x-interval meets the sphere.
         const double w = std::sqrt(r2 - d2);
         const long long i0 = Floor(f[0] - w);
         const long long i1 = Floor(f[0] + w);
-        const std::int32_t* first = this->BucketColumn.data() + row->Begin;
-        const std::int32_t* last = this->BucketColumn.data() + row->End;
+        const std::int32_t* first = this->BucketColumn.data() + rowBegin;
+        const std::int32_t* last = this->BucketColumn.data() + rowEnd;
         // Rows of a surface sample hold few buckets; a surface along x fills whole rows.
         const std::int32_t* b = first;
         const std::int32_t* e;
@@ -171,7 +189,8 @@ public:
   std::size_t GetMemorySize() const
   {
     return this->Slots.capacity() * sizeof(Slot) + this->BucketColumn.capacity() * sizeof(std::int32_t) +
-      this->BucketStart.capacity() * sizeof(std::uint64_t);
+      this->BucketStart.capacity() * sizeof(std::uint64_t) +
+      this->RowStart.capacity() * sizeof(std::uint32_t);
   }
 
 private:
@@ -212,7 +231,10 @@ private:
   double Radius = 1.0;
   double InverseBucketSize = 1.0;
   long long Dims[3] = { 0, 0, 0 };
-  std::vector<Slot> Slots;                ///< hash table of the occupied rows
+  std::vector<Slot> Slots;                ///< hash table of the occupied rows (when RowStart is empty)
+  /// Per row key (z, y), the first bucket of the row, and the bucket count at the end: rows by index
+  /// when the cross-section Dims[1] x Dims[2] is at most 8 n + 4096 rows.
+  std::vector<std::uint32_t> RowStart;
   std::size_t Mask = 0;
   std::vector<std::int32_t> BucketColumn; ///< x index of every occupied bucket, in sort order
   std::vector<std::uint64_t> BucketStart; ///< first point of every bucket, and n at the end

@@ -65,6 +65,56 @@ TEST(CellGridTest, FindsExactlyThePointsWithinTheRadius)
   EXPECT_EQ(visits, 0);
 }
 
+TEST(CellGridTest, SparseGridsFindTheirRowsThroughTheHashTable)
+{
+  // Clusters spread over a cube 1,500 search radii wide: the grid's y-z cross-section (~3,000^2
+  // rows) exceeds 8 n + 4096, so rows are hashed instead of indexed; the ranges must still hold
+  // exactly the points within the radius.
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> spread(-300.0, 300.0), local(-1.0, 1.0);
+  const double h = 0.4;
+  std::vector<double> centres, pts;
+  for (int c = 0; c < 12; ++c)
+  {
+    const double m[3] = { spread(rng), spread(rng), spread(rng) };
+    centres.insert(centres.end(), m, m + 3);
+    for (int i = 0; i < 60; ++i)
+      for (int a = 0; a < 3; ++a)
+        pts.push_back(m[a] + local(rng));
+  }
+  const std::size_t n = pts.size() / 3;
+  rv::CellGrid grid;
+  const auto order = grid.Build(pts.data(), n, h);
+  std::vector<double> sorted(3 * n);
+  for (std::size_t j = 0; j < n; ++j)
+    for (int a = 0; a < 3; ++a)
+      sorted[3 * j + a] = pts[3 * order[j] + a];
+  std::size_t total = 0;
+  for (int q = 0; q < 240; ++q)
+  {
+    const double* m = &centres[3 * (q % 12)];
+    const double x[3] = { m[0] + local(rng), m[1] + local(rng), m[2] + local(rng) };
+    std::set<std::size_t> found, brute;
+    grid.ForEachNearbyPoint(sorted, x,
+      [&](std::size_t j, double d2)
+      {
+        if (d2 < h * h)
+          found.insert(j);
+      });
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      double d2 = 0;
+      for (int a = 0; a < 3; ++a)
+        d2 += (x[a] - sorted[3 * i + a]) * (x[a] - sorted[3 * i + a]);
+      if (d2 < h * h)
+        brute.insert(i);
+    }
+    EXPECT_EQ(found, brute);
+    total += brute.size();
+  }
+  EXPECT_GT(total, 240u); // the queries do find points
+}
+
 TEST(CellGridTest, FindsThePointsOfAPlaneAlongTheRows)
 {
   // A dense sample of the plane z = 0.05 (rows of buckets along x full of points: the binary-search
