@@ -258,7 +258,6 @@ int vtkImplicitCurvature::RequestData(
   // Failure classes, counted per vertex and summarised once.
   std::vector<unsigned char> failure(n, 0); // 1 non-finite, 2 projection, 3 directions
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  // One vertex's surface point, through the sampled levels when there are any.
   // Differenced 4th derivatives (see the header): step sigma_k / 10^4 of the evaluated level.
   double fourthStep = 0.0;
   if (this->DifferencedFourthDerivatives && this->ComputeSecondDerivatives && csrbf &&
@@ -268,36 +267,38 @@ int vtkImplicitCurvature::RequestData(
     const int level = this->EvaluationLevel > 0 ? this->EvaluationLevel : csrbf->GetEvaluationLevel();
     fourthStep = m.Levels[m.ClampLevels(level) - 1].SupportRadius / 1e4;
   }
+  // Orders 0-3 from `lower`; order 4 as orders 0-3 exact (what a direct 4th-order evaluation gives)
+  // with the 4th derivatives differenced. Only built for passes that need 4th derivatives.
+  auto withDifferencedFourth = [&jets, fourthStep](rv::JetFunction lower) -> rv::JetFunction
+  {
+    const rv::JetFunction& exact = jets;
+    return [&exact, lower, h = fourthStep](const double* x, int order, rv::Jet& jet)
+    {
+      if (order < 4)
+      {
+        lower(x, order, jet);
+        return;
+      }
+      exact(x, 3, jet);
+      rv::DifferenceFourth(
+        [&exact](const double* y, rv::Jet& out) { exact(y, 3, out); }, x, h, jet.Fourth);
+    };
+  };
+  // One vertex's surface point, through the sampled levels when there are any.
   auto evaluate = [&](const double* v, const rv::SurfacePointParameters& pass)
   {
-    rv::JetFunction f = jets;
+    const bool differenced = fourthStep > 0.0 && pass.SecondDerivatives;
     if (sampled)
     {
       // Every evaluation of this vertex's projection expands the sampled levels from the samples
       // of the vertex's cells: one smooth function for the whole Newton iteration.
       const rv::SampledLevels* s = sampled.get();
-      f = [s, v](const double* x, int order, rv::Jet& jet)
+      const rv::JetFunction anchored = [s, v](const double* x, int order, rv::Jet& jet)
       { s->EvaluateJet(x, order, jet, v); };
+      return rv::EvaluateSurfacePoint(
+        differenced ? withDifferencedFourth(anchored) : anchored, v, pass);
     }
-    if (fourthStep > 0.0)
-    {
-      // Orders 0-3 exact (as a direct 4th-order evaluation gives them), the 4th differenced.
-      const rv::JetFunction exact = jets;
-      const double h = fourthStep;
-      const rv::JetFunction lower = f;
-      f = [exact, lower, h](const double* x, int order, rv::Jet& jet)
-      {
-        if (order < 4)
-        {
-          lower(x, order, jet);
-          return;
-        }
-        exact(x, 3, jet);
-        rv::DifferenceFourth([&exact](const double* y, rv::Jet& out) { exact(y, 3, out); }, x, h,
-          jet.Fourth);
-      };
-    }
-    return rv::EvaluateSurfacePoint(f, v, pass);
+    return rv::EvaluateSurfacePoint(differenced ? withDifferencedFourth(jets) : jets, v, pass);
   };
   auto body = [&](std::size_t begin, std::size_t end)
   {

@@ -1,8 +1,7 @@
 #include "rvPointHierarchy.h"
 
-#include "rvRadixSort.h"
-
 #include "rvCellGrid.h"
+#include "rvRadixSort.h"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>

@@ -472,6 +472,23 @@ std::size_t JoinLineEnds(const std::vector<double>& points, double maxGap,
   {
     return 0;
   }
+  // The grid needs fewer than 2^21 buckets per axis: a gap that small against the extent joins
+  // nothing worth a grid (and an extent that large would make CellGrid::Build throw).
+  double extent = 0.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    double lo = endPoints[a], hi = endPoints[a];
+    for (std::size_t e = 1; e < ends.size(); ++e)
+    {
+      lo = std::min(lo, endPoints[3 * e + a]);
+      hi = std::max(hi, endPoints[3 * e + a]);
+    }
+    extent = std::max(extent, hi - lo);
+  }
+  if (!(extent < 1e6 * maxGap))
+  {
+    return 0;
+  }
   CellGrid grid;
   const BigVector<std::size_t> order = grid.Build(endPoints.data(), ends.size(), maxGap);
   std::vector<double> sorted(endPoints.size());

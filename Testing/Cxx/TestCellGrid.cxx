@@ -9,6 +9,24 @@
 #include <random>
 #include <set>
 
+namespace
+{
+/// The indices of the points of `sorted` (3 doubles each) within h of x, by brute force.
+std::set<std::size_t> WithinRadius(const std::vector<double>& sorted, const double x[3], double h)
+{
+  std::set<std::size_t> within;
+  for (std::size_t i = 0; i < sorted.size() / 3; ++i)
+  {
+    double d2 = 0;
+    for (int a = 0; a < 3; ++a)
+      d2 += (x[a] - sorted[3 * i + a]) * (x[a] - sorted[3 * i + a]);
+    if (d2 < h * h)
+      within.insert(i);
+  }
+  return within;
+}
+} // namespace
+
 TEST(CellGridTest, FindsExactlyThePointsWithinTheRadius)
 {
   std::mt19937 rng(7);
@@ -33,7 +51,7 @@ TEST(CellGridTest, FindsExactlyThePointsWithinTheRadius)
   for (int q = 0; q < 200; ++q)
   {
     const double x[3] = { u(rng) * 1.2, u(rng) * 1.2, u(rng) * 1.2 };
-    std::set<std::size_t> found, brute;
+    std::set<std::size_t> found;
     grid.ForEachNearbyRange(x,
       [&](std::size_t b, std::size_t e)
       {
@@ -46,15 +64,7 @@ TEST(CellGridTest, FindsExactlyThePointsWithinTheRadius)
             found.insert(i);
         }
       });
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      double d2 = 0;
-      for (int a = 0; a < 3; ++a)
-        d2 += (x[a] - sorted[3 * i + a]) * (x[a] - sorted[3 * i + a]);
-      if (d2 < h * h)
-        brute.insert(i);
-    }
-    EXPECT_EQ(found, brute);
+    EXPECT_EQ(found, WithinRadius(sorted, x, h));
   }
   // Queries far away or NaN find nothing and do not crash.
   const double far[3] = { 100, 0, 0 };
@@ -94,21 +104,14 @@ TEST(CellGridTest, SparseGridsFindTheirRowsThroughTheHashTable)
   {
     const double* m = &centres[3 * (q % 12)];
     const double x[3] = { m[0] + local(rng), m[1] + local(rng), m[2] + local(rng) };
-    std::set<std::size_t> found, brute;
+    std::set<std::size_t> found;
     grid.ForEachNearbyPoint(sorted, x,
       [&](std::size_t j, double d2)
       {
         if (d2 < h * h)
           found.insert(j);
       });
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      double d2 = 0;
-      for (int a = 0; a < 3; ++a)
-        d2 += (x[a] - sorted[3 * i + a]) * (x[a] - sorted[3 * i + a]);
-      if (d2 < h * h)
-        brute.insert(i);
-    }
+    const std::set<std::size_t> brute = WithinRadius(sorted, x, h);
     EXPECT_EQ(found, brute);
     total += brute.size();
   }
