@@ -121,7 +121,7 @@ public:
 
   ///@{
   /**
-   * Where the centres of the clustered levels sit (rvPointHierarchy.h, PointOctree::Cluster): on a
+   * Where the centres of the clustered levels sit (rvPointHierarchy.h, PointOctree::PlaceOnQuadrics): on a
    * weighted least-squares quadric of the input points within this many cell edges of the cell's
    * centroid, with the quadric's normal (default 1.5, range 0..8); 0 places them on the input point
    * nearest the centroid with the normalised normal sum. A cell with fewer than 12 points in reach

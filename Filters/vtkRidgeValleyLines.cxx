@@ -285,7 +285,8 @@ int vtkRidgeValleyLines::RequestData(
   }
   const int levels = this->Fitter->GetNumberOfLevels();
   int evaluationLevel = this->SmoothingLevels > 0 ? std::max(1, levels - this->SmoothingLevels) : 0;
-  if (this->NoiseAdaptive && this->Noise.Noisy && this->SmoothingLevels == 0 && levels >= 2)
+  const bool adapted = this->NoiseAdaptive && this->Noise.Noisy; // noisy-mesh level, test and joining
+  if (adapted && this->SmoothingLevels == 0 && levels >= 2)
   {
     // The finest level below n whose cell edge (support radius / (support factor sqrt 3)) is at
     // least sigma / SigmaPerCell, but none coarser than CoarsestAdaptiveLevel.
@@ -302,7 +303,7 @@ int vtkRidgeValleyLines::RequestData(
   // On a noisy mesh the analytic test: the finite-difference test (4) on the edge's end values
   // breaks the lines of the smoothed F_k into pieces that a threshold drops (Fig. 5 with 0.1 % noise,
   // 86,688 vertices: T >= 1 ridge recall 0.79 -> 0.94; see the class description).
-  const int derivativeTest = (this->NoiseAdaptive && this->Noise.Noisy) ? 1 : this->DerivativeTest;
+  const int derivativeTest = adapted ? 1 : this->DerivativeTest;
   this->CurvatureStage->SetEvaluationLevel(evaluationLevel);
   this->CurvatureStage->SetPrecision(this->Precision);
   this->CurvatureStage->SetComputeSecondDerivatives(derivativeTest == 1);
@@ -318,7 +319,7 @@ int vtkRidgeValleyLines::RequestData(
   this->Extractor->SetUmbilicTolerance(this->UmbilicTolerance);
   this->Extractor->SetBoundaryRings(this->BoundaryRings);
   this->Extractor->SetBridgeGaps(this->BridgeGaps);
-  this->Extractor->SetJoinGaps((this->NoiseAdaptive && this->Noise.Noisy) ? NoisyJoinGaps : 0.0);
+  this->Extractor->SetJoinGaps(adapted ? NoisyJoinGaps : 0.0);
   timed(2, this->Extractor);
   if (aborted(this->Extractor))
   {

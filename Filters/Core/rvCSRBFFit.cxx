@@ -205,7 +205,7 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
         }
         else
         {
-          clustered[k] = tree.Cluster(points, normals, k + 1);
+          clustered[k] = tree.Cluster(normals, k + 1);
         }
       }
     });

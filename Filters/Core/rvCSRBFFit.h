@@ -37,7 +37,7 @@ struct CSRBFFitParameters
   int MaximumIterations = 2000;
   double BaseValue = 1.0;
   /// Cluster centres placed on a local quadric fitted within this many cell edges of the cell's
-  /// centroid (PointOctree::Cluster); 0: the input point nearest the centroid.
+  /// centroid (PointOctree::PlaceOnQuadrics); 0: the input point nearest the centroid.
   double RepresentativeFitRadius = 1.5;
 };
 

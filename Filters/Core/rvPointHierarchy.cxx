@@ -366,7 +366,7 @@ std::size_t PointOctree::CountOccupiedCells(int depth) const
   return count;
 }
 
-ClusteredLevel PointOctree::Cluster(const double* points, const double* normals, int depth) const
+ClusteredLevel PointOctree::Cluster(const double* normals, int depth) const
 {
   ClusteredLevel out;
   const int shift = 3 * (MaxDepth - depth);
@@ -394,7 +394,7 @@ ClusteredLevel PointOctree::Cluster(const double* points, const double* normals,
       const std::size_t p = this->Order[j];
       for (int a = 0; a < 3; ++a)
       {
-        c[a] += this->SortedPoints[3 * j + a]; // points[3 p + a], read in order
+        c[a] += this->SortedPoints[3 * j + a];
         s[a] += normals[3 * p + a];
       }
     }
@@ -413,11 +413,10 @@ ClusteredLevel PointOctree::Cluster(const double* points, const double* normals,
     // The cell's input point nearest to the centroid. Only a clearly closer point replaces the
     // current one: near-ties (symmetric meshes have exact ones) keep the first point in Morton
     // order, so that rounding, e.g. after scaling the input, cannot change the choice.
-    std::size_t best = this->Order[begin];
+    std::size_t best = begin; // in sorted order
     double bestD2 = std::numeric_limits<double>::max();
     for (std::size_t j = begin; j < end; ++j)
     {
-      const std::size_t p = this->Order[j];
       double d2 = 0.0;
       for (int a = 0; a < 3; ++a)
       {
@@ -427,14 +426,14 @@ ClusteredLevel PointOctree::Cluster(const double* points, const double* normals,
       if (d2 < bestD2 * (1.0 - 1e-9))
       {
         bestD2 = d2;
-        best = p;
+        best = j;
       }
     }
-    out.NearestPoint.push_back(best);
+    out.NearestPoint.push_back(this->Order[best]);
     out.Fitted.push_back(0);
     for (int a = 0; a < 3; ++a)
     {
-      out.Centers.Points.push_back(points[3 * best + a]);
+      out.Centers.Points.push_back(this->SortedPoints[3 * best + a]);
       out.Centers.Normals.push_back(s[a] / len);
       out.Centroids.push_back(c[a]);
     }

@@ -32,7 +32,7 @@ struct OrientedPoints
   std::size_t Size() const { return this->Points.size() / 3; }
 };
 
-/// How PointOctree::Cluster places the centres (see there).
+/// How PointOctree::PlaceOnQuadrics places the centres (see there).
 struct ClusterOptions
 {
   double FitRadius = 0.0;            ///< in cell edges; 0: the input point nearest the centroid
@@ -76,9 +76,10 @@ public:
    * One centre per non-empty cell of depth d: the cell's input point nearest to the centroid of its
    * points, with the normalised sum of the cell's normals (PlaceOnQuadrics may then move it onto the
    * local surface). A cell whose normals nearly cancel (|sum| < 0.1 count, e.g. the two sheets of a
-   * thin plate) has no reliable orientation and is left out (counted in Dropped).
+   * thin plate) has no reliable orientation and is left out (counted in Dropped). The positions are
+   * the octree's own; `normals` are those of its points, in input order.
    */
-  ClusteredLevel Cluster(const double* points, const double* normals, int depth) const;
+  ClusteredLevel Cluster(const double* normals, int depth) const;
 
   /**
    * Moves the centres of a level from Cluster(..., depth) onto the local surface of the octree's

@@ -30,7 +30,7 @@ TEST(PointHierarchyTest, RepresentativesAreInputPointsNearestTheCentroidWithNorm
   const rv::BoundingCube cube = rv::ComputeBoundingCube(pts, 7);
   const rv::PointOctree tree(pts, 7, cube);
   EXPECT_EQ(tree.CountOccupiedCells(1), 4u);
-  const rv::ClusteredLevel clustered = tree.Cluster(pts, nrm, 1);
+  const rv::ClusteredLevel clustered = tree.Cluster(nrm, 1);
   const rv::OrientedPoints& level1 = clustered.Centers;
   EXPECT_EQ(clustered.Dropped, 1u); // the cancelling pair
   EXPECT_EQ(clustered.NearestPoint, (std::vector<std::size_t>{ 2, 6, 3 }));
@@ -125,7 +125,7 @@ struct SphereCentres
     this->Cube = rv::ComputeBoundingCube(this->Points.data(), this->Points.size() / 3);
     this->Fit.FitRadius = 1.5;
     const rv::PointOctree tree = this->Tree();
-    const rv::ClusteredLevel level = tree.Cluster(this->Points.data(), this->Normals.data(), 4);
+    const rv::ClusteredLevel level = tree.Cluster(this->Normals.data(), 4);
     rv::ClusteredLevel placed = level;
     tree.PlaceOnQuadrics(4, this->Fit, placed);
     this->Nearest = MeasureCentres(level);
@@ -168,7 +168,7 @@ TEST(PointHierarchyTest, QuadricCentresAverageOutNoise)
   EXPECT_LT(quadric.RmsRadial, 0.2 * nearest.RmsRadial); // measured 0.12
   // Too few points in reach (depth 7: ~0.5 per cell) keep the nearest point.
   const rv::PointOctree tree = sphere.Tree();
-  rv::ClusteredLevel fine = tree.Cluster(sphere.Points.data(), sphere.Normals.data(), 7);
+  rv::ClusteredLevel fine = tree.Cluster(sphere.Normals.data(), 7);
   tree.PlaceOnQuadrics(7, sphere.Fit, fine);
   const CentreErrors fineErrors = MeasureCentres(fine);
   std::cout << "depth 7: " << fineErrors.Fitted << " of " << fineErrors.Total << " fitted\n";
