@@ -1,5 +1,6 @@
 # RidgeValley::Filters: the numerical core (Core/, no VTK) and the VTK classes over it.
 set(classes
+  vtkAnalyticSurfaceFunction
   vtkCSRBFImplicitFitter
   vtkCSRBFImplicitFunction
   vtkDifferentiableImplicitFunction
@@ -14,6 +15,7 @@ set(classes
 
 # The VTK-free numerical core: Eigen and the standard library only, tested directly by Testing/Cxx.
 set(core_sources
+  Core/rvAnalyticSurface.cxx
   Core/rvCellGrid.cxx
   Core/rvCSRBFFit.cxx
   Core/rvCSRBFModel.cxx
@@ -29,8 +31,10 @@ set(core_sources
   Core/rvRidgeTracing.cxx
   Core/rvSampledLevels.cxx
   Core/rvSparseSolver.cxx
+  Core/rvTaylor.cxx
   Core/rvWendland.cxx)
 set(core_headers
+  Core/rvAnalyticSurface.h
   Core/rvCellGrid.h
   Core/rvCSRBFFit.h
   Core/rvCSRBFModel.h
@@ -49,6 +53,7 @@ set(core_headers
   Core/rvRidgeTracing.h
   Core/rvSampledLevels.h
   Core/rvSparseSolver.h
+  Core/rvTaylor.h
   Core/rvUninitializedAllocator.h
   Core/rvWendland.h)
 

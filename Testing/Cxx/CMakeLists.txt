@@ -8,6 +8,7 @@ add_executable(RidgeValleyTests
   TestRidgeInvariants.cxx
   TestRobustness.cxx
   TestAbort.cxx
+  TestAnalyticSurface.cxx
   TestCellGrid.cxx
   TestCommandLine.cxx
   TestCSRBFFitter.cxx
