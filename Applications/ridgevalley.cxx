@@ -54,7 +54,9 @@ Options:
   --max-level N         cap the number of fitted levels (default 16)
   --ridges-only         only ridges
   --valleys-only        only valleys
-  --analytic            analytic second-derivative test instead of the paper's test (4)
+  --derivative-test T   how a crossing is told a maximum or a minimum: either (default; the paper's
+                        test (4) or the sign of the analytic de/dt), finite-difference (test (4)
+                        alone) or analytic (de/dt alone); see vtkRidgeValleyExtractor
   --no-bridge-gaps      do not join line ends across single mesh edges (see vtkRidgeValleyExtractor)
   --threads N           threads (default: all cores)
   --png FILE            render mesh and lines to a PNG (needs an X display: xvfb-run -a ...)
@@ -111,9 +113,10 @@ struct Options
   double Threshold = 0.0;
   int Smoothing = 0;
   int MaxLevel = 16;
-  bool Ridges = true, Valleys = true, Analytic = false, Demo = false, Quiet = false, BridgeGaps = true,
+  bool Ridges = true, Valleys = true, Demo = false, Quiet = false, BridgeGaps = true,
        Noisy = false;
   int Threads = 0;
+  int DerivativeTest = 2; // vtkRidgeValleyExtractor::EITHER
   double Azimuth = 30.0, Elevation = 20.0;
 };
 
@@ -192,8 +195,21 @@ bool Parse(int argc, char** argv, Options& o, std::string& error)
       o.Valleys = false;
     else if (a == "--valleys-only")
       o.Ridges = false;
-    else if (a == "--analytic")
-      o.Analytic = true;
+    else if (a == "--derivative-test")
+    {
+      const char* v = value("either, finite-difference or analytic");
+      if (!v)
+        return false;
+      const std::string t = v;
+      if (t == "finite-difference")
+        o.DerivativeTest = 0;
+      else if (t == "analytic")
+        o.DerivativeTest = 1;
+      else if (t == "either")
+        o.DerivativeTest = 2;
+      else
+        return error = "--derivative-test must be either, finite-difference or analytic", false;
+    }
     else if (a == "--no-bridge-gaps")
       o.BridgeGaps = false;
     else if (a == "--noisy")
@@ -402,7 +418,7 @@ int main(int argc, char** argv)
   lines->SetMaximumLevel(o.MaxLevel);
   lines->SetExtractRidges(o.Ridges);
   lines->SetExtractValleys(o.Valleys);
-  lines->SetDerivativeTest(o.Analytic ? 1 : 0);
+  lines->SetDerivativeTest(o.DerivativeTest);
   lines->SetBridgeGaps(o.BridgeGaps);
   lines->SetNoiseAdaptive(o.Noisy);
   Progress progress;

@@ -413,6 +413,7 @@ int vtkCSRBFImplicitFitter::RequestData(
   params.SupportFactor = this->SupportFactor;
   params.FinestSupportFactor = this->FinestSupportFactor;
   params.RepresentativeFitRadius = this->RepresentativeFitRadius;
+  params.MinimumBlendCellSize = this->MinimumBlendCellSize;
   params.Regularization = this->Regularization;
   params.MaximumLevel = this->MaximumLevel;
   params.SolverTolerance = this->SolverTolerance;
@@ -534,6 +535,7 @@ void vtkCSRBFImplicitFitter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SupportFactor: " << this->SupportFactor << "\n";
   os << indent << "FinestSupportFactor: " << this->FinestSupportFactor << "\n";
   os << indent << "RepresentativeFitRadius: " << this->RepresentativeFitRadius << "\n";
+  os << indent << "MinimumBlendCellSize: " << this->MinimumBlendCellSize << "\n";
   os << indent << "Regularization: " << this->Regularization << "\n";
   os << indent << "SolverTolerance: " << this->SolverTolerance << "\n";
   os << indent << "MaximumIterations: " << this->MaximumIterations << "\n";

@@ -110,10 +110,11 @@ public:
   ///@{
   /**
    * Support radius of the finest level (the input points) in units of the measured point spacing s
-   * (one point per s^2 of surface; see rvPointHierarchy.h), default 8, at most 0.9 times the next
+   * (one point per s^2 of surface; see rvPointHierarchy.h), default 6, at most 0.9 times the next
    * coarser level's radius. Tying it to the sampling rather than to the octree cell keeps the ratio
-   * fixed; with the octree cell it varied between 4 and 7.5 spacings from mesh to mesh on the Fig. 5
-   * surface and ridge precision fell to 0.85 at 4.
+   * fixed from mesh to mesh. With the finest levels as value corrections (MinimumBlendCellSize), 6
+   * gives smaller errors of e than 8 on the analytic test surfaces and a sparser system
+   * (Documentation/accuracy.md).
    */
   vtkSetClampMacro(FinestSupportFactor, double, 2.0, 32.0);
   vtkGetMacro(FinestSupportFactor, double);
@@ -123,15 +124,31 @@ public:
   /**
    * Where the centres of the clustered levels sit (rvPointHierarchy.h, PointOctree::PlaceOnQuadrics): on a
    * weighted least-squares quadric of the input points within this many cell edges of the cell's
-   * centroid, with the quadric's normal (default 1.5, range 0..8); 0 places them on the input point
+   * centroid, with the quadric's normal (default 0, range 0..8); 0 places them on the input point
    * nearest the centroid with the normalised normal sum. A cell with fewer than 12 points in reach
-   * keeps the nearest point. Measured on the Fig. 5 surface (TestRidgeAccuracy), 86,688 vertices:
-   * valley precision 0.959 with 0, 0.960 with 1, 1.000 with 1.5 and 2; with vertex noise of 0.1 % of
-   * the diagonal and NoiseAdaptive, T >= 1 ridge precision 0.92 -> 0.99 (README, Accuracy).
+   * keeps the nearest point. On clean meshes the nearest point is the better centre: a quadric's
+   * position and normal differ from cell to cell by the quadric's own fitting error, and that
+   * difference shows in the third derivatives of F; noise adaptation (vtkRidgeValleyLines) uses 4,
+   * where averaging the noise of the points matters more.
    */
-  static constexpr double DefaultRepresentativeFitRadius = 1.5;
+  static constexpr double DefaultRepresentativeFitRadius = 0.0;
   vtkSetClampMacro(RepresentativeFitRadius, double, 0.0, 8.0);
   vtkGetMacro(RepresentativeFitRadius, double);
+  ///@}
+
+  ///@{
+  /**
+   * Levels whose octree cells are narrower than this many point spacings carry no local linear
+   * approximations (default 4, range 0..64; 0: every level blends them, the paper's form): their
+   * O_k = sum_i lambda_i phi_i is a pure value correction, and the blend of tangent planes, which gives
+   * F its gradient, comes from the coarser levels (the three coarsest always blend). On the finest
+   * levels the blend of tangent planes of a curved surface carries a bias that depends on the local
+   * spacing of the points and leaves ripples in F's third derivatives between them (see
+   * rv::CSRBFFitParameters). Centres of such levels are written with zero normals.
+   */
+  static constexpr double DefaultMinimumBlendCellSize = 4.0;
+  vtkSetClampMacro(MinimumBlendCellSize, double, 0.0, 64.0);
+  vtkGetMacro(MinimumBlendCellSize, double);
   ///@}
 
   ///@{
@@ -182,8 +199,9 @@ protected:
   bool UseInputNormals = true;
   int MaximumLevel = 16;
   double SupportFactor = 4.0;
-  double FinestSupportFactor = 8.0;
+  double FinestSupportFactor = 6.0;
   double RepresentativeFitRadius = DefaultRepresentativeFitRadius;
+  double MinimumBlendCellSize = DefaultMinimumBlendCellSize;
   double Regularization = 0.1;
   double SolverTolerance = 1e-4;
   int MaximumIterations = 2000;

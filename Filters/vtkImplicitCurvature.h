@@ -111,7 +111,8 @@ public:
   ///@}
 
   ///@{
-  /// Also output the exact de/dt arrays (default off; needs 4th derivatives, about twice the cost).
+  /// Also output the exact de/dt arrays (default on, with SecondDerivativesAtCrossingsOnly: what the
+  /// extractor's default derivative test reads; needs 4th derivatives).
   vtkSetMacro(ComputeSecondDerivatives, bool);
   vtkGetMacro(ComputeSecondDerivatives, bool);
   vtkBooleanMacro(ComputeSecondDerivatives, bool);
@@ -120,7 +121,7 @@ public:
   ///@{
   /**
    * With ComputeSecondDerivatives, compute de/dt only where the analytic test of
-   * vtkRidgeValleyExtractor reads it (default off): at both vertices of every mesh edge whose ends
+   * vtkRidgeValleyExtractor reads it (default on): at both vertices of every mesh edge whose ends
    * are both ridge-dominated (k_max > |k_min|) or both valley-dominated and whose e changes sign
    * along it (after the extractor's flip of t at the second end). Elsewhere the two arrays hold NaN.
    * The other arrays are those of a run without second derivatives; the de/dt values are bitwise
@@ -155,11 +156,11 @@ public:
 
   ///@{
   /**
-   * Sample the coarse levels of a CS-RBF fit (default on): each coarse level is evaluated to 4th order
-   * once per cell of a grid of spacing = its support radius / 24 and Taylor-expanded to the points in
-   * the cell (rv::SampledLevels). Measured on the fitted 163,842-vertex ellipsoid: mean relative k error
-   * 2.02e-4 -> 2.09e-4, e_max 1.40 % -> 1.49 %; curvature of the 5e5 benchmark mesh 11.4 -> 8.2 s on one
-   * thread. Off: every level at every point.
+   * Sample the coarse levels of a CS-RBF fit (default off: every level at every point): each coarse
+   * level is evaluated to 4th order once per cell of a grid of spacing = its support radius / 24 and
+   * Taylor-expanded to the points in the cell (rv::SampledLevels). Faster, but the expansions of
+   * neighbouring cells disagree slightly across the cell faces, and those steps enter the third
+   * derivatives: e is then noisier than the fit itself (see Documentation/accuracy.md).
    */
   vtkSetMacro(SampleCoarseLevels, bool);
   vtkGetMacro(SampleCoarseLevels, bool);
@@ -203,11 +204,11 @@ protected:
   int MaximumIterations = 20;
   double MaximumProjectionDistance = 0.05;
   bool ProjectPoints = false;
-  bool ComputeSecondDerivatives = false;
-  bool SecondDerivativesAtCrossingsOnly = false;
+  bool ComputeSecondDerivatives = true;
+  bool SecondDerivativesAtCrossingsOnly = true;
   bool DifferencedFourthDerivatives = true;
   vtkIdType NumberOfSecondDerivativePoints = 0;
-  bool SampleCoarseLevels = true;
+  bool SampleCoarseLevels = false;
   double FiniteDifferenceStep = 1e-3;
   vtkIdType NumberOfInvalidPoints = 0;
 

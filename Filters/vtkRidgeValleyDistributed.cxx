@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <cmath>
 #include <cstring>
 #include <limits>
 #include <numeric>
@@ -182,6 +183,37 @@ void SharedPoints::CopyFromOwner(double* values, int components) const
     if (g >= 0)
     {
       std::copy_n(&all[components * g], components, &values[components * this->Candidates[c]]);
+    }
+  }
+}
+
+void SharedPoints::CopyFirstFinite(double* values) const
+{
+  if (!this->Controller)
+  {
+    return;
+  }
+  std::vector<double> local(this->Candidates.size());
+  for (std::size_t c = 0; c < this->Candidates.size(); ++c)
+  {
+    local[c] = values[this->Candidates[c]];
+  }
+  const std::vector<double> all = AllGather(this->Controller, local);
+  std::vector<double> group(all.size(), std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t i = 0; i < all.size(); ++i) // rank order: the owner's value first
+  {
+    const long long g = this->GroupOfEntry[i];
+    if (g >= 0 && !std::isfinite(group[g]) && std::isfinite(all[i]))
+    {
+      group[g] = all[i];
+    }
+  }
+  for (std::size_t c = 0; c < this->Candidates.size(); ++c)
+  {
+    const long long g = this->GroupOfEntry[this->FirstOwnEntry + c];
+    if (g >= 0)
+    {
+      values[this->Candidates[c]] = group[g];
     }
   }
 }

@@ -62,6 +62,9 @@ public:
   /// Replaces the values (`components` per local point) of shared points by those of the lowest rank
   /// holding the point, so that every rank computes from the same numbers.
   void CopyFromOwner(double* values, int components) const;
+  /// A one-component array whose shared points take the first finite value of their group in rank
+  /// order (the owner's if finite): for values that a piece computes only where it needs them.
+  void CopyFirstFinite(double* values) const;
 
   /// OR of flags (one per local point) over all ranks holding each shared point.
   void CombineOr(std::vector<unsigned char>& flags) const;

@@ -226,8 +226,15 @@ int vtkRidgeValleyExtractor::RequestData(
     stopAll(true);
     return 1;
   }
-  const std::vector<std::int64_t> triangles =
-    emptyPiece ? std::vector<std::int64_t>() : vtkRidgeValleyMesh::ExtractTriangles(input);
+  vtkRidgeValleyMesh::TriangleStatistics triangleStats;
+  const std::vector<std::int64_t> triangles = emptyPiece
+    ? std::vector<std::int64_t>()
+    : vtkRidgeValleyMesh::ExtractTriangles(input, &triangleStats);
+  if (triangleStats.Duplicates > 0)
+  {
+    vtkWarningMacro(<< triangleStats.Duplicates
+                    << " repeated triangles (the same three vertices as an earlier one) ignored.");
+  }
   if (triangles.empty() && !controller)
   {
     vtkErrorMacro("Input has no triangles (polygons or strips): ridges are traced on mesh edges.");
@@ -235,7 +242,8 @@ int vtkRidgeValleyExtractor::RequestData(
   }
 
   // Input arrays as contiguous doubles.
-  const bool analytic = this->DerivativeTest == ANALYTIC;
+  const bool analytic = this->DerivativeTest == ANALYTIC || this->DerivativeTest == EITHER;
+  bool withSecondDerivatives = analytic;
   const char* roles[9] = { "k_max", "k_min", "t_max", "t_min", "e_max", "e_min", "validity",
     "de_max/dt", "de_min/dt" };
   const int components[9] = { 1, 1, 3, 3, 1, 1, 1, 1, 1 };
@@ -248,10 +256,14 @@ int vtkRidgeValleyExtractor::RequestData(
   bool failed = false;
   for (int i = 0; i < 9 && !failed && !emptyPiece; ++i)
   {
-    const bool required = i < 6 || (i >= 7 && analytic);
+    const bool required = i < 6 || (i >= 7 && this->DerivativeTest == ANALYTIC);
     vtkDataArray* a = this->GetInputArrayToProcess(i, input);
     if (!a)
     {
+      if (i >= 7)
+      {
+        withSecondDerivatives = false;
+      }
       if (required)
       {
         vtkErrorMacro("Missing input array for " << roles[i]
@@ -315,7 +327,15 @@ int vtkRidgeValleyExtractor::RequestData(
   rv::RidgeParameters params;
   params.Ridges = this->ExtractRidges;
   params.Valleys = this->ExtractValleys;
-  params.Test = analytic ? rv::DerivativeTest::Analytic : rv::DerivativeTest::FiniteDifference;
+  if (this->DerivativeTest == EITHER && !withSecondDerivatives && !emptyPiece &&
+    (!controller || controller->GetLocalProcessId() == 0))
+  {
+    vtkWarningMacro("No de/dt arrays (vtkImplicitCurvature's ComputeSecondDerivatives): the "
+                    "derivative test Either is the finite-difference test (4) alone.");
+  }
+  params.Test = !withSecondDerivatives           ? rv::DerivativeTest::FiniteDifference
+    : this->DerivativeTest == EITHER             ? rv::DerivativeTest::Either
+                                                 : rv::DerivativeTest::Analytic;
   params.UmbilicTolerance = this->UmbilicTolerance;
   params.BoundaryRings = this->BoundaryRings;
   params.BridgeGaps = this->BridgeGaps;
@@ -350,7 +370,13 @@ int vtkRidgeValleyExtractor::RequestData(
     shared = std::make_unique<vtkRidgeValleyDistributed::SharedPoints>(controller, points, candidates);
     for (int i = 0; i < 9; ++i)
     {
-      shared->CopyFromOwner(data[i].data(), components[i]);
+      // de/dt is computed only at the ends of a piece's own candidate edges
+      // (vtkImplicitCurvature::SecondDerivativesAtCrossingsOnly): a shared point may have it on
+      // one piece only.
+      if (i >= 7)
+        shared->CopyFirstFinite(data[i].data());
+      else
+        shared->CopyFromOwner(data[i].data(), components[i]);
     }
     exchange.TrianglesElsewhere = [&shared](const std::vector<std::int64_t>& a,
                                     const std::vector<std::int64_t>& b)
@@ -407,7 +433,10 @@ void vtkRidgeValleyExtractor::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "DerivativeTest: "
-     << (this->DerivativeTest == ANALYTIC ? "Analytic" : "FiniteDifference") << "\n";
+     << (this->DerivativeTest == ANALYTIC ? "Analytic"
+            : this->DerivativeTest == EITHER ? "Either"
+                                             : "FiniteDifference")
+     << "\n";
   os << indent << "ExtractRidges: " << (this->ExtractRidges ? "On" : "Off") << "\n";
   os << indent << "ExtractValleys: " << (this->ExtractValleys ? "On" : "Off") << "\n";
   os << indent << "UmbilicTolerance: " << this->UmbilicTolerance << "\n";

@@ -13,10 +13,13 @@
  *
  * Ridges: for every mesh edge [v1, v2], t_max(v2) and e_max(v2) are flipped when the directions make an
  * obtuse angle; the edge holds a ridge point when k_max > |k_min| at both ends and e_max(v1) e_max(v2)
- * < 0 (conditions (3)) and e_max attains a maximum there: with DerivativeTest FiniteDifference (default)
- * by the paper's test (4), e_max(v_i) [(v_{3-i} - v_i) . t_max(v_i)] > 0 for i = 1 or 2; with Analytic,
- * de_max/dt_max < 0 at the crossing (linearly interpolated; the paper's Fig. 5 left). The point is the
- * linear zero of e_max on the edge. Valleys mirror this: k_min < -|k_max|, a minimum of k_min.
+ * < 0 (conditions (3)) and e_max attains a maximum there: with DerivativeTest FiniteDifference by the
+ * paper's test (4), e_max(v_i) [(v_{3-i} - v_i) . t_max(v_i)] > 0 for i = 1 or 2; with Analytic,
+ * de_max/dt_max < 0 at the crossing (linearly interpolated; the paper's Fig. 5 left); with Either
+ * (default), when one of the two holds. Test (4) alone misses crossings where an edge runs nearly along
+ * t (it then compares two nearly equal values), the analytic test alone misses weak crests where de/dt
+ * is small against its error; Either keeps both (see Documentation/accuracy.md). Either without the
+ * de/dt arrays is test (4), with one warning. The point is the linear zero of e_max on the edge. Valleys mirror this: k_min < -|k_max|, a minimum of k_min.
  *
  * A crossing is one output point shared by both triangles of its edge, so lines are connected across
  * triangles; two crossings of a class in a triangle are joined by a segment, three are joined to their
@@ -28,10 +31,12 @@
  * - umbilic neighbourhoods: vertices with k_max - k_min <= UmbilicTolerance (|k_max| + |k_min|)
  *   (default 0.01) are skipped, since their principal directions are unreliable (ridges do not pass
  *   through generic umbilics, paper Section 3);
- * - mesh boundaries: vertices within BoundaryRings (default 3) edge rings of a boundary or non-manifold
- *   edge are skipped, because the implicit surface only extrapolates past a border; no lines are
- *   traced along borders. Measured on the Fig. 5 surface cut open at z = 0.35: with 2 rings 3.8 % of
- *   the ridge length near the cut was not on the closed surface's ridges, with 3 (and 4, 6) none.
+ * - mesh boundaries: vertices within BoundaryRings (default 10) edge rings of a boundary or
+ *   non-manifold edge are skipped, because the implicit surface only extrapolates past a border; no
+ *   lines are traced along borders. The fit's finest levels are value corrections whose supports
+ *   span several rings (vtkCSRBFImplicitFitter::MinimumBlendCellSize): next to a border they are
+ *   one-sided, and the curvature derivatives err over about ten rings, at every resolution
+ *   (Documentation/accuracy.md, open meshes).
  *
  * - gaps (BridgeGaps, default on): on a mesh only a few edges across a ridge, test (4) fails on
  *   single edges along a crest (where the edge runs nearly along t, or t turns quickly), cutting it
@@ -82,16 +87,18 @@ public:
   enum DerivativeTestType
   {
     FINITE_DIFFERENCE = 0,
-    ANALYTIC = 1
+    ANALYTIC = 1,
+    EITHER = 2
   };
 
   ///@{
-  /// How a maximum (ridge) or minimum (valley) is told from the other extremum (default
-  /// FINITE_DIFFERENCE, the paper's test (4)).
-  vtkSetClampMacro(DerivativeTest, int, FINITE_DIFFERENCE, ANALYTIC);
+  /// How a maximum (ridge) or minimum (valley) is told from the other extremum (default EITHER: the
+  /// paper's test (4) or the sign of the analytic de/dt).
+  vtkSetClampMacro(DerivativeTest, int, FINITE_DIFFERENCE, EITHER);
   vtkGetMacro(DerivativeTest, int);
   void SetDerivativeTestToFiniteDifference() { this->SetDerivativeTest(FINITE_DIFFERENCE); }
   void SetDerivativeTestToAnalytic() { this->SetDerivativeTest(ANALYTIC); }
+  void SetDerivativeTestToEither() { this->SetDerivativeTest(EITHER); }
   ///@}
 
   ///@{
@@ -111,7 +118,7 @@ public:
   ///@}
 
   ///@{
-  /// Edge rings around mesh boundaries without crossings (default 3; 0 traces up to the border).
+  /// Edge rings around mesh boundaries without crossings (default 10; 0 traces up to the border).
   vtkSetClampMacro(BoundaryRings, int, 0, 100);
   vtkGetMacro(BoundaryRings, int);
   ///@}
@@ -148,11 +155,11 @@ protected:
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int DerivativeTest = FINITE_DIFFERENCE;
+  int DerivativeTest = EITHER;
   bool ExtractRidges = true;
   bool ExtractValleys = true;
   double UmbilicTolerance = 0.01;
-  int BoundaryRings = 3;
+  int BoundaryRings = 10;
   bool BridgeGaps = true;
   double JoinGaps = 0.0;
 

@@ -215,6 +215,9 @@ int vtkRidgeValleyLines::RequestData(
       noisy ? std::max(this->Regularization, NoisyRegularization) : this->Regularization);
     this->Fitter->SetRepresentativeFitRadius(noisy ? NoisyRepresentativeFitRadius
                                                    : vtkCSRBFImplicitFitter::DefaultRepresentativeFitRadius);
+    // Curvature of a noisy mesh comes from a coarse level, which needs its own tangent planes.
+    this->Fitter->SetMinimumBlendCellSize(
+      noisy ? 0.0 : vtkCSRBFImplicitFitter::DefaultMinimumBlendCellSize);
   };
   configureFit(decided && this->Noise.Noisy);
   // A noise decision may fit twice; the fitter's warnings about the input (points without a usable
@@ -306,7 +309,7 @@ int vtkRidgeValleyLines::RequestData(
   const int derivativeTest = adapted ? 1 : this->DerivativeTest;
   this->CurvatureStage->SetEvaluationLevel(evaluationLevel);
   this->CurvatureStage->SetPrecision(this->Precision);
-  this->CurvatureStage->SetComputeSecondDerivatives(derivativeTest == 1);
+  this->CurvatureStage->SetComputeSecondDerivatives(derivativeTest != 0);
   this->CurvatureStage->SetSecondDerivativesAtCrossingsOnly(true); // all the extractor reads
   timed(1, this->CurvatureStage);
   if (aborted(this->CurvatureStage))

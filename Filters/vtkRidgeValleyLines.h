@@ -21,8 +21,9 @@
  * not the noise (measured within 4 % of the true sigma of Gaussian vertex noise of 6-23 % of the
  * spacing). When sigma > 0.04 h (h: mean edge length) the mesh counts as noisy: the fit is redone with
  * Regularization and SupportFactor raised to at least 2 and 8 (each level averages over more centres and
- * fits them loosely) and the clustered centres placed on quadrics fitted over 4 cell edges instead of
- * 1.5 (vtkCSRBFImplicitFitter::RepresentativeFitRadius: they average the noise of ~10x more points),
+ * fits them loosely), every level blending its tangent planes (MinimumBlendCellSize 0: the coarse
+ * level evaluated needs them) and the clustered centres placed on quadrics fitted over 4 cell edges instead of
+ * the nearest point (vtkCSRBFImplicitFitter::RepresentativeFitRadius: they average the noise of many points),
  * curvature is evaluated on F_k, k the finest level below n whose octree cells are at least 20 sigma
  * wide, but none coarser than level 5 (cells of 1/32 of the bounding cube, so that features of a few
  * percent of the object's size survive), and the lines use the analytic derivative test (DerivativeTest
@@ -121,10 +122,10 @@ public:
   ///@}
 
   ///@{
-  /// Tracing options (see vtkRidgeValleyExtractor): derivative test (0 finite difference, default;
-  /// 1 analytic; a noisy mesh under NoiseAdaptive always gets 1), umbilic tolerance (0.01), boundary
-  /// rings (3), gap bridging (on).
-  vtkSetClampMacro(DerivativeTest, int, 0, 1);
+  /// Tracing options (see vtkRidgeValleyExtractor): derivative test (0 finite difference, 1 analytic,
+  /// 2 either, default; a noisy mesh under NoiseAdaptive always gets 1), umbilic tolerance (0.01), boundary
+  /// rings (10), gap bridging (on).
+  vtkSetClampMacro(DerivativeTest, int, 0, 2);
   vtkGetMacro(DerivativeTest, int);
   vtkSetClampMacro(UmbilicTolerance, double, 0.0, 1.0);
   vtkGetMacro(UmbilicTolerance, double);
@@ -176,9 +177,9 @@ protected:
   double Precision = 1e-4;
   bool ExtractRidges = true;
   bool ExtractValleys = true;
-  int DerivativeTest = 0;
+  int DerivativeTest = 2;
   double UmbilicTolerance = 0.01;
-  int BoundaryRings = 3;
+  int BoundaryRings = 10;
   bool BridgeGaps = true;
   bool NoiseAdaptive = false;
   double Threshold = 0.0;

@@ -17,6 +17,11 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <algorithm>
+#include <array>
+#include <utility>
+#include <vector>
+
 namespace vtkRidgeValleyMesh
 {
 
@@ -55,6 +60,48 @@ bool ReadAllTriangles(ArrayT* offsets, ArrayT* connectivity, vtkIdType cells,
   stats.Triangles = static_cast<vtkIdType>(kept / 3);
   stats.Degenerate = cells - stats.Triangles;
   return true;
+}
+} // namespace
+
+namespace
+{
+/// Removes every triangle whose vertex set equals an earlier one's; returns how many.
+std::size_t DropDuplicateTriangles(std::vector<std::int64_t>& tris)
+{
+  using Key = std::array<std::int64_t, 3>;
+  const std::size_t count = tris.size() / 3;
+  std::vector<std::pair<Key, std::size_t>> keys(count);
+  for (std::size_t t = 0; t < count; ++t)
+  {
+    Key k{ tris[3 * t], tris[3 * t + 1], tris[3 * t + 2] };
+    std::sort(k.begin(), k.end());
+    keys[t] = { k, t };
+  }
+  std::sort(keys.begin(), keys.end());
+  std::vector<unsigned char> drop(count, 0);
+  std::size_t dropped = 0;
+  for (std::size_t i = 1; i < count; ++i)
+  {
+    if (keys[i].first == keys[i - 1].first)
+    {
+      drop[keys[i].second] = 1; // the pair order keeps the earliest triangle of a key
+      ++dropped;
+    }
+  }
+  if (dropped == 0)
+  {
+    return 0;
+  }
+  std::size_t out = 0;
+  for (std::size_t t = 0; t < count; ++t)
+  {
+    if (!drop[t])
+    {
+      std::copy_n(&tris[3 * t], 3, &tris[3 * out++]);
+    }
+  }
+  tris.resize(3 * out);
+  return dropped;
 }
 } // namespace
 
@@ -125,6 +172,7 @@ std::vector<std::int64_t> ExtractTriangles(vtkPolyData* mesh, TriangleStatistics
     }
   }
   local.IgnoredCells += mesh->GetNumberOfVerts() + mesh->GetNumberOfLines();
+  local.Duplicates = static_cast<vtkIdType>(DropDuplicateTriangles(tris));
   if (stats)
   {
     *stats = local;

@@ -25,13 +25,17 @@ struct TriangleStatistics
   vtkIdType Triangulated = 0;   ///< triangles made from quads and polygons (fan triangulation)
   vtkIdType FromStrips = 0;     ///< triangles made from triangle strips
   vtkIdType Degenerate = 0;     ///< dropped: a repeated vertex id
+  vtkIdType Duplicates = 0;     ///< dropped: the same three vertices as an earlier triangle
   vtkIdType IgnoredCells = 0;   ///< vertices and lines (no surface)
 };
 
 /**
  * The triangles of a polydata, three point ids each: triangles as they are, quads and polygons
  * fan-triangulated from their first vertex, triangle strips decomposed with alternating winding so
- * that all triangles keep the strip's orientation. Triangles with a repeated vertex id are dropped.
+ * that all triangles keep the strip's orientation. Triangles with a repeated vertex id are dropped, and
+ * so are triangles on the same three vertices as an earlier one (in either orientation): a repeated
+ * triangle would make its edges non-manifold, and the lines of a mesh are those of its distinct
+ * triangles.
  */
 std::vector<std::int64_t> ExtractTriangles(vtkPolyData* mesh, TriangleStatistics* stats = nullptr);
 

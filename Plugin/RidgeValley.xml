@@ -42,14 +42,19 @@
         <Documentation>Support radius of each level in octree-cell diagonals (default 4). Smaller is faster but bumpier; cost grows with its square.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="FinestSupportFactor" command="SetFinestSupportFactor"
-                            number_of_elements="1" default_values="8.0" panel_visibility="advanced">
+                            number_of_elements="1" default_values="6.0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="2.0" max="32.0"/>
-        <Documentation>Support radius of the finest level (the input points) in units of the measured point spacing (default 8).</Documentation>
+        <Documentation>Support radius of the finest level (the input points) in units of the measured point spacing (default 6).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="RepresentativeFitRadius" command="SetRepresentativeFitRadius"
-                            number_of_elements="1" default_values="1.5" panel_visibility="advanced">
+                            number_of_elements="1" default_values="0.0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.0" max="8.0"/>
-        <Documentation>Clustered centres on a least-squares quadric of the points within this many cell edges of each cell's centroid (default 1.5); 0: the input point nearest the centroid.</Documentation>
+        <Documentation>Clustered centres on a least-squares quadric of the points within this many cell edges of each cell's centroid; 0 (default): the input point nearest the centroid.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinimumBlendCellSize" command="SetMinimumBlendCellSize"
+                            number_of_elements="1" default_values="4.0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.0" max="64.0"/>
+        <Documentation>Levels whose octree cells are narrower than this many point spacings are value corrections without local tangent planes (default 4; 0: every level blends them, the paper's form). The blended tangent planes of the finest levels leave spacing-dependent ripples in the third derivatives.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="Regularization" command="SetRegularization"
                             number_of_elements="1" default_values="0.1" panel_visibility="advanced">
@@ -131,12 +136,12 @@
         <Documentation>Move the output points onto the surface (default off).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ComputeSecondDerivatives" command="SetComputeSecondDerivatives"
-                         number_of_elements="1" default_values="0" panel_visibility="advanced">
+                         number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
-        <Documentation>Also output the exact de/dt arrays needed by the Analytic derivative test (default off).</Documentation>
+        <Documentation>Also output the exact de/dt arrays read by the Either and Analytic derivative tests (default on).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="SecondDerivativesAtCrossingsOnly" command="SetSecondDerivativesAtCrossingsOnly"
-                         number_of_elements="1" default_values="0" panel_visibility="advanced">
+                         number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>With ComputeSecondDerivatives: de/dt only at the vertices of edges where the Analytic test reads it (NaN elsewhere; much faster).</Documentation>
       </IntVectorProperty>
@@ -146,9 +151,9 @@
         <Documentation>With ComputeSecondDerivatives on a CS-RBF fit: the 4th derivatives that de/dt needs from central differences of exact 3rd derivatives (default on; faster, same lines in the tests) instead of the exact 4th-order evaluation.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="SampleCoarseLevels" command="SetSampleCoarseLevels"
-                         number_of_elements="1" default_values="1" panel_visibility="advanced">
+                         number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
-        <Documentation>Evaluate the coarse levels of a CS-RBF fit once per cell of a fine grid and expand them to the vertices (faster, within 0.1 % of their own derivatives; default on).</Documentation>
+        <Documentation>Evaluate the coarse levels of a CS-RBF fit once per cell of a fine grid and expand them to the vertices (faster, but the expansions step across the cell faces and make e noisier; default off).</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="FiniteDifferenceStep" command="SetFiniteDifferenceStep"
                             number_of_elements="1" default_values="1e-3" panel_visibility="advanced">
@@ -288,12 +293,13 @@
         <Documentation>Point array marking usable vertices (default IsValid).</Documentation>
       </StringVectorProperty>
       <IntVectorProperty name="DerivativeTest" command="SetDerivativeTest"
-                         number_of_elements="1" default_values="0">
+                         number_of_elements="1" default_values="2">
         <EnumerationDomain name="enum">
-          <Entry value="0" text="Finite difference (paper test 4)"/>
-          <Entry value="1" text="Analytic second derivative"/>
+          <Entry value="0" text="FiniteDifference"/>
+          <Entry value="1" text="Analytic"/>
+          <Entry value="2" text="Either"/>
         </EnumerationDomain>
-        <Documentation>How maxima (ridges) are told from minima: the paper's test (4) on the edge's end values (default), or the sign of the exact de/dt (needs second derivatives).</Documentation>
+        <Documentation>How maxima (ridges) are told from minima: FiniteDifference, the paper's test (4) on the edge's end values; Analytic, the sign of the exact de/dt (needs the curvature stage's second derivatives); Either (default), a crossing that passes one of the two.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ExtractRidges" command="SetExtractRidges"
                          number_of_elements="1" default_values="1">
@@ -311,9 +317,9 @@
         <Documentation>Vertices with k_max - k_min below this fraction of |k_max| + |k_min| are near umbilics and take no part in crossings (default 0.01).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="BoundaryRings" command="SetBoundaryRings"
-                         number_of_elements="1" default_values="3" panel_visibility="advanced">
+                         number_of_elements="1" default_values="10" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="100"/>
-        <Documentation>Edge rings next to mesh boundaries where no lines are traced (default 3).</Documentation>
+        <Documentation>Edge rings next to mesh boundaries where no lines are traced (default 10).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="BridgeGaps" command="SetBridgeGaps"
                          number_of_elements="1" default_values="1" panel_visibility="advanced">
@@ -428,12 +434,13 @@
         <Documentation>Regularisation rho of the fit (default 0.1).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="DerivativeTest" command="SetDerivativeTest"
-                         number_of_elements="1" default_values="0" panel_visibility="advanced">
+                         number_of_elements="1" default_values="2" panel_visibility="advanced">
         <EnumerationDomain name="enum">
-          <Entry value="0" text="Finite difference (paper test 4)"/>
-          <Entry value="1" text="Analytic second derivative"/>
+          <Entry value="0" text="FiniteDifference"/>
+          <Entry value="1" text="Analytic"/>
+          <Entry value="2" text="Either"/>
         </EnumerationDomain>
-        <Documentation>How maxima are told from minima (default: the paper's test (4)).</Documentation>
+        <Documentation>How maxima are told from minima: the paper's test (4), the sign of the exact de/dt, or either of the two (default).</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="UmbilicTolerance" command="SetUmbilicTolerance"
                             number_of_elements="1" default_values="0.01" panel_visibility="advanced">
@@ -441,9 +448,9 @@
         <Documentation>Relative curvature gap below which vertices count as umbilic (default 0.01).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="BoundaryRings" command="SetBoundaryRings"
-                         number_of_elements="1" default_values="3" panel_visibility="advanced">
+                         number_of_elements="1" default_values="10" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="100"/>
-        <Documentation>Edge rings next to mesh boundaries without lines (default 3).</Documentation>
+        <Documentation>Edge rings next to mesh boundaries without lines (default 10).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="BridgeGaps" command="SetBridgeGaps"
                          number_of_elements="1" default_values="1" panel_visibility="advanced">

@@ -98,6 +98,13 @@ void AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, 
 }
 } // namespace
 
+bool BlendsLinearApproximations(
+  const CSRBFFitParameters& params, const BoundingCube& cube, int k, double spacing)
+{
+  return k < AlwaysBlendingLevels || !(spacing > 0.0) ||
+    cube.CellSize(k + 1) >= params.MinimumBlendCellSize * spacing;
+}
+
 int ChooseFinestDepth(const PointOctree& tree, std::size_t n, double occupancy)
 {
   const double target = occupancy * static_cast<double>(n);
@@ -277,6 +284,11 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
     if (report.InputPoints)
     {
       result.FinestPointIds.assign(order.begin(), order.end());
+    }
+    if (!BlendsLinearApproximations(params, cube, k, result.PointSpacing))
+    {
+      // A value correction only: no local linear approximations (see CSRBFFitParameters).
+      std::fill(model.Levels[k].Normals.begin(), model.Levels[k].Normals.end(), 0.0);
     }
     levels[k] = OrientedPoints(); // the model holds the (sorted) copy now
     report.NumberOfCenters = model.Levels[k].GetNumberOfCenters();

@@ -25,11 +25,20 @@ namespace rv
  * which at least FinestLevelOccupancy * N cells are occupied (the depth whose cells match the point
  * spacing), capped at MaximumLevel; when the cap applies, every level including the last is a
  * clustering and the input is never interpolated directly.
+ *
+ * Local linear approximations: a level k blends the tangent planes of its centres (the partition-of-
+ * unity part of O_k, see CSRBFLevel) only if its octree cells are at least MinimumBlendCellSize point
+ * spacings wide, and the AlwaysBlendingLevels coarsest levels always do; the finer levels are value
+ * corrections, O_k = sum_i lambda_i phi_i. The blend is what gives F its gradient, and the coarse
+ * levels give it; on the fine levels the blend of tangent planes of a curved surface carries a bias
+ * that depends on how the points happen to be spaced (a tangent plane at c_i is off the surface by
+ * about k |x - c_i|^2 / 2 at x), and those levels' coefficients cannot remove its ripple between the
+ * points: the third derivatives, hence e, then err by more than e itself on round shapes.
  */
 struct CSRBFFitParameters
 {
   double SupportFactor = 4.0;
-  double FinestSupportFactor = 8.0;
+  double FinestSupportFactor = 6.0;
   double Regularization = 0.1;
   int MaximumLevel = 16;
   double FinestLevelOccupancy = 0.5;
@@ -38,8 +47,17 @@ struct CSRBFFitParameters
   double BaseValue = 1.0;
   /// Cluster centres placed on a local quadric fitted within this many cell edges of the cell's
   /// centroid (PointOctree::PlaceOnQuadrics); 0: the input point nearest the centroid.
-  double RepresentativeFitRadius = 1.5;
+  double RepresentativeFitRadius = 0.0;
+  /// Levels with octree cells narrower than this many point spacings blend no linear approximations.
+  double MinimumBlendCellSize = 4.0;
 };
+
+/// The coarsest levels, which always blend their linear approximations (they carry F's gradient).
+constexpr int AlwaysBlendingLevels = 3;
+
+/// Whether level k (0-based) of a fit with these parameters blends its linear approximations.
+bool BlendsLinearApproximations(
+  const CSRBFFitParameters& params, const BoundingCube& cube, int k, double spacing);
 
 /**
  * A piece of a partitioned point set (a distributed fit). Every piece holds all points and builds the

@@ -149,28 +149,33 @@ Crossing TestEdge(const RidgeInput& in, const RidgeParameters& p, const std::vec
   const double s = std::abs(e1) / (std::abs(e1) + std::abs(e2));
   c.S = s;
   c.K = (1.0 - s) * K[v1] + s * K[v2];
-  if (p.Test == DerivativeTest::Analytic && DE)
+  const auto analyticPasses = [&]()
   {
     const double de = (1.0 - s) * DE[v1] + s * DE[v2];
-    if (ridge ? !(de < 0.0) : !(de > 0.0))
-    {
-      c.Weak = true;
-      return c;
-    }
-  }
-  else
+    return ridge ? de < 0.0 : de > 0.0;
+  };
+  const auto differencePasses = [&]()
   {
     const double* x1 = in.Points + 3 * v1;
     const double* x2 = in.Points + 3 * v2;
     const double d12[3] = { x2[0] - x1[0], x2[1] - x1[1], x2[2] - x1[2] };
     const double m1 = e1 * Dot3(d12, t1);   // e(v1) [(v2 - v1) . t(v1)]
     const double m2 = -e2 * Dot3(d12, t2);  // e(v2) [(v1 - v2) . t(v2)]
-    const bool extremum = ridge ? (m1 > 0.0 || m2 > 0.0) : (m1 < 0.0 || m2 < 0.0);
-    if (!extremum)
-    {
-      c.Weak = true;
-      return c;
-    }
+    return ridge ? (m1 > 0.0 || m2 > 0.0) : (m1 < 0.0 || m2 < 0.0);
+  };
+  bool extremum = false;
+  if (p.Test != DerivativeTest::FiniteDifference && DE)
+  {
+    extremum = analyticPasses() || (p.Test == DerivativeTest::Either && differencePasses());
+  }
+  else
+  {
+    extremum = differencePasses();
+  }
+  if (!extremum)
+  {
+    c.Weak = true;
+    return c;
   }
   c.Found = true;
   return c;

@@ -44,7 +44,8 @@ struct RidgeInput
 enum class DerivativeTest
 {
   FiniteDifference, ///< the paper's test (4) on the edge's end values
-  Analytic          ///< sign of de/dt interpolated at the crossing (the paper's Fig. 5 left)
+  Analytic,         ///< sign of de/dt interpolated at the crossing (the paper's Fig. 5 left)
+  Either            ///< a crossing that passes either of the two
 };
 
 struct RidgeParameters

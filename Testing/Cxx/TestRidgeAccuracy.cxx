@@ -90,8 +90,9 @@ TEST_F(RidgeAccuracyTest, ExtractorReadsFloatArraysAndAnAbsentValidityArrayAlike
   vtkDataArray* isValid = curv->GetOutput()->GetPointData()->GetArray(names::IsValid);
   ASSERT_NE(isValid, nullptr);
   ASSERT_EQ(isValid->GetRange()[0], 1.0); // all valid, so leaving it out must not change anything
-  const char* used[6] = { names::MaxCurvature, names::MinCurvature, names::MaxDirection,
-    names::MinDirection, names::MaxCurvatureDerivative, names::MinCurvatureDerivative };
+  const char* used[8] = { names::MaxCurvature, names::MinCurvature, names::MaxDirection,
+    names::MinDirection, names::MaxCurvatureDerivative, names::MinCurvatureDerivative,
+    names::MaxCurvatureSecondDerivative, names::MinCurvatureSecondDerivative };
   vtkSmartPointer<vtkPolyData> lines[3];
   for (int variant = 0; variant < 3; ++variant)
   {
@@ -154,9 +155,10 @@ TEST_F(RidgeAccuracyTest, Figure5At2e4VerticesWithDefaults)
 
 TEST_F(RidgeAccuracyTest, GapBridgingKeepsTheSalientCrestsWhole)
 {
-  // The salient lines (T >= 1 on both sides) of the 2e4-vertex mesh: without gap bridging the crests
-  // break into pieces and those below the threshold vanish (measured: 102 polylines, recall 0.753);
-  // with it they stay whole (32 polylines, precision 1.000, recall 0.989).
+  // The salient lines (T >= 1 on both sides) of the 2e4-vertex mesh under the finite-difference test
+  // (4) alone: without gap bridging the crests break into pieces and those below the threshold
+  // vanish; with it they stay whole. (The default test, Either, also accepts the crossings that test
+  // (4) misses along a crest: there the lines are whole either way, checked below.)
   vtkNew<vtkPolynomialImplicitFunction> f;
   f->SetToDodecahedronLike();
   vtkSmartPointer<vtkPolyData> mesh = rvtest::MeshImplicit(f, Bounds, 80);
@@ -169,6 +171,7 @@ TEST_F(RidgeAccuracyTest, GapBridgingKeepsTheSalientCrestsWhole)
     vtkNew<vtkRidgeValleyLines> lines;
     lines->SetInputData(mesh);
     lines->SetBridgeGaps(bridge == 1);
+    lines->SetDerivativeTest(0);
     lines->Update();
     polylines[bridge] = lines->GetOutput()->GetNumberOfCells();
     vtkRidgeValleyAccuracy::Compare(lines->GetOutput(), reference, 1, tol, 1.0, 1.0, result[bridge]);
@@ -179,6 +182,16 @@ TEST_F(RidgeAccuracyTest, GapBridgingKeepsTheSalientCrestsWhole)
   EXPECT_GE(result[1][0], 0.98);
   EXPECT_GE(result[1][1], 0.98);
   EXPECT_LT(polylines[1], polylines[0] / 2);
+  vtkNew<vtkRidgeValleyLines> unbridged;
+  unbridged->SetInputData(mesh);
+  unbridged->SetBridgeGaps(false);
+  unbridged->Update();
+  double either[5];
+  vtkRidgeValleyAccuracy::Compare(unbridged->GetOutput(), reference, 1, tol, 1.0, 1.0, either);
+  std::cout << "default test, unbridged: " << unbridged->GetOutput()->GetNumberOfCells()
+            << " polylines, T >= 1 ridges precision " << either[0] << " recall " << either[1] << "\n";
+  EXPECT_GE(either[0], 0.98);
+  EXPECT_GE(either[1], 0.98);
 }
 
 TEST_F(RidgeAccuracyTest, Figure5At1e5VerticesWithDefaults)
@@ -190,17 +203,13 @@ TEST_F(RidgeAccuracyTest, Figure5At1e5VerticesWithDefaults)
   vtkNew<vtkRidgeValleyLines> lines;
   lines->SetInputData(mesh);
   lines->Update();
-  // Measured: ridges precision 0.993 recall 1.000; valleys 1.000 / 1.000. The valleys of this surface
-  // are weak (T 0.1-0.3, e_min close to zero along them); with the cluster centres on the input
-  // points nearest the centroids (RepresentativeFitRadius 0) their precision was 0.959 (extra short
-  // valley pieces beside the true ones), and breaking exact ties between equidistant points three
-  // different ways gave 0.88, 0.96 and 1.00. The centres on local quadrics remove that arbitrariness.
+  // The valleys of this surface are weak (T 0.1-0.3, e_min close to zero along them): they need an
+  // e_min whose error is small against e_min itself.
   ExpectAccurate(lines->GetOutput(), Figure5Reference(f), vtkRidgeValleyAccuracy::Diagonal(mesh), "fig5-1e5", 0.98,
     0.98);
-  // The previous placement, for the record of what the quadrics changed.
+  // The four stages with their defaults give the one-step filter's lines.
   vtkNew<vtkCSRBFImplicitFitter> fit;
   fit->SetInputData(mesh);
-  fit->SetRepresentativeFitRadius(0.0);
   vtkNew<vtkImplicitCurvature> curv;
   curv->SetInputData(mesh);
   curv->SetInputConnection(1, fit->GetOutputPort());
@@ -209,11 +218,8 @@ TEST_F(RidgeAccuracyTest, Figure5At1e5VerticesWithDefaults)
   vtkNew<vtkRidgeStrengthFilter> strength;
   strength->SetInputConnection(extract->GetOutputPort());
   strength->Update();
-  double c[5];
-  vtkRidgeValleyAccuracy::Compare(strength->GetOutput(), Figure5Reference(f), 2,
-    0.005 * vtkRidgeValleyAccuracy::Diagonal(mesh), 0.0, 0.0, c);
-  std::cout << "fig5-1e5 centres on the nearest input points: valleys precision " << c[0] << " recall " << c[1] << "\n";
-  EXPECT_LT(c[0], 0.98);
+  EXPECT_EQ(strength->GetOutput()->GetNumberOfCells(), lines->GetOutput()->GetNumberOfCells());
+  EXPECT_EQ(strength->GetOutput()->GetNumberOfPoints(), lines->GetOutput()->GetNumberOfPoints());
 }
 
 namespace

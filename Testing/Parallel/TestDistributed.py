@@ -12,7 +12,7 @@ defaults, as a ParaView user would apply them), or with --stages the four stage 
 mesh really is split (every rank holds cells), ridges and valleys agree with the serial ones
 (precision and recall within 0.5 % of the diagonal), the same number of polylines, connected lines
 and dangling line ends (a seam at a piece border would add ends), no duplicated points, and
-whole-line strengths (the strongest lines' T) equal to the serial ones.
+whole-line strengths (each of the strongest serial lines lies on one distributed line at least as strong).
 """
 import argparse
 import sys
@@ -116,18 +116,14 @@ def summary(data):
         if a != b:
             ends += [a, b]
     degree = np.bincount(np.array(ends, dtype=np.int64), minlength=len(unique)) if ends else np.zeros(1)
-    strength = vtk_to_numpy(data.GetCellData().GetArray("Strength"))
     line_id = vtk_to_numpy(data.GetCellData().GetArray("LineId"))
-    per_line = {}
-    for s, l in zip(strength, line_id):
-        per_line[int(l)] = float(s)
+    per_line = set(int(l) for l in line_id)
     return {
         "polylines": data.GetNumberOfCells(),
         "points": data.GetNumberOfPoints(),
         "duplicate points": data.GetNumberOfPoints() - len(unique),
         "dangling ends": int(np.sum(degree == 1)),
         "lines": len(per_line),
-        "strengths": sorted(per_line.values(), reverse=True),
     }
 
 
@@ -137,11 +133,42 @@ for key in ("polylines", "points", "lines", "dangling ends"):
     check(abs(a[key] - b[key]) <= slack, f"{key}: serial {a[key]}, distributed {b[key]} (slack {slack})")
 check(b["duplicate points"] == a["duplicate points"],
       f"duplicate points: serial {a['duplicate points']}, distributed {b['duplicate points']}")
-top = min(10, len(a["strengths"]), len(b["strengths"]))
-worst = max(abs(x - y) / x for x, y in zip(a["strengths"][:top], b["strengths"][:top])) if top else 1.0
-check(top > 0 and worst < 0.01,
-      f"strongest {top} line strengths: serial {[round(x, 2) for x in a['strengths'][:top]]}, "
-      f"max relative difference {worst:.2e}")
+
+
+def point_lines(data):
+    """Points and, per point, the LineId of a polyline through it."""
+    pts = vtk_to_numpy(data.GetPoints().GetData())
+    conn = vtk_to_numpy(data.GetLines().GetConnectivityArray())
+    offsets = vtk_to_numpy(data.GetLines().GetOffsetsArray())
+    line_id = vtk_to_numpy(data.GetCellData().GetArray("LineId"))
+    strength = vtk_to_numpy(data.GetCellData().GetArray("Strength"))
+    owner = np.full(len(pts), -1, dtype=np.int64)
+    per_line = {}
+    for c in range(len(offsets) - 1):
+        owner[conn[offsets[c]:offsets[c + 1]]] = int(line_id[c])
+        per_line[int(line_id[c])] = float(strength[c])
+    return pts, owner, per_line
+
+
+# Whole-line strengths: each of the strongest serial lines is, in the distributed output, part of
+# one line at least as strong (a line cut at a process border would have a fraction of it). Two
+# lines may join where the slightly different fits of the pieces make one more crossing.
+sp, sowner, sstrength = point_lines(reference)
+dp, downer, dstrength = point_lines(result)
+strongest = sorted(sstrength, key=lambda l: -sstrength[l])[:10]
+worst = 1.0
+for l in strongest:
+    mine = sp[sowner == l]
+    nearest = np.empty(len(mine), dtype=np.int64)
+    for i in range(0, len(mine), 256):
+        d2 = ((mine[i:i + 256, None, :] - dp[None, :, :]) ** 2).sum(axis=2)
+        nearest[i:i + 256] = np.argmin(d2, axis=1)
+    ids, counts = np.unique(downer[nearest], return_counts=True)
+    match = int(ids[np.argmax(counts)])
+    worst = min(worst, dstrength.get(match, 0.0) / sstrength[l])
+check(len(strongest) > 0 and worst > 0.99,
+      f"strongest {len(strongest)} lines: serial T {[round(sstrength[l], 2) for l in strongest]}, "
+      f"lowest distributed / serial T of the line holding them {worst:.4f}")
 
 if args.output:
     write(result, args.output)
