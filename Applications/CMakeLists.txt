@@ -13,3 +13,12 @@ add_executable(ridgevalley-benchmark ridgevalley-benchmark.cxx)
 target_link_libraries(ridgevalley-benchmark PRIVATE
   RidgeValley::Filters VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersModeling
   VTK::IOXML)
+
+# The accuracy program (a program, not a test): the defaults on a matrix of analytic surfaces,
+# triangulations, resolutions and noise levels; writes Documentation/accuracy.md's tables.
+add_executable(ridgevalley-accuracy ridgevalley-accuracy.cxx rvRender.cxx)
+target_link_libraries(ridgevalley-accuracy PRIVATE
+  RidgeValley::Filters VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore
+  VTK::FiltersGeneral VTK::FiltersGeometry VTK::IOImage VTK::IOXML VTK::RenderingCore VTK::vtksys
+  VTK::RenderingOpenGL2 VTK::InteractionStyle)
+vtk_module_autoinit(TARGETS ridgevalley-accuracy MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)

@@ -1,6 +1,7 @@
 # RidgeValley::Filters: the numerical core (Core/, no VTK) and the VTK classes over it.
 set(classes
   vtkAnalyticSurfaceFunction
+  vtkAnalyticSurfaceMeshes
   vtkCSRBFImplicitFitter
   vtkCSRBFImplicitFunction
   vtkDifferentiableImplicitFunction

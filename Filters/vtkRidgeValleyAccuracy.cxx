@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkRidgeValleyAccuracy.h"
 
+#include "rvCurvature.h"
 #include "rvLineComparison.h"
+#include "rvProjection.h"
 #include "vtkDifferentiableImplicitFunction.h"
 #include "vtkImplicitCurvature.h"
 #include "vtkRidgeStrengthFilter.h"
@@ -13,9 +15,12 @@
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 vtkStandardNewMacro(vtkRidgeValleyAccuracy);
 
@@ -59,6 +64,16 @@ rv::SegmentSet Segments(vtkPolyData* lines, int type, double minStrength)
   }
   return s;
 }
+double Median(std::vector<double> v)
+{
+  if (v.empty())
+  {
+    return 0.0;
+  }
+  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  return *mid;
+}
 } // namespace
 
 vtkSmartPointer<vtkPolyData> vtkRidgeValleyAccuracy::ComputeReferenceLines(
@@ -99,4 +114,76 @@ double vtkRidgeValleyAccuracy::Diagonal(vtkPolyData* data)
   data->GetBounds(b);
   return std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
     (b[5] - b[4]) * (b[5] - b[4]));
+}
+
+vtkRidgeValleyAccuracy::FieldErrors vtkRidgeValleyAccuracy::CompareCurvatureFields(
+  vtkDifferentiableImplicitFunction* f, vtkPolyData* curvature)
+{
+  namespace names = vtkRidgeValleyArrayNames;
+  FieldErrors r;
+  vtkPointData* pd = curvature ? curvature->GetPointData() : nullptr;
+  vtkDataArray* kmax = pd ? pd->GetArray(names::MaxCurvature) : nullptr;
+  vtkDataArray* kmin = pd ? pd->GetArray(names::MinCurvature) : nullptr;
+  vtkDataArray* tmax = pd ? pd->GetArray(names::MaxDirection) : nullptr;
+  vtkDataArray* tmin = pd ? pd->GetArray(names::MinDirection) : nullptr;
+  vtkDataArray* emax = pd ? pd->GetArray(names::MaxCurvatureDerivative) : nullptr;
+  vtkDataArray* emin = pd ? pd->GetArray(names::MinCurvatureDerivative) : nullptr;
+  if (!f || !kmax || !kmin || !tmax || !tmin || !emax || !emin)
+  {
+    return r;
+  }
+  const rv::JetFunction jet = [f](const double* x, int order, rv::Jet& j)
+  { f->EvaluateJet(x, order, j); };
+  std::vector<double> dkx, dkn, dex, den, kx, kn, ex, en;
+  std::size_t wrongMax = 0, wrongMin = 0;
+  for (vtkIdType i = 0; i < curvature->GetNumberOfPoints(); ++i)
+  {
+    const double values[4] = { kmax->GetComponent(i, 0), kmin->GetComponent(i, 0),
+      emax->GetComponent(i, 0), emin->GetComponent(i, 0) };
+    if (!std::all_of(values, values + 4, [](double v) { return std::isfinite(v); }))
+    {
+      continue;
+    }
+    double p[3];
+    curvature->GetPoint(i, p);
+    rv::SurfacePointParameters params;
+    params.Tolerance = 1e-13;
+    params.MaximumIterations = 50;
+    const rv::SurfacePoint s = rv::EvaluateSurfacePoint(jet, p, params);
+    if (!s.Projection.Converged || !s.Curvature.Valid)
+    {
+      continue;
+    }
+    const rv::SurfaceCurvature& c = s.Curvature;
+    double t1[3], t2[3];
+    tmax->GetTuple(i, t1);
+    tmin->GetTuple(i, t2);
+    const double sx = (t1[0] * c.TMax[0] + t1[1] * c.TMax[1] + t1[2] * c.TMax[2]) >= 0 ? 1.0 : -1.0;
+    const double sn = (t2[0] * c.TMin[0] + t2[1] * c.TMin[1] + t2[2] * c.TMin[2]) >= 0 ? 1.0 : -1.0;
+    const double fx = values[2] * sx, fn = values[3] * sn;
+    dkx.push_back(std::abs(values[0] - c.KMax));
+    dkn.push_back(std::abs(values[1] - c.KMin));
+    dex.push_back(std::abs(fx - c.EMax));
+    den.push_back(std::abs(fn - c.EMin));
+    kx.push_back(std::abs(c.KMax));
+    kn.push_back(std::abs(c.KMin));
+    ex.push_back(std::abs(c.EMax));
+    en.push_back(std::abs(c.EMin));
+    wrongMax += fx * c.EMax < 0.0 ? 1 : 0;
+    wrongMin += fn * c.EMin < 0.0 ? 1 : 0;
+  }
+  if (dex.empty())
+  {
+    return r;
+  }
+  r.ComparedPoints = static_cast<vtkIdType>(dex.size());
+  r.KMax = Median(dkx) / Median(kx);
+  r.KMin = Median(dkn) / Median(kn);
+  r.MedianEMax = Median(ex);
+  r.MedianEMin = Median(en);
+  r.EMax = Median(dex) / r.MedianEMax;
+  r.EMin = Median(den) / r.MedianEMin;
+  r.WrongSignEMax = static_cast<double>(wrongMax) / static_cast<double>(dex.size());
+  r.WrongSignEMin = static_cast<double>(wrongMin) / static_cast<double>(den.size());
+  return r;
 }

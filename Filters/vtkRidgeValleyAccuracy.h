@@ -12,6 +12,12 @@
  * detected length within `tolerance` of the reference, recall = fraction of the reference length within
  * `tolerance` of the detection, and the mean distance of the matched detected length, considering only
  * lines above a strength threshold on each side (see rvLineComparison.h).
+ *
+ * CompareCurvatureFields() measures the curvature arrays of a vtkImplicitCurvature output against the
+ * exact values of the surface at the projections of its points onto the surface: for k_max, k_min,
+ * e_max and e_min the median absolute error over the points divided by the median exact magnitude
+ * (the signs of e are aligned through the exact principal directions), and the fraction of points
+ * where e has the wrong sign. Points that are invalid in either are left out.
  */
 #ifndef vtkRidgeValleyAccuracy_h
 #define vtkRidgeValleyAccuracy_h
@@ -41,6 +47,18 @@ public:
    */
   static void Compare(vtkPolyData* detected, vtkPolyData* reference, int type, double tolerance,
     double minDetected, double minReference, double result[5]);
+
+  /// Relative errors of fitted curvature fields (see the class description).
+  struct FieldErrors
+  {
+    double KMax = 0, KMin = 0;              ///< median |k - k_exact| / median |k_exact|
+    double EMax = 0, EMin = 0;              ///< median |e - e_exact| / median |e_exact|
+    double MedianEMax = 0, MedianEMin = 0;  ///< median |e_exact|
+    double WrongSignEMax = 0, WrongSignEMin = 0; ///< fraction of points where sign(e) is wrong
+    vtkIdType ComparedPoints = 0;
+  };
+  static FieldErrors CompareCurvatureFields(
+    vtkDifferentiableImplicitFunction* f, vtkPolyData* curvature);
 
   /// Length of the bounding-box diagonal of a dataset's points.
   static double Diagonal(vtkPolyData* data);

@@ -14,6 +14,7 @@ add_executable(RidgeValleyTests
   TestCSRBFFitter.cxx
   TestCSRBFFunction.cxx
   TestCurvature.cxx
+  TestDefaultsAccuracy.cxx
   TestFuzz.cxx
   TestImplicitCurvature.cxx
   TestJet.cxx

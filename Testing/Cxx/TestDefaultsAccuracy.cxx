@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The defaults on analytic surfaces beyond the paper's Fig. 5 (a small part of the matrix of
+// Applications/ridgevalley-accuracy): the fitted curvature derivatives against the exact ones, and
+// the lines against lines traced with the exact derivatives.
+#include "rvTestUtilities.h"
+
+#include "vtkAnalyticSurfaceFunction.h"
+#include "vtkAnalyticSurfaceMeshes.h"
+#include "vtkImplicitCurvature.h"
+#include "vtkRidgeValleyAccuracy.h"
+#include "vtkRidgeValleyLines.h"
+
+#include "vtkPolyData.h"
+
+#include <gtest/gtest.h>
+
+#include <iostream>
+#include <string>
+
+namespace
+{
+using DefaultsAccuracyTest = rvtest::Test;
+
+vtkSmartPointer<vtkAnalyticSurfaceFunction> Surface(const char* name)
+{
+  auto f = vtkSmartPointer<vtkAnalyticSurfaceFunction>::New();
+  EXPECT_TRUE(f->SetSurfaceByName(name)) << name;
+  return f;
+}
+} // namespace
+
+TEST_F(DefaultsAccuracyTest, CurvatureDerivativesOfRoundShapesAt4e4Vertices)
+{
+  // The median error of the fitted e_max and e_min, relative to the median exact |e|, on the blob of
+  // four Gaussians and the ellipsoid with sinusoidal bumps (flying edges, 4e4 vertices). Round lobes
+  // have small e; e is right only if the fit's third derivatives are. Measured: blob e_max 0.8 %,
+  // e_min 0.5 %; bumpy ellipsoid 0.3 %, 0.4 % (k: 0.002-0.02 %).
+  for (const char* name : { "blob", "bumpy-ellipsoid" })
+  {
+    vtkSmartPointer<vtkAnalyticSurfaceFunction> f = Surface(name);
+    vtkSmartPointer<vtkPolyData> mesh =
+      vtkAnalyticSurfaceMeshes::MakeMesh(f, 4e4, vtkAnalyticSurfaceMeshes::GRID);
+    ASSERT_GT(mesh->GetNumberOfPoints(), 35000) << name;
+    vtkNew<vtkRidgeValleyLines> lines;
+    lines->SetInputData(mesh);
+    lines->Update();
+    const vtkRidgeValleyAccuracy::FieldErrors e =
+      vtkRidgeValleyAccuracy::CompareCurvatureFields(f, lines->GetCurvature()->GetOutput());
+    std::cout << name << " (" << mesh->GetNumberOfPoints() << " vertices): median error k_max "
+              << e.KMax << ", k_min " << e.KMin << ", e_max " << e.EMax << ", e_min " << e.EMin
+              << "; wrong sign of e_max at " << e.WrongSignEMax << " of the points\n";
+    EXPECT_GT(e.ComparedPoints, mesh->GetNumberOfPoints() * 9 / 10) << name;
+    EXPECT_LE(e.EMax, 0.10) << name;
+    EXPECT_LE(e.EMin, 0.10) << name;
+    EXPECT_LE(e.KMax, 0.01) << name;
+    EXPECT_LE(e.KMin, 0.01) << name;
+  }
+}
+
+TEST_F(DefaultsAccuracyTest, LinesOfTheBlobAndTheTorusOnTwoTriangulations)
+{
+  // Precision and recall of ridges and valleys (tolerance 0.5 % of the diagonal) at T >= 1 and for
+  // all lines with T >= 0.2, on the blob meshed by flying edges and the oval torus meshed by
+  // decimation, 2e4 vertices each, against the exact-derivative lines of a 4e5-vertex mesh.
+  struct Case
+  {
+    const char* Surface;
+    int Triangulation;
+  };
+  for (const Case c : { Case{ "blob", vtkAnalyticSurfaceMeshes::GRID },
+         Case{ "torus", vtkAnalyticSurfaceMeshes::DECIMATED } })
+  {
+    vtkSmartPointer<vtkAnalyticSurfaceFunction> f = Surface(c.Surface);
+    vtkSmartPointer<vtkPolyData> reference = vtkRidgeValleyAccuracy::ComputeReferenceLines(
+      f, vtkAnalyticSurfaceMeshes::MakeMesh(f, 4e5, vtkAnalyticSurfaceMeshes::GRID));
+    vtkSmartPointer<vtkPolyData> mesh = vtkAnalyticSurfaceMeshes::MakeMesh(f, 2e4, c.Triangulation);
+    vtkNew<vtkRidgeValleyLines> lines;
+    lines->SetInputData(mesh);
+    lines->Update();
+    const double tolerance = 0.005 * vtkRidgeValleyAccuracy::Diagonal(mesh);
+    for (double threshold : { 1.0, 0.2 })
+    {
+      for (int type = 1; type <= 2; ++type)
+      {
+        double r[5];
+        vtkRidgeValleyAccuracy::Compare(
+          lines->GetOutput(), reference, type, tolerance, threshold, threshold, r);
+        const std::string what = std::string(c.Surface) + " " +
+          vtkAnalyticSurfaceMeshes::GetTriangulationName(c.Triangulation) + " T >= " +
+          std::to_string(threshold) + (type == 1 ? " ridges" : " valleys");
+        std::cout << what << ": precision " << r[0] << " recall " << r[1] << " (reference length "
+                  << r[4] << ")\n";
+        ASSERT_GT(r[4], 0.0) << what;
+        EXPECT_GE(r[0], 0.95) << what;
+        EXPECT_GE(r[1], 0.95) << what;
+      }
+    }
+  }
+}
