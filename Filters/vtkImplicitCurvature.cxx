@@ -367,6 +367,8 @@ int vtkImplicitCurvature::RequestData(
     in.TMin = tmin->GetPointer(0);
     in.EMax = emax->GetPointer(0);
     in.EMin = emin->GetPointer(0);
+    in.Points = points.data();
+    const bool eitherOnly = this->SecondDerivativesForEitherTest && !this->ProjectPoints; // the extractor sees these points
     std::vector<unsigned char> needed(total, 0);
     for (std::size_t t = 0; 3 * t < triangles.size(); ++t)
     {
@@ -378,10 +380,13 @@ int vtkImplicitCurvature::RequestData(
           continue;
         }
         double e1, e2, t2[3];
-        if (rv::ZeroCrossingCondition(in, true, a, b, e1, e2, t2) ||
-          rv::ZeroCrossingCondition(in, false, a, b, e1, e2, t2))
+        for (const bool ridge : { true, false })
         {
-          needed[a] = needed[b] = 1;
+          if (rv::ZeroCrossingCondition(in, ridge, a, b, e1, e2, t2) &&
+            !(eitherOnly && rv::PassesDifferenceTest(in, ridge, a, b, e1, e2, t2)))
+          {
+            needed[a] = needed[b] = 1;
+          }
         }
       }
     }
@@ -463,6 +468,8 @@ void vtkImplicitCurvature::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumProjectionDistance: " << this->MaximumProjectionDistance << "\n";
   os << indent << "ProjectPoints: " << (this->ProjectPoints ? "On" : "Off") << "\n";
   os << indent << "DifferencedFourthDerivatives: " << (this->DifferencedFourthDerivatives ? "On" : "Off")
+     << "\n";
+  os << indent << "SecondDerivativesForEitherTest: " << (this->SecondDerivativesForEitherTest ? "On" : "Off")
      << "\n";
   os << indent << "SecondDerivativesAtCrossingsOnly: " << (this->SecondDerivativesAtCrossingsOnly ? "On" : "Off")
      << "\n";

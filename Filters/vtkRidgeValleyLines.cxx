@@ -311,6 +311,7 @@ int vtkRidgeValleyLines::RequestData(
   this->CurvatureStage->SetPrecision(this->Precision);
   this->CurvatureStage->SetComputeSecondDerivatives(derivativeTest != 0);
   this->CurvatureStage->SetSecondDerivativesAtCrossingsOnly(true); // all the extractor reads
+  this->CurvatureStage->SetSecondDerivativesForEitherTest(derivativeTest == 2);
   timed(1, this->CurvatureStage);
   if (aborted(this->CurvatureStage))
   {

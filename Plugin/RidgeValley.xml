@@ -145,6 +145,11 @@
         <BooleanDomain name="bool"/>
         <Documentation>With ComputeSecondDerivatives: de/dt only at the vertices of edges where the Analytic test reads it (NaN elsewhere; much faster).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="SecondDerivativesForEitherTest" command="SetSecondDerivativesForEitherTest"
+                         number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>With SecondDerivativesAtCrossingsOnly: leave out the edges that pass the paper's test (4), which the Either test accepts without de/dt (default on; turn off for the Analytic test).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="DifferencedFourthDerivatives" command="SetDifferencedFourthDerivatives"
                          number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>

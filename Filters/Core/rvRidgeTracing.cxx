@@ -115,6 +115,18 @@ bool ZeroCrossingCondition(const RidgeInput& in, bool ridge, std::int64_t v1, st
   return e1 * e2 < 0.0;
 }
 
+bool PassesDifferenceTest(const RidgeInput& in, bool ridge, std::int64_t v1, std::int64_t v2,
+  double e1, double e2, const double t2[3])
+{
+  const double* t1 = (ridge ? in.TMax : in.TMin) + 3 * v1;
+  const double* x1 = in.Points + 3 * v1;
+  const double* x2 = in.Points + 3 * v2;
+  const double d12[3] = { x2[0] - x1[0], x2[1] - x1[1], x2[2] - x1[2] };
+  const double m1 = e1 * Dot3(d12, t1);  // e(v1) [(v2 - v1) . t(v1)]
+  const double m2 = -e2 * Dot3(d12, t2); // e(v2) [(v1 - v2) . t(v2)]
+  return ridge ? (m1 > 0.0 || m2 > 0.0) : (m1 < 0.0 || m2 < 0.0);
+}
+
 namespace
 {
 /// A crossing candidate on one edge for one class.
@@ -139,7 +151,6 @@ Crossing TestEdge(const RidgeInput& in, const RidgeParameters& p, const std::vec
   const double* K = ridge ? in.KMax : in.KMin;
   const double* T = ridge ? in.TMax : in.TMin;
   const double* DE = ridge ? in.DEMax : in.DEMin;
-  const double* t1 = T + 3 * v1;
   double t2[3];
   double e1, e2;
   if (!ZeroCrossingCondition(in, ridge, v1, v2, e1, e2, t2))
@@ -154,19 +165,16 @@ Crossing TestEdge(const RidgeInput& in, const RidgeParameters& p, const std::vec
     const double de = (1.0 - s) * DE[v1] + s * DE[v2];
     return ridge ? de < 0.0 : de > 0.0;
   };
-  const auto differencePasses = [&]()
-  {
-    const double* x1 = in.Points + 3 * v1;
-    const double* x2 = in.Points + 3 * v2;
-    const double d12[3] = { x2[0] - x1[0], x2[1] - x1[1], x2[2] - x1[2] };
-    const double m1 = e1 * Dot3(d12, t1);   // e(v1) [(v2 - v1) . t(v1)]
-    const double m2 = -e2 * Dot3(d12, t2);  // e(v2) [(v1 - v2) . t(v2)]
-    return ridge ? (m1 > 0.0 || m2 > 0.0) : (m1 < 0.0 || m2 < 0.0);
-  };
+  const auto differencePasses = [&]() { return PassesDifferenceTest(in, ridge, v1, v2, e1, e2, t2); };
   bool extremum = false;
-  if (p.Test != DerivativeTest::FiniteDifference && DE)
+  if (p.Test == DerivativeTest::Either && DE)
   {
-    extremum = analyticPasses() || (p.Test == DerivativeTest::Either && differencePasses());
+    // Test (4) first: vtkImplicitCurvature may compute de/dt only where it fails.
+    extremum = differencePasses() || analyticPasses();
+  }
+  else if (p.Test == DerivativeTest::Analytic && DE)
+  {
+    extremum = analyticPasses();
   }
   else
   {

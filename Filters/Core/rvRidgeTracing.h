@@ -116,6 +116,14 @@ bool ZeroCrossingCondition(const RidgeInput& in, bool ridge, std::int64_t v1, st
   double& e1, double& e2, double t2[3]);
 
 /**
+ * The paper's extremum test (4) on an edge that passed ZeroCrossingCondition (with its e1, e2, t2):
+ * e(v_i) [(v_{3-i} - v_i) . t(v_i)] > 0 (ridge; < 0 valley) for i = 1 or 2. Reads the points and the
+ * direction array of `in`.
+ */
+bool PassesDifferenceTest(const RidgeInput& in, bool ridge, std::int64_t v1, std::int64_t v2,
+  double e1, double e2, const double t2[3]);
+
+/**
  * What one piece of a partitioned mesh needs from the other pieces to find the whole mesh's boundary
  * and to bridge gaps across piece borders. An edge on the border between two pieces has one triangle
  * on each, so locally it looks like a boundary edge; it is not one. The functions are collective:

@@ -315,6 +315,7 @@ TEST_F(ImplicitCurvatureTest, SecondDerivativesAtCrossingsOnlyGiveTheSameLines)
     curv->SetImplicitFunction(f);
     curv->ComputeSecondDerivativesOn();
     curv->SetSecondDerivativesAtCrossingsOnly(only == 1);
+    curv->SecondDerivativesForEitherTestOff(); // every candidate edge: the Analytic test reads them all
     vtkNew<vtkRidgeValleyExtractor> extract;
     extract->SetInputConnection(curv->GetOutputPort());
     extract->SetDerivativeTest(1);
@@ -354,6 +355,44 @@ TEST_F(ImplicitCurvatureTest, SecondDerivativesAtCrossingsOnlyGiveTheSameLines)
     lines[0]->GetPoint(p, a);
     lines[1]->GetPoint(p, b);
     ASSERT_EQ(a[0], b[0]) << p;
+    ASSERT_EQ(a[2], b[2]) << p;
+  }
+}
+
+TEST_F(ImplicitCurvatureTest, SecondDerivativesForTheEitherTestGiveTheSameLines)
+{
+  // The default: de/dt only on candidate edges that fail test (4), which the Either test reads; the
+  // lines equal those of de/dt at every vertex, with fewer vertices evaluated.
+  vtkNew<vtkPolynomialImplicitFunction> f;
+  f->SetToDodecahedronLike();
+  vtkSmartPointer<vtkPolyData> mesh = rvtest::MeshImplicit(f, rvtest::Figure5Bounds, 60);
+  vtkSmartPointer<vtkPolyData> lines[2];
+  vtkIdType evaluated[2];
+  for (int only = 0; only < 2; ++only)
+  {
+    vtkNew<vtkImplicitCurvature> curv;
+    curv->SetInputData(mesh);
+    curv->SetImplicitFunction(f);
+    curv->SetSecondDerivativesAtCrossingsOnly(only == 1);
+    vtkNew<vtkRidgeValleyExtractor> extract; // default test: Either
+    extract->SetInputConnection(curv->GetOutputPort());
+    extract->Update();
+    lines[only] = extract->GetOutput();
+    evaluated[only] = curv->GetNumberOfSecondDerivativePoints();
+  }
+  std::cout << "de/dt at " << evaluated[1] << " of " << evaluated[0] << " vertices\n";
+  EXPECT_GT(evaluated[1], 0);
+  EXPECT_LT(evaluated[1], evaluated[0] / 5);
+  ASSERT_GT(lines[0]->GetNumberOfCells(), 10);
+  ASSERT_EQ(lines[1]->GetNumberOfPoints(), lines[0]->GetNumberOfPoints());
+  ASSERT_EQ(lines[1]->GetNumberOfCells(), lines[0]->GetNumberOfCells());
+  for (vtkIdType p = 0; p < lines[0]->GetNumberOfPoints(); ++p)
+  {
+    double a[3], b[3];
+    lines[0]->GetPoint(p, a);
+    lines[1]->GetPoint(p, b);
+    ASSERT_EQ(a[0], b[0]) << p;
+    ASSERT_EQ(a[1], b[1]) << p;
     ASSERT_EQ(a[2], b[2]) << p;
   }
 }
