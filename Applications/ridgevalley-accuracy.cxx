@@ -170,7 +170,7 @@ std::string Cell(const Score& s)
 std::string Percent(double fraction)
 {
   std::ostringstream os;
-  os << fraction * 100 << " %";
+  os << std::setprecision(2) << fraction * 100 << " %";
   return os.str();
 }
 

@@ -33,8 +33,8 @@ TEST_F(DefaultsAccuracyTest, CurvatureDerivativesOfRoundShapesAt4e4Vertices)
 {
   // The median error of the fitted e_max and e_min, relative to the median exact |e|, on the blob of
   // four Gaussians and the ellipsoid with sinusoidal bumps (flying edges, 4e4 vertices). Round lobes
-  // have small e; e is right only if the fit's third derivatives are. Measured: blob e_max 0.8 %,
-  // e_min 0.5 %; bumpy ellipsoid 0.3 %, 0.4 % (k: 0.002-0.02 %).
+  // have small e; e is right only if the fit's third derivatives are. Measured: blob e_max 0.40 %,
+  // e_min 0.044 %; bumpy ellipsoid 0.030 %, 0.032 % (k: 0.001-0.003 %).
   for (const char* name : { "blob", "bumpy-ellipsoid" })
   {
     vtkSmartPointer<vtkAnalyticSurfaceFunction> f = Surface(name);
