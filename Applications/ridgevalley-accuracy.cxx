@@ -47,7 +47,7 @@ meshes, for all lines with T >= 0.2.
   --sizes LIST          vertex counts (default 2e4,1e5)
   --noise LIST          noise as fractions of the diagonal (default 0,0.0005,0.001)
   --seeds LIST          noise seeds (default 1,2)
-  --set NAME=VALUE      a vtkRidgeValleyLines setting (Threshold, NoiseAdaptive, SmoothingLevels,
+  --set NAME=VALUE      a vtkRidgeValleyLines setting (Threshold, NoiseAdaptation, SmoothingLevels,
                         DerivativeTest, Regularization, BoundaryRings, UmbilicTolerance,
                         BridgeGaps) or a fitter setting (FinestSupportFactor,
                         RepresentativeFitRadius, MinimumBlendCellSize); repeatable
@@ -80,8 +80,8 @@ bool Configure(const Options& o, vtkRidgeValleyLines* lines, std::string& error)
     const double v = s.second;
     if (n == "Threshold")
       lines->SetThreshold(v);
-    else if (n == "NoiseAdaptive")
-      lines->SetNoiseAdaptive(v != 0);
+    else if (n == "NoiseAdaptation")
+      lines->SetNoiseAdaptation(static_cast<int>(v));
     else if (n == "SmoothingLevels")
       lines->SetSmoothingLevels(static_cast<int>(v));
     else if (n == "DerivativeTest")

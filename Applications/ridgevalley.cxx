@@ -48,9 +48,11 @@ Options:
   -o, --output FILE     write the lines (.vtp)
   --threshold T         drop lines whose strength (integral of |k| ds) is below T (default 0)
   --smoothing N         evaluate curvature on the fit without its N finest levels (default 0)
-  --noisy               noise adaptation: estimate the vertex noise; if noisy, refit smoother and
-                        trace on a coarser level chosen from it with the analytic test (see
-                        vtkRidgeValleyLines)
+  --noise-adaptation M  off (default): take the mesh as exact; auto: estimate the vertex noise
+                        after the fit and, if it is above 4 % of the mesh spacing, refit smoother
+                        and trace on a coarser level chosen from it with the analytic test; on:
+                        adapt whatever the estimate (see vtkRidgeValleyLines)
+  --noisy               the same as --noise-adaptation auto
   --max-level N         cap the number of fitted levels (default 16)
   --ridges-only         only ridges
   --valleys-only        only valleys
@@ -113,8 +115,8 @@ struct Options
   double Threshold = 0.0;
   int Smoothing = 0;
   int MaxLevel = 16;
-  bool Ridges = true, Valleys = true, Demo = false, Quiet = false, BridgeGaps = true,
-       Noisy = false;
+  bool Ridges = true, Valleys = true, Demo = false, Quiet = false, BridgeGaps = true;
+  int NoiseAdaptation = 0; // vtkRidgeValleyLines::NOISE_ADAPTATION_OFF
   int Threads = 0;
   int DerivativeTest = 2; // vtkRidgeValleyExtractor::EITHER
   double Azimuth = 30.0, Elevation = 20.0;
@@ -213,7 +215,22 @@ bool Parse(int argc, char** argv, Options& o, std::string& error)
     else if (a == "--no-bridge-gaps")
       o.BridgeGaps = false;
     else if (a == "--noisy")
-      o.Noisy = true;
+      o.NoiseAdaptation = 1;
+    else if (a == "--noise-adaptation")
+    {
+      const char* v = value("auto, on or off");
+      if (!v)
+        return false;
+      const std::string m = v;
+      if (m == "off")
+        o.NoiseAdaptation = 0;
+      else if (m == "auto")
+        o.NoiseAdaptation = 1;
+      else if (m == "on")
+        o.NoiseAdaptation = 2;
+      else
+        return error = "--noise-adaptation must be auto, on or off", false;
+    }
     else if (a == "--demo")
       o.Demo = true;
     else if (a == "-q" || a == "--quiet")
@@ -420,7 +437,7 @@ int main(int argc, char** argv)
   lines->SetExtractValleys(o.Valleys);
   lines->SetDerivativeTest(o.DerivativeTest);
   lines->SetBridgeGaps(o.BridgeGaps);
-  lines->SetNoiseAdaptive(o.Noisy);
+  lines->SetNoiseAdaptation(o.NoiseAdaptation);
   Progress progress;
   progress.Enabled = !o.Quiet && isatty(STDERR_FILENO);
   vtkNew<vtkCallbackCommand> progressCommand;

@@ -22,6 +22,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 
+#include <algorithm>
 #include <cmath>
 
 vtkStandardNewMacro(vtkRidgeStrengthFilter);
@@ -211,7 +212,10 @@ int vtkRidgeStrengthFilter::RequestData(
   for (vtkIdType p = 0; p < numNew; ++p)
   {
     const double k = std::abs(lines.Curvature[oldIds->GetId(p)]);
-    thickness->SetValue(p, meanK > 0.0 ? this->ThicknessScale * (k / meanK) * meanLength : 0.0);
+    // Capped: on a crease of a CAD-like part |k| is as large as the fit is tight, many times the mean.
+    constexpr double maximumRatio = 4.0;
+    thickness->SetValue(
+      p, meanK > 0.0 ? this->ThicknessScale * std::min(k / meanK, maximumRatio) * meanLength : 0.0);
   }
   output->GetPointData()->AddArray(thickness);
   return 1;

@@ -18,9 +18,10 @@
  *
  * Output: the kept polylines with cell arrays Strength (T of the polyline's line), LineId (0..m-1,
  * one per kept line) and FeatureType, and point arrays passed from the input plus Thickness:
- * ThicknessScale * (|k| / mean |k|) * (mean segment length), mean values over the kept lines, so that
- * a segment's thickness interpolates its ends' and is proportional to the mean of their curvatures with
- * one coefficient for all segments. At a triple junction the curvature is the mean of the three
+ * ThicknessScale * min(|k| / mean |k|, 4) * (mean segment length), mean values over the kept lines, so
+ * that a segment's thickness interpolates its ends' and is proportional to the mean of their curvatures
+ * with one coefficient for all segments, up to four times the mean (|k| at a sharp crease is as large as
+ * the fit is tight, and would draw tubes wider than the part). At a triple junction the curvature is the mean of the three
  * crossings' (the extractor's), and each incident segment gets its own thickness from it.
  *
  * @sa vtkRidgeValleyExtractor vtkRidgeValleyLines

@@ -205,7 +205,9 @@ int vtkRidgeValleyLines::RequestData(
   // decision said so; a new decision may then refit once.
   const double fitProperties[3] = { static_cast<double>(this->MaximumLevel), this->SupportFactor,
     this->Regularization };
-  const bool decided = this->NoiseAdaptive && this->Noise.InputTime == this->InputTime &&
+  const bool estimate = this->NoiseAdaptation != NOISE_ADAPTATION_OFF;
+  const bool decided = estimate && this->Noise.InputTime == this->InputTime &&
+    this->Noise.Mode == this->NoiseAdaptation &&
     std::equal(fitProperties, fitProperties + 3, this->Noise.FitProperties);
   auto configureFit = [this](bool noisy)
   {
@@ -236,7 +238,7 @@ int vtkRidgeValleyLines::RequestData(
       }
     }
   } relay;
-  if (this->NoiseAdaptive && !decided)
+  if (estimate && !decided)
   {
     relay.Command->SetClientData(&relay.Shown);
     relay.Command->SetCallback(
@@ -267,13 +269,15 @@ int vtkRidgeValleyLines::RequestData(
   {
     return 1;
   }
-  if (this->NoiseAdaptive && !decided)
+  if (estimate && !decided)
   {
     this->Noise = NoiseDecision();
     this->Noise.InputTime = this->InputTime;
+    this->Noise.Mode = this->NoiseAdaptation;
     std::copy(fitProperties, fitProperties + 3, this->Noise.FitProperties);
     this->EstimateNoise(this->Noise.Sigma, this->Noise.Spacing);
-    this->Noise.Noisy = this->Noise.Sigma > NoisySigma * this->Noise.Spacing;
+    this->Noise.Noisy = this->NoiseAdaptation == NOISE_ADAPTATION_ON ||
+      this->Noise.Sigma > NoisySigma * this->Noise.Spacing;
     if (this->Noise.Noisy)
     {
       const double first = seconds[0];
@@ -288,7 +292,7 @@ int vtkRidgeValleyLines::RequestData(
   }
   const int levels = this->Fitter->GetNumberOfLevels();
   int evaluationLevel = this->SmoothingLevels > 0 ? std::max(1, levels - this->SmoothingLevels) : 0;
-  const bool adapted = this->NoiseAdaptive && this->Noise.Noisy; // noisy-mesh level, test and joining
+  const bool adapted = estimate && this->Noise.Noisy; // noisy-mesh level, test and joining
   if (adapted && this->SmoothingLevels == 0 && levels >= 2)
   {
     // The finest level below n whose cell edge (support radius / (support factor sqrt 3)) is at
@@ -350,7 +354,7 @@ int vtkRidgeValleyLines::RequestData(
   level->SetName(names::EvaluationLevel);
   level->InsertNextValue(evaluationLevel);
   fd->AddArray(level);
-  if (this->NoiseAdaptive)
+  if (estimate)
   {
     vtkNew<vtkDoubleArray> noise;
     noise->SetName(names::NoiseEstimate);
@@ -440,7 +444,11 @@ void vtkRidgeValleyLines::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SupportFactor: " << this->SupportFactor << "\n";
   os << indent << "Regularization: " << this->Regularization << "\n";
   os << indent << "SmoothingLevels: " << this->SmoothingLevels << "\n";
-  os << indent << "NoiseAdaptive: " << this->NoiseAdaptive << "\n";
+  os << indent << "NoiseAdaptation: "
+     << (this->NoiseAdaptation == NOISE_ADAPTATION_OFF    ? "Off"
+            : this->NoiseAdaptation == NOISE_ADAPTATION_ON ? "On"
+                                                           : "Auto")
+     << "\n";
   os << indent << "Precision: " << this->Precision << "\n";
   os << indent << "ExtractRidges: " << (this->ExtractRidges ? "On" : "Off") << "\n";
   os << indent << "ExtractValleys: " << (this->ExtractValleys ? "On" : "Off") << "\n";

@@ -13,13 +13,14 @@
  * Smoothing (the paper's Section 4): SmoothingLevels = s evaluates the fitted F_{n-s}, i.e. drops the s
  * finest levels of the n fitted ones without refitting; MaximumLevel caps the fit itself.
  *
- * Noise (NoiseAdaptive): the finest level interpolates every vertex, so vertex noise of even 5 % of the
- * mesh spacing turns the third derivatives in e into noise (measured on the Fig. 5 mesh: ridge precision
- * and recall of the T >= 1 lines about 0.2 at the defaults). With NoiseAdaptive on, after the default
+ * Noise (NoiseAdaptation, default OFF): the finest level interpolates every vertex, so vertex noise of
+ * even 5 % of the mesh spacing turns the third derivatives in e into noise (measured on the Fig. 5
+ * mesh: ridge precision and recall of the T >= 1 lines about 0.2 without adaptation). Unless
+ * NoiseAdaptation is OFF, after the default
  * fit the noise is estimated as sigma = median |F_{n-1}(v)| / |grad F_{n-1}(v)| / 0.6745 over (up to
  * 4,000) vertices v: their distances to the fit without its finest level, which follows the shape but
  * not the noise (measured within 4 % of the true sigma of Gaussian vertex noise of 6-23 % of the
- * spacing). When sigma > 0.04 h (h: mean edge length) the mesh counts as noisy: the fit is redone with
+ * spacing). When sigma > 0.04 h (h: mean edge length), or always with ON, the mesh counts as noisy: the fit is redone with
  * Regularization and SupportFactor raised to at least 2 and 8 (each level averages over more centres and
  * fits them loosely), every level blending its tangent planes (MinimumBlendCellSize 0: the coarse
  * level evaluated needs them) and the clustered centres placed on quadrics fitted over 4 cell edges instead of
@@ -42,7 +43,7 @@
  * Curvature, MeshEdge, EdgeParameter, Thickness; MeshEdgePiece in distributed runs) and field data
  * StageSeconds (4 values: wall seconds of the fit, curvature, tracing and strength stages in the last
  * update, 0 for a stage that did not re-run), EvaluationLevel (the F_k traced, 0: all levels),
- * NoiseEstimate (with NoiseAdaptive: sigma and h, input units) and ReceivedBytes (bytes this process received from the
+ * NoiseEstimate (unless NoiseAdaptation is OFF: sigma and h, input units) and ReceivedBytes (bytes this process received from the
  * others during the update; 0 serially). The intermediate results are available through
  * GetFitter(), GetCurvature(), GetExtractor() and GetStrengthFilter() after an update.
  *
@@ -95,14 +96,38 @@ public:
   vtkGetMacro(SmoothingLevels, int);
   ///@}
 
+  enum NoiseAdaptationMode
+  {
+    NOISE_ADAPTATION_OFF = 0,  ///< the mesh is taken as exact (default)
+    NOISE_ADAPTATION_AUTO = 1, ///< estimate the noise; adapt when sigma > 0.04 h
+    NOISE_ADAPTATION_ON = 2    ///< estimate the noise; always adapt (level chosen from the estimate)
+  };
+
   ///@{
   /**
-   * Noise adaptation (default off; see the class description): estimate the vertex noise after the
-   * fit and, on a noisy mesh, refit smoother and evaluate a coarser level chosen from the estimate.
+   * Noise adaptation (default OFF; see the class description): estimate the vertex noise after the
+   * fit and, on a noisy mesh (AUTO) or always (ON), refit smoother and evaluate a coarser level chosen
+   * from the estimate. A clean mesh under AUTO gets the lines of OFF (the estimate costs one
+   * evaluation of F at up to 4,000 vertices) and the NoiseEstimate field data. Not the default: the
+   * adapted lines depend on the mesh's orientation (the coarse level evaluated is built on an
+   * axis-aligned octree) and on round shapes lie beside the true ones (Documentation/accuracy.md).
    */
-  vtkSetMacro(NoiseAdaptive, bool);
-  vtkGetMacro(NoiseAdaptive, bool);
-  vtkBooleanMacro(NoiseAdaptive, bool);
+  vtkSetClampMacro(NoiseAdaptation, int, NOISE_ADAPTATION_OFF, NOISE_ADAPTATION_ON);
+  vtkGetMacro(NoiseAdaptation, int);
+  void SetNoiseAdaptationToOff() { this->SetNoiseAdaptation(NOISE_ADAPTATION_OFF); }
+  void SetNoiseAdaptationToAuto() { this->SetNoiseAdaptation(NOISE_ADAPTATION_AUTO); }
+  void SetNoiseAdaptationToOn() { this->SetNoiseAdaptation(NOISE_ADAPTATION_ON); }
+  ///@}
+
+  ///@{
+  /// The boolean form of NoiseAdaptation: on is AUTO, off is OFF; "on" when the mode is not OFF.
+  void SetNoiseAdaptive(bool on)
+  {
+    this->SetNoiseAdaptation(on ? NOISE_ADAPTATION_AUTO : NOISE_ADAPTATION_OFF);
+  }
+  bool GetNoiseAdaptive() const { return this->NoiseAdaptation != NOISE_ADAPTATION_OFF; }
+  void NoiseAdaptiveOn() { this->SetNoiseAdaptive(true); }
+  void NoiseAdaptiveOff() { this->SetNoiseAdaptive(false); }
   ///@}
 
   ///@{
@@ -123,7 +148,7 @@ public:
 
   ///@{
   /// Tracing options (see vtkRidgeValleyExtractor): derivative test (0 finite difference, 1 analytic,
-  /// 2 either, default; a noisy mesh under NoiseAdaptive always gets 1), umbilic tolerance (0.01), boundary
+  /// 2 either, default; a mesh adapted to noise always gets 1), umbilic tolerance (0.01), boundary
   /// rings (10), gap bridging (on).
   vtkSetClampMacro(DerivativeTest, int, 0, 2);
   vtkGetMacro(DerivativeTest, int);
@@ -181,7 +206,7 @@ protected:
   double UmbilicTolerance = 0.01;
   int BoundaryRings = 10;
   bool BridgeGaps = true;
-  bool NoiseAdaptive = false;
+  int NoiseAdaptation = NOISE_ADAPTATION_OFF;
   double Threshold = 0.0;
   double ThicknessScale = 0.5;
 
@@ -202,6 +227,7 @@ private:
   {
     vtkMTimeType InputTime = 0;
     double FitProperties[3] = { -1, -1, -1 }; ///< MaximumLevel, SupportFactor, Regularization
+    int Mode = -1; ///< the NoiseAdaptation it was made under
     double Sigma = 0.0, Spacing = 0.0;
     bool Noisy = false;
   };

@@ -403,10 +403,14 @@
         <IntRangeDomain name="range" min="0" max="19"/>
         <Documentation>Evaluate curvature on the fit without its N finest levels, for smoother, less fragmented lines (default 0).</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="NoiseAdaptive" command="SetNoiseAdaptive"
+      <IntVectorProperty name="NoiseAdaptation" command="SetNoiseAdaptation"
                          number_of_elements="1" default_values="0">
-        <BooleanDomain name="bool"/>
-        <Documentation>For noisy meshes: estimate the vertex noise after the fit and, when it exceeds 4 % of the mesh spacing, refit smoother (regularisation 2, support factor 8) and trace on a coarser level chosen from the estimate (default off; SmoothingLevels overrides the level).</Documentation>
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Off"/>
+          <Entry value="1" text="Auto"/>
+          <Entry value="2" text="On"/>
+        </EnumerationDomain>
+        <Documentation>Estimate the vertex noise after the fit; when it exceeds 4 % of the mesh spacing (Auto) or always (On), refit smoother (regularisation 2, support factor 8) and trace on a coarser level chosen from the estimate (SmoothingLevels overrides the level). Off (default) takes the mesh as exact.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ExtractRidges" command="SetExtractRidges"
                          number_of_elements="1" default_values="1">
@@ -475,7 +479,7 @@
       </PropertyGroup>
       <PropertyGroup label="Surface fit">
         <Property name="SmoothingLevels"/>
-        <Property name="NoiseAdaptive"/>
+        <Property name="NoiseAdaptation"/>
         <Property name="MaximumLevel"/>
         <Property name="SupportFactor"/>
         <Property name="Regularization"/>

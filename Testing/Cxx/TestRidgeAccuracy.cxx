@@ -325,6 +325,18 @@ TEST_F(RidgeAccuracyTest, NoiseAdaptationLeavesCleanMeshesAlone)
   adaptive->SetThreshold(0.5);
   adaptive->Update();
   EXPECT_EQ(adaptive->GetFitter()->GetOutput()->GetMTime(), fitTime);
+  // ON adapts whatever the estimate: the smoother refit and a coarser level; back to AUTO, the
+  // decision is made again and the clean mesh gets the plain lines.
+  adaptive->SetThreshold(0.0);
+  adaptive->SetNoiseAdaptationToOn();
+  adaptive->Update();
+  EXPECT_GT(adaptive->GetOutput()->GetFieldData()->GetArray("EvaluationLevel")->GetTuple1(0), 0.0);
+  EXPECT_GT(adaptive->GetFitter()->GetRegularization(), plain->GetFitter()->GetRegularization());
+  adaptive->SetNoiseAdaptationToAuto();
+  adaptive->Update();
+  EXPECT_EQ(adaptive->GetOutput()->GetFieldData()->GetArray("EvaluationLevel")->GetTuple1(0), 0.0);
+  EXPECT_EQ(adaptive->GetOutput()->GetNumberOfPoints(), plain->GetOutput()->GetNumberOfPoints());
+  EXPECT_EQ(adaptive->GetOutput()->GetNumberOfCells(), plain->GetOutput()->GetNumberOfCells());
 }
 
 TEST_F(RidgeAccuracyTest, NoiseAdaptationWarnsOncePerUpdate)
