@@ -251,8 +251,22 @@ int vtkCSRBFImplicitFitter::RequestData(
   }
   else
   {
+    vtkRidgeValleyMesh::TriangleStatistics stats;
     std::vector<std::int64_t> triangles =
-      input ? vtkRidgeValleyMesh::ExtractTriangles(input) : std::vector<std::int64_t>();
+      input ? vtkRidgeValleyMesh::ExtractTriangles(input, &stats) : std::vector<std::int64_t>();
+    const double badCells = controller
+      ? vtkRidgeValleyDistributed::AllSum(controller, static_cast<double>(stats.OutOfRange))
+      : static_cast<double>(stats.OutOfRange);
+    if (badCells > 0.0)
+    {
+      if (stats.OutOfRange > 0)
+      {
+        vtkErrorMacro("Input has " << stats.OutOfRange << " cells with point ids outside 0.."
+                                   << input->GetNumberOfPoints() - 1 << " (e.g. " << stats.BadId
+                                   << "): not a usable mesh.");
+      }
+      return 1;
+    }
     const double numTriangles = controller
       ? vtkRidgeValleyDistributed::AllSum(controller, static_cast<double>(triangles.size()))
       : static_cast<double>(triangles.size());

@@ -218,6 +218,18 @@ int vtkImplicitCurvature::RequestData(
   // With SecondDerivativesAtCrossingsOnly the first pass evaluates to 3rd order everywhere and a
   // second pass the 4th-order de/dt at the vertices that need it.
   const bool crossingsOnly = this->ComputeSecondDerivatives && this->SecondDerivativesAtCrossingsOnly;
+  // The triangles decide where de/dt is needed: read (and checked) before any evaluation.
+  vtkRidgeValleyMesh::TriangleStatistics triangleStats;
+  const std::vector<std::int64_t> triangles = crossingsOnly
+    ? vtkRidgeValleyMesh::ExtractTriangles(input, &triangleStats)
+    : std::vector<std::int64_t>();
+  if (triangleStats.OutOfRange > 0)
+  {
+    vtkErrorMacro("Input has " << triangleStats.OutOfRange << " cells with point ids outside 0.."
+                               << n - 1 << " (e.g. " << triangleStats.BadId
+                               << "): not a usable mesh.");
+    return 1;
+  }
   rv::SurfacePointParameters firstPass = params;
   firstPass.SecondDerivatives = params.SecondDerivatives && !crossingsOnly;
 
@@ -359,7 +371,6 @@ int vtkImplicitCurvature::RequestData(
   {
     // The vertices of the edges where the extractor's analytic test reads de/dt: both ends of an
     // edge passing rv::ZeroCrossingCondition for ridges or valleys.
-    const std::vector<std::int64_t> triangles = vtkRidgeValleyMesh::ExtractTriangles(input);
     rv::RidgeInput in;
     in.KMax = kmax->GetPointer(0);
     in.KMin = kmin->GetPointer(0);

@@ -230,6 +230,16 @@ int vtkRidgeValleyExtractor::RequestData(
   const std::vector<std::int64_t> triangles = emptyPiece
     ? std::vector<std::int64_t>()
     : vtkRidgeValleyMesh::ExtractTriangles(input, &triangleStats);
+  if (stopAll(triangleStats.OutOfRange > 0))
+  {
+    if (triangleStats.OutOfRange > 0)
+    {
+      vtkErrorMacro("Input has " << triangleStats.OutOfRange << " cells with point ids outside 0.."
+                                 << n - 1 << " (e.g. " << triangleStats.BadId
+                                 << "): not a usable mesh.");
+    }
+    return 1;
+  }
   if (triangleStats.Duplicates > 0)
   {
     vtkWarningMacro(<< triangleStats.Duplicates

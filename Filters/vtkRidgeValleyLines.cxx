@@ -406,6 +406,10 @@ void vtkRidgeValleyLines::EstimateNoise(double& sigma, double& spacing)
         cells->GetCellAtId(c, npts, pts);
         for (vtkIdType q = 0; q + 1 < npts && q < 2; ++q)
         {
+          if (pts[q] < 0 || pts[q] >= n || pts[q + 1] < 0 || pts[q + 1] >= n)
+          {
+            continue; // (the stages report such a mesh as unusable)
+          }
           double a[3], b[3];
           this->Input->GetPoint(pts[q], a);
           this->Input->GetPoint(pts[q + 1], b);

@@ -172,6 +172,24 @@ std::vector<std::int64_t> ExtractTriangles(vtkPolyData* mesh, TriangleStatistics
     }
   }
   local.IgnoredCells += mesh->GetNumberOfVerts() + mesh->GetNumberOfLines();
+  const std::int64_t numPoints = mesh->GetNumberOfPoints();
+  for (std::size_t t = 0; 3 * t < tris.size(); ++t)
+  {
+    for (int q = 0; q < 3; ++q)
+    {
+      const std::int64_t id = tris[3 * t + q];
+      if (id < 0 || id >= numPoints)
+      {
+        local.BadId = local.OutOfRange == 0 ? id : local.BadId;
+        ++local.OutOfRange;
+        break;
+      }
+    }
+  }
+  if (local.OutOfRange > 0)
+  {
+    tris.clear();
+  }
   local.Duplicates = static_cast<vtkIdType>(DropDuplicateTriangles(tris));
   if (stats)
   {

@@ -26,6 +26,8 @@ struct TriangleStatistics
   vtkIdType FromStrips = 0;     ///< triangles made from triangle strips
   vtkIdType Degenerate = 0;     ///< dropped: a repeated vertex id
   vtkIdType Duplicates = 0;     ///< dropped: the same three vertices as an earlier triangle
+  vtkIdType OutOfRange = 0;     ///< triangles with a point id < 0 or >= the number of points
+  std::int64_t BadId = 0;       ///< the first such id (with OutOfRange > 0)
   vtkIdType IgnoredCells = 0;   ///< vertices and lines (no surface)
 };
 
@@ -35,7 +37,8 @@ struct TriangleStatistics
  * that all triangles keep the strip's orientation. Triangles with a repeated vertex id are dropped, and
  * so are triangles on the same three vertices as an earlier one (in either orientation): a repeated
  * triangle would make its edges non-manifold, and the lines of a mesh are those of its distinct
- * triangles.
+ * triangles. A point id outside [0, number of points) makes the mesh unusable: the result is then
+ * empty and stats (if given) says why (OutOfRange, BadId).
  */
 std::vector<std::int64_t> ExtractTriangles(vtkPolyData* mesh, TriangleStatistics* stats = nullptr);
 

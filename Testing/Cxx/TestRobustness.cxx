@@ -17,7 +17,9 @@
 #include "vtkPlane.h"
 #include "vtkPointData.h"
 #include "vtkTriangleFilter.h"
+#include "vtkCSRBFImplicitFitter.h"
 #include "vtkImplicitCurvature.h"
+#include "vtkRidgeValleyExtractor.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 
@@ -374,4 +376,61 @@ TEST_F(RobustnessTest, IsolatedVerticesAreIgnoredAndMarkedInvalid)
   vtkDataArray* valid =
     lines->GetCurvature()->GetOutput()->GetPointData()->GetArray(names::IsValid);
   EXPECT_EQ(valid->GetComponent(mesh->GetNumberOfPoints(), 0), 0.0); // the far one cannot project
+}
+
+TEST_F(RobustnessTest, CellPointIdsOutOfRangeAreAnErrorInEveryStage)
+{
+  // A triangle referring to a point past the last one, or to a negative id: every stage that reads
+  // the cells reports the mesh as unusable (one error) and gives an empty output, without reading
+  // through the bad ids.
+  vtkNew<vtkPolynomialImplicitFunction> f;
+  f->SetToDodecahedronLike();
+  vtkSmartPointer<vtkPolyData> mesh = rvtest::MeshImplicit(f, Figure5Bounds, 30);
+  const vtkIdType n = mesh->GetNumberOfPoints();
+  for (const vtkIdType bad : { n, n + 1000000, static_cast<vtkIdType>(-1) })
+  {
+    vtkNew<vtkPolyData> broken;
+    broken->DeepCopy(mesh);
+    const vtkIdType ids[3] = { 0, 1, bad };
+    broken->GetPolys()->InsertNextCell(3, ids);
+    const std::string what = "id " + std::to_string(bad);
+    {
+      rvtest::ScopedExpectMessages expect;
+      vtkNew<vtkRidgeValleyLines> lines;
+      lines->SetInputData(broken);
+      lines->Update();
+      EXPECT_EQ(expect.NumberOfErrors(), 1) << what << expect.All();
+      EXPECT_TRUE(expect.HasError("point ids outside")) << what << expect.All();
+      EXPECT_EQ(lines->GetOutput()->GetNumberOfPoints(), 0) << what;
+    }
+    {
+      // The curvature stage and the extractor on their own, with a usable fit of the clean mesh.
+      vtkNew<vtkCSRBFImplicitFitter> fit;
+      fit->SetInputData(mesh);
+      vtkNew<vtkImplicitCurvature> curvature;
+      curvature->SetInputData(broken);
+      curvature->SetFitConnection(fit->GetOutputPort());
+      rvtest::ScopedExpectMessages expect;
+      curvature->Update();
+      EXPECT_EQ(expect.NumberOfErrors(), 1) << what << expect.All();
+      EXPECT_TRUE(expect.HasError("point ids outside")) << what << expect.All();
+      EXPECT_EQ(curvature->GetOutput()->GetNumberOfPoints(), 0) << what;
+    }
+    {
+      vtkNew<vtkImplicitCurvature> curvature;
+      curvature->SetInputData(mesh);
+      curvature->SetImplicitFunction(f);
+      curvature->Update();
+      vtkNew<vtkPolyData> arrays;
+      arrays->DeepCopy(curvature->GetOutput());
+      arrays->SetPolys(broken->GetPolys());
+      vtkNew<vtkRidgeValleyExtractor> extract;
+      extract->SetInputData(arrays);
+      rvtest::ScopedExpectMessages expect;
+      extract->Update();
+      EXPECT_EQ(expect.NumberOfErrors(), 1) << what << expect.All();
+      EXPECT_TRUE(expect.HasError("point ids outside")) << what << expect.All();
+      EXPECT_EQ(extract->GetOutput()->GetNumberOfPoints(), 0) << what;
+    }
+  }
 }
