@@ -106,7 +106,7 @@ vtkSmartPointer<vtkPolyData> MakeMesh(const std::string& input, double vertices)
   return mesh;
 }
 
-bool DirectLevels = false; ///< --direct-levels
+bool SampledLevels = false; ///< --sampled-levels (vtkImplicitCurvature::SampleCoarseLevels)
 
 struct Result
 {
@@ -145,7 +145,7 @@ Result RunPipeline(vtkPolyData* mesh)
   vtkNew<vtkImplicitCurvature> curvature;
   curvature->SetInputData(mesh);
   curvature->SetFitConnection(fitter->GetOutputPort());
-  curvature->SetSampleCoarseLevels(!DirectLevels);
+  curvature->SetSampleCoarseLevels(SampledLevels);
   t = Clock::now();
   curvature->Update();
   r.Curvature = Since(t);
@@ -194,8 +194,8 @@ int main(int argc, char** argv)
       portableSums = true; // A/B of the AVX-512 candidate gather
       rv::AllowWideLevelSums(false);
     }
-    else if (a == "--direct-levels")
-      DirectLevels = true; // A/B of vtkImplicitCurvature's sampled coarse levels
+    else if (a == "--sampled-levels")
+      SampledLevels = true; // A/B of vtkImplicitCurvature's sampled coarse levels
     else if (a == "--quick")
     {
       sizes = { 2e4 };
@@ -205,7 +205,7 @@ int main(int argc, char** argv)
     {
       std::cerr << "usage: ridgevalley-benchmark [--sizes N,N,...] [--threads T,T] [--input MESH] [--quick]\n"
                    "                             [--portable-sums]  (no AVX-512 gather in the kernel sums)\n"
-                   "                             [--direct-levels]  (curvature without sampled coarse levels)\n"
+                   "                             [--sampled-levels]  (curvature with sampled coarse levels)\n"
                    "       ridgevalley-benchmark --sizes N [--input MESH] --write-mesh OUT.vtp\n"
                    "         (writes the benchmark mesh of size N, e.g. for the distributed benchmark)\n";
       return 1;
@@ -256,7 +256,7 @@ int main(int argc, char** argv)
           "\"nonzeros\": %.0f, \"cg_iterations\": %.0f, \"lines\": %.0f, \"wide_sums\": %s, \"sampled_levels\": %s",
           r.Vertices, nt, make, r.Fit, r.Curvature, r.Extract, r.Strength, total, r.Vertices / total,
           r.Levels, r.Centers, r.NonZeros, r.Iterations, r.Lines,
-          rv::HasWideLevelSums() && !portableSums ? "true" : "false", DirectLevels ? "false" : "true");
+          rv::HasWideLevelSums() && !portableSums ? "true" : "false", SampledLevels ? "true" : "false");
         const std::string levels = ", \"fit_levels\": [" + r.LevelsJson + "]";
         if (write(pipefd[1], buffer, n) != n ||
           write(pipefd[1], levels.data(), levels.size()) != static_cast<ssize_t>(levels.size()))
