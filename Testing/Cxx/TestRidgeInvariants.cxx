@@ -104,32 +104,45 @@ TEST_F(RidgeInvariantsTest, RigidRotationKeepsTheSalientLinesOfTheFigure5Surface
   ExpectSameSalientLines(lines, rotatedBack, names::Valley, names::Valley, tol, 0.1, 0.97, "fig5 valleys");
 }
 
-TEST_F(RidgeInvariantsTest, RigidRotationKeepsTheSalientLinesOfScans)
+namespace
+{
+/// Lines of a scan and of its rigid rotation (pi/4 about x, then z), rotated back: the salient ones
+/// (T >= 2, the paper's Figs. 3-4 "salient" threshold) match both ways.
+void ExpectRotationInvariantScan(const char* name, double minFraction)
 {
   const std::string dir = rvtest::DataDirectory();
   if (dir.empty())
     GTEST_SKIP() << "no RIDGEVALLEY_DATA_DIR";
-  for (const char* name : { "stanford-bunny.obj", "igea.ply" })
+  vtkSmartPointer<vtkPolyData> mesh = rvtest::ReadMesh(dir + "/" + name);
+  ASSERT_TRUE(mesh && mesh->GetNumberOfPoints() > 0) << name;
+  vtkNew<vtkTransform> rotation;
+  rotation->RotateX(45.0);
+  rotation->RotateZ(45.0);
+  vtkSmartPointer<vtkPolyData> lines, rotatedBack;
   {
-    vtkSmartPointer<vtkPolyData> mesh = rvtest::ReadMesh(dir + "/" + name);
-    ASSERT_TRUE(mesh && mesh->GetNumberOfPoints() > 0) << name;
-    vtkNew<vtkTransform> rotation;
-    rotation->RotateX(45.0);
-    rotation->RotateZ(45.0);
-    vtkSmartPointer<vtkPolyData> lines, rotatedBack;
-    {
-      // Real scans have a few vertices where the fit cannot be evaluated: one summary warning each.
-      rvtest::ScopedExpectMessages expect;
-      lines = rvtest::RidgeValleyLines(mesh);
-      rotatedBack = Transformed(
-        rvtest::RidgeValleyLines(Transformed(mesh, rotation)), vtkTransform::SafeDownCast(rotation->GetInverse()));
-      EXPECT_EQ(expect.NumberOfErrors(), 0) << expect.All();
-    }
-    const double tol = 0.005 * vtkRidgeValleyAccuracy::Diagonal(mesh);
-    // Salient: T >= 2 (the paper's Figs. 3-4 "salient" threshold).
-    ExpectSameSalientLines(lines, rotatedBack, names::Ridge, names::Ridge, tol, 2.0, 0.9, name);
-    ExpectSameSalientLines(lines, rotatedBack, names::Valley, names::Valley, tol, 2.0, 0.9, name);
+    // Real scans have a few vertices where the fit cannot be evaluated: one summary warning each.
+    rvtest::ScopedExpectMessages expect;
+    lines = rvtest::RidgeValleyLines(mesh);
+    rotatedBack = Transformed(
+      rvtest::RidgeValleyLines(Transformed(mesh, rotation)), vtkTransform::SafeDownCast(rotation->GetInverse()));
+    EXPECT_EQ(expect.NumberOfErrors(), 0) << expect.All();
   }
+  const double tol = 0.005 * vtkRidgeValleyAccuracy::Diagonal(mesh);
+  ExpectSameSalientLines(lines, rotatedBack, names::Ridge, names::Ridge, tol, 2.0, minFraction, name);
+  ExpectSameSalientLines(lines, rotatedBack, names::Valley, names::Valley, tol, 2.0, minFraction, name);
+}
+} // namespace
+
+TEST_F(RidgeInvariantsTest, RigidRotationKeepsTheSalientLinesOfTheBunny)
+{
+  // Measured at the defaults: ridges 0.988 / 0.989 of the length matched, valleys 0.981 / 0.986.
+  ExpectRotationInvariantScan("stanford-bunny.obj", 0.95);
+}
+
+TEST_F(RidgeInvariantsTest, RigidRotationKeepsTheSalientLinesOfIgea)
+{
+  // Triangle strips, 134,345 vertices. Measured: ridges 0.997 / 0.997, valleys 0.997 / 0.999.
+  ExpectRotationInvariantScan("igea.ply", 0.95);
 }
 
 TEST_F(RidgeInvariantsTest, LinesAndStrengthsAreScaleIndependent)
