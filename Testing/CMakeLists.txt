@@ -8,6 +8,13 @@ if(RIDGEVALLEY_PVPYTHON)
             "$<TARGET_FILE:RidgeValley>")
   set_tests_properties(Python.PluginProxies PROPERTIES TIMEOUT 300
     FAIL_REGULAR_EXPRESSION "ERROR|Traceback")
+  # A mesh with a bad cell point id: the error message, an empty output, and the session goes on.
+  add_test(NAME Python.BadInput
+    COMMAND "${RIDGEVALLEY_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestBadInput.py"
+            "$<TARGET_FILE:RidgeValley>")
+  set_tests_properties(Python.BadInput PROPERTIES TIMEOUT 300
+    PASS_REGULAR_EXPRESSION "cells with point ids outside 0\\.\\.3 \\(e\\.g\\. 9\\): not a usable mesh.*bad id: empty output and still running"
+    FAIL_REGULAR_EXPRESSION "Traceback|Segmentation|Abort")
   # The user-facing example script, with pvpython and with pvbatch.
   find_program(RIDGEVALLEY_PVBATCH pvbatch)
   foreach(runner IN ITEMS RIDGEVALLEY_PVPYTHON RIDGEVALLEY_PVBATCH)
