@@ -300,7 +300,14 @@ TEST(TriangleExtractionTest, AllTriangleArraysGiveWhatTheCellIteratorGives)
     }
     const vtkIdType quad[4] = { 0, 2, 4, 5 };
     mixed->InsertNextCell(4, quad);
+    vtkNew<vtkPoints> points; // ids 0..5 (the cells' ids must be points of the mesh)
+    for (int i = 0; i < 6; ++i)
+    {
+      points->InsertNextPoint(i, i * i, 0.5 * i);
+    }
     vtkNew<vtkPolyData> a, b;
+    a->SetPoints(points);
+    b->SetPoints(points);
     a->SetPolys(triangles);
     b->SetPolys(mixed);
     vtkRidgeValleyMesh::TriangleStatistics sa, sb;
