@@ -37,4 +37,11 @@ target_compile_definitions(RidgeValleyTests PRIVATE
   RIDGEVALLEY_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}"
   RIDGEVALLEY_TOOL="$<TARGET_FILE:ridgevalley>")
 add_dependencies(RidgeValleyTests ridgevalley)
-gtest_discover_tests(RidgeValleyTests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# Time limit per test: 600 s; the sanitizer build runs the same tests 5-16x slower (measured), so
+# its limit is 1800 s (its slowest tests take ~200-230 s on 2 cores).
+if(RIDGEVALLEY_ENABLE_SANITIZERS)
+  set(ridgevalley_test_timeout 1800)
+else()
+  set(ridgevalley_test_timeout 600)
+endif()
+gtest_discover_tests(RidgeValleyTests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${ridgevalley_test_timeout})
