@@ -29,9 +29,11 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <initializer_list>
 #include <iostream>
 #include <string>
 #include <thread>
+#include <utility>
 #include <unistd.h>
 
 namespace
@@ -147,6 +149,30 @@ bool Parse(int argc, char** argv, Options& o, std::string& error)
       }
       return true;
     };
+    // A value that must be one of the names ("a, b or c" in the messages).
+    auto choice = [&](std::initializer_list<std::pair<const char*, int>> names, int& out)
+    {
+      std::string list;
+      std::size_t k = 0;
+      for (const auto& n : names)
+      {
+        list += (k == 0 ? "" : k + 1 == names.size() ? " or " : ", ") + std::string(n.first);
+        ++k;
+      }
+      const char* v = value(list.c_str());
+      if (!v)
+        return false;
+      for (const auto& n : names)
+      {
+        if (std::string(v) == n.first)
+        {
+          out = n.second;
+          return true;
+        }
+      }
+      error = a + " must be " + list;
+      return false;
+    };
     double x;
     if (a == "-h" || a == "--help")
     {
@@ -199,18 +225,8 @@ bool Parse(int argc, char** argv, Options& o, std::string& error)
       o.Ridges = false;
     else if (a == "--derivative-test")
     {
-      const char* v = value("either, finite-difference or analytic");
-      if (!v)
+      if (!choice({ { "either", 2 }, { "finite-difference", 0 }, { "analytic", 1 } }, o.DerivativeTest))
         return false;
-      const std::string t = v;
-      if (t == "finite-difference")
-        o.DerivativeTest = 0;
-      else if (t == "analytic")
-        o.DerivativeTest = 1;
-      else if (t == "either")
-        o.DerivativeTest = 2;
-      else
-        return error = "--derivative-test must be either, finite-difference or analytic", false;
     }
     else if (a == "--no-bridge-gaps")
       o.BridgeGaps = false;
@@ -218,18 +234,8 @@ bool Parse(int argc, char** argv, Options& o, std::string& error)
       o.NoiseAdaptation = 1;
     else if (a == "--noise-adaptation")
     {
-      const char* v = value("auto, on or off");
-      if (!v)
+      if (!choice({ { "auto", 1 }, { "on", 2 }, { "off", 0 } }, o.NoiseAdaptation))
         return false;
-      const std::string m = v;
-      if (m == "off")
-        o.NoiseAdaptation = 0;
-      else if (m == "auto")
-        o.NoiseAdaptation = 1;
-      else if (m == "on")
-        o.NoiseAdaptation = 2;
-      else
-        return error = "--noise-adaptation must be auto, on or off", false;
     }
     else if (a == "--demo")
       o.Demo = true;

@@ -298,6 +298,26 @@ TEST_F(ImplicitCurvatureTest, BadInputIsReportedClearly)
   }
 }
 
+namespace
+{
+/// Two tracings with more than 10 polylines and the same points, bitwise, in the same order.
+void ExpectSameLines(vtkPolyData* a, vtkPolyData* b)
+{
+  ASSERT_GT(a->GetNumberOfCells(), 10);
+  ASSERT_EQ(b->GetNumberOfPoints(), a->GetNumberOfPoints());
+  ASSERT_EQ(b->GetNumberOfCells(), a->GetNumberOfCells());
+  for (vtkIdType p = 0; p < a->GetNumberOfPoints(); ++p)
+  {
+    double x[3], y[3];
+    a->GetPoint(p, x);
+    b->GetPoint(p, y);
+    ASSERT_EQ(x[0], y[0]) << p;
+    ASSERT_EQ(x[1], y[1]) << p;
+    ASSERT_EQ(x[2], y[2]) << p;
+  }
+}
+} // namespace
+
 TEST_F(ImplicitCurvatureTest, SecondDerivativesAtCrossingsOnlyGiveTheSameLines)
 {
   // de/dt only where the extractor's analytic test reads it: the same values there as a full run,
@@ -346,17 +366,7 @@ TEST_F(ImplicitCurvatureTest, SecondDerivativesAtCrossingsOnlyGiveTheSameLines)
     }
     EXPECT_EQ(finite, evaluated[1]) << name;
   }
-  ASSERT_GT(lines[0]->GetNumberOfCells(), 10);
-  ASSERT_EQ(lines[1]->GetNumberOfPoints(), lines[0]->GetNumberOfPoints());
-  ASSERT_EQ(lines[1]->GetNumberOfCells(), lines[0]->GetNumberOfCells());
-  for (vtkIdType p = 0; p < lines[0]->GetNumberOfPoints(); ++p)
-  {
-    double a[3], b[3];
-    lines[0]->GetPoint(p, a);
-    lines[1]->GetPoint(p, b);
-    ASSERT_EQ(a[0], b[0]) << p;
-    ASSERT_EQ(a[2], b[2]) << p;
-  }
+  ExpectSameLines(lines[0], lines[1]);
 }
 
 TEST_F(ImplicitCurvatureTest, SecondDerivativesForTheEitherTestGiveTheSameLines)
@@ -383,18 +393,7 @@ TEST_F(ImplicitCurvatureTest, SecondDerivativesForTheEitherTestGiveTheSameLines)
   std::cout << "de/dt at " << evaluated[1] << " of " << evaluated[0] << " vertices\n";
   EXPECT_GT(evaluated[1], 0);
   EXPECT_LT(evaluated[1], evaluated[0] / 5);
-  ASSERT_GT(lines[0]->GetNumberOfCells(), 10);
-  ASSERT_EQ(lines[1]->GetNumberOfPoints(), lines[0]->GetNumberOfPoints());
-  ASSERT_EQ(lines[1]->GetNumberOfCells(), lines[0]->GetNumberOfCells());
-  for (vtkIdType p = 0; p < lines[0]->GetNumberOfPoints(); ++p)
-  {
-    double a[3], b[3];
-    lines[0]->GetPoint(p, a);
-    lines[1]->GetPoint(p, b);
-    ASSERT_EQ(a[0], b[0]) << p;
-    ASSERT_EQ(a[1], b[1]) << p;
-    ASSERT_EQ(a[2], b[2]) << p;
-  }
+  ExpectSameLines(lines[0], lines[1]);
 }
 
 TEST_F(ImplicitCurvatureTest, DifferencedFourthDerivativesGiveTheExactSecondDerivatives)

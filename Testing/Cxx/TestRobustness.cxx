@@ -401,43 +401,35 @@ TEST_F(RobustnessTest, CellPointIdsOutOfRangeAreAnErrorInEveryStage)
     const vtkIdType ids[3] = { 0, 1, bad };
     broken->GetPolys()->InsertNextCell(3, ids);
     const std::string what = "id " + std::to_string(bad);
+    // One error naming the bad ids and an empty output.
+    auto expectUnusable = [&what](vtkPolyDataAlgorithm* stage)
     {
       rvtest::ScopedExpectMessages expect;
-      vtkNew<vtkRidgeValleyLines> lines;
-      lines->SetInputData(broken);
-      lines->Update();
+      stage->Update();
       EXPECT_EQ(expect.NumberOfErrors(), 1) << what << expect.All();
       EXPECT_TRUE(expect.HasError("point ids outside")) << what << expect.All();
-      EXPECT_EQ(lines->GetOutput()->GetNumberOfPoints(), 0) << what;
-    }
-    {
-      // The curvature stage and the extractor on their own, with a usable fit of the clean mesh.
-      vtkNew<vtkCSRBFImplicitFitter> fit;
-      fit->SetInputData(mesh);
-      vtkNew<vtkImplicitCurvature> curvature;
-      curvature->SetInputData(broken);
-      curvature->SetFitConnection(fit->GetOutputPort());
-      rvtest::ScopedExpectMessages expect;
-      curvature->Update();
-      EXPECT_EQ(expect.NumberOfErrors(), 1) << what << expect.All();
-      EXPECT_TRUE(expect.HasError("point ids outside")) << what << expect.All();
-      EXPECT_EQ(curvature->GetOutput()->GetNumberOfPoints(), 0) << what;
-    }
-    {
-      vtkNew<vtkImplicitCurvature> curvature;
-      curvature->SetInputData(mesh);
-      curvature->SetImplicitFunction(f);
-      curvature->Update();
-      vtkNew<vtkPolyData> arrays;
-      arrays->DeepCopy(curvature->GetOutput());
-      arrays->SetPolys(broken->GetPolys());
-      vtkNew<vtkRidgeValleyExtractor> extract;
-      extract->SetInputData(arrays);
-      rvtest::ScopedExpectMessages expect;
-      extract->Update();
-      EXPECT_EQ(expect.NumberOfErrors(), 1) << what << expect.All();
-      EXPECT_TRUE(expect.HasError("point ids outside")) << what << expect.All();
-      EXPECT_EQ(extract->GetOutput()->GetNumberOfPoints(), 0) << what;
-    }
+      EXPECT_EQ(stage->GetOutput()->GetNumberOfPoints(), 0) << what;
+    };
+    vtkNew<vtkRidgeValleyLines> lines;
+    lines->SetInputData(broken);
+    expectUnusable(lines);
+    // The curvature stage and the extractor on their own, with a usable fit of the clean mesh.
+    vtkNew<vtkCSRBFImplicitFitter> fit;
+    fit->SetInputData(mesh);
+    fit->Update();
+    vtkNew<vtkImplicitCurvature> curvature;
+    curvature->SetInputData(broken);
+    curvature->SetFitConnection(fit->GetOutputPort());
+    expectUnusable(curvature);
+    vtkNew<vtkImplicitCurvature> clean;
+    clean->SetInputData(mesh);
+    clean->SetImplicitFunction(f);
+    clean->Update();
+    vtkNew<vtkPolyData> arrays;
+    arrays->DeepCopy(clean->GetOutput());
+    arrays->SetPolys(broken->GetPolys());
+    vtkNew<vtkRidgeValleyExtractor> extract;
+    extract->SetInputData(arrays);
+    expectUnusable(extract);
   }
 }
