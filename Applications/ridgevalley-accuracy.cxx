@@ -9,6 +9,7 @@
 #include "vtkAnalyticSurfaceMeshes.h"
 #include "vtkCSRBFImplicitFitter.h"
 #include "vtkImplicitCurvature.h"
+#include "vtkImplicitSurfaceSource.h"
 #include "vtkRidgeValleyAccuracy.h"
 #include "vtkRidgeValleyArrayNames.h"
 #include "vtkRidgeValleyLines.h"
@@ -219,7 +220,7 @@ bool ForEachMesh(const Options& o, Visit visit)
               continue; // a clean mesh has no seed
             }
             vtkSmartPointer<vtkPolyData> mesh = vtkAnalyticSurfaceMeshes::MakeMesh(f, size, t);
-            vtkAnalyticSurfaceMeshes::AddNoise(mesh, noise, seed);
+            vtkImplicitSurfaceSource::AddNoise(mesh, noise, static_cast<int>(seed));
             if (!visit(name, f.Get(), mesh.Get(), t, noise, seed))
             {
               return false;

@@ -4,7 +4,6 @@
 #include "rvProjection.h"
 #include "vtkAnalyticSurfaceFunction.h"
 #include "vtkImplicitSurfaceSource.h"
-#include "vtkRidgeValleyAccuracy.h"
 
 #include "vtkObjectFactory.h"
 #include "vtkPoints.h"
@@ -14,8 +13,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
-#include <random>
 
 vtkStandardNewMacro(vtkAnalyticSurfaceMeshes);
 
@@ -92,29 +89,4 @@ vtkSmartPointer<vtkPolyData> vtkAnalyticSurfaceMeshes::MakeMesh(
   }
   Project(f, mesh, 2.0 * edge / n);
   return mesh;
-}
-
-void vtkAnalyticSurfaceMeshes::AddNoise(vtkPolyData* mesh, double level, unsigned int seed)
-{
-  if (!(level > 0.0))
-  {
-    return;
-  }
-  const double sigma = level * vtkRidgeValleyAccuracy::Diagonal(mesh);
-  std::mt19937_64 rng(static_cast<std::uint64_t>(seed));
-  std::normal_distribution<double> noise(0.0, sigma);
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(mesh->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    mesh->GetPoint(i, p);
-    for (double& x : p)
-    {
-      x += noise(rng);
-    }
-    points->SetPoint(i, p);
-  }
-  mesh->SetPoints(points);
 }

@@ -9,9 +9,8 @@
  * - DECIMATED: a flying-edges mesh with three times the vertices reduced by quadric decimation
  *   (irregular triangles of varying size and shape, like a remeshed scan).
  * In both, every vertex is then moved onto F = 0 by Newton steps with the exact gradient (to 1e-13).
- * The vertex count is about the requested one (the grid size is calibrated on a coarse grid).
- * AddNoise() displaces every coordinate of every vertex by Gaussian noise of a standard deviation
- * given as a fraction of the bounding-box diagonal, from a seeded generator (reproducible).
+ * The vertex count is about the requested one (the grid size is calibrated on a coarse grid). Noise:
+ * vtkImplicitSurfaceSource::AddNoise.
  */
 #ifndef vtkAnalyticSurfaceMeshes_h
 #define vtkAnalyticSurfaceMeshes_h
@@ -39,9 +38,6 @@ public:
   /// A mesh of about `vertices` vertices of f = 0 (at least a 16^3 grid), every vertex on it.
   static vtkSmartPointer<vtkPolyData> MakeMesh(
     vtkAnalyticSurfaceFunction* f, double vertices, int triangulation);
-
-  /// Adds Gaussian noise of standard deviation level * diagonal to every coordinate (level <= 0: none).
-  static void AddNoise(vtkPolyData* mesh, double level, unsigned int seed);
 
 protected:
   vtkAnalyticSurfaceMeshes() = default;

@@ -140,30 +140,7 @@ int vtkImplicitSurfaceSource::RequestData(
     mesh->SetPoints(onSurface);
   }
 
-  if (this->NoiseLevel > 0.0 && mesh->GetNumberOfPoints() > 0)
-  {
-    double bounds[6];
-    mesh->GetBounds(bounds);
-    const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
-      (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
-      (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
-    std::mt19937_64 rng(static_cast<std::uint64_t>(this->Seed));
-    std::normal_distribution<double> noise(0.0, this->NoiseLevel * diagonal);
-    vtkNew<vtkPoints> noisy;
-    noisy->SetDataTypeToDouble();
-    noisy->SetNumberOfPoints(mesh->GetNumberOfPoints());
-    for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
-    {
-      double p[3];
-      mesh->GetPoint(i, p);
-      for (double& x : p)
-      {
-        x += noise(rng);
-      }
-      noisy->SetPoint(i, p);
-    }
-    mesh->SetPoints(noisy);
-  }
+  AddNoise(mesh, this->NoiseLevel, this->Seed);
   output->ShallowCopy(mesh);
   return 1;
 }
@@ -177,4 +154,33 @@ void vtkImplicitSurfaceSource::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ProjectVertices: " << (this->ProjectVertices ? "On" : "Off") << "\n";
   os << indent << "NoiseLevel: " << this->NoiseLevel << "\n";
   os << indent << "Seed: " << this->Seed << "\n";
+}
+
+void vtkImplicitSurfaceSource::AddNoise(vtkPolyData* mesh, double level, int seed)
+{
+  if (!(level > 0.0) || mesh->GetNumberOfPoints() == 0)
+  {
+    return;
+  }
+  double bounds[6];
+  mesh->GetBounds(bounds);
+  const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+    (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+  std::mt19937_64 rng(static_cast<std::uint64_t>(seed));
+  std::normal_distribution<double> noise(0.0, level * diagonal);
+  vtkNew<vtkPoints> noisy;
+  noisy->SetDataTypeToDouble();
+  noisy->SetNumberOfPoints(mesh->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    mesh->GetPoint(i, p);
+    for (double& x : p)
+    {
+      x += noise(rng);
+    }
+    noisy->SetPoint(i, p);
+  }
+  mesh->SetPoints(noisy);
 }

@@ -64,6 +64,11 @@ public:
 
   vtkMTimeType GetMTime() override;
 
+  /// What NoiseLevel and Seed do, for any mesh: every coordinate of every point displaced by Gaussian
+  /// noise of standard deviation level * (bounding-box diagonal), from a generator seeded with seed;
+  /// level <= 0 leaves the mesh alone.
+  static void AddNoise(vtkPolyData* mesh, double level, int seed);
+
 protected:
   vtkImplicitSurfaceSource();
   ~vtkImplicitSurfaceSource() override;
