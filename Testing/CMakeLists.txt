@@ -8,7 +8,7 @@ if(RIDGEVALLEY_PVPYTHON)
             "$<TARGET_FILE:RidgeValley>")
   set_tests_properties(Python.PluginProxies PROPERTIES TIMEOUT 300
     FAIL_REGULAR_EXPRESSION "ERROR|Traceback")
-  # A mesh with a bad cell point id: the error message, an empty output, and the session goes on.
+  # A mesh with a bad cell point id: the error message, an empty output, and pvpython goes on.
   add_test(NAME Python.BadInput
     COMMAND "${RIDGEVALLEY_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestBadInput.py"
             "$<TARGET_FILE:RidgeValley>")

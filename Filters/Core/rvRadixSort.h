@@ -18,9 +18,8 @@ namespace rv
  * std::stable_sort of the indices 0..n-1 by keys[i] returns: order[j] is the index of the j-th
  * smallest key. LSD radix sort on (key, index) pairs in 8-bit digits, with passes only over the
  * digits in which the keys differ (each pass stable, so ties keep index order): linear in n whatever
- * the key order (standalone, 2e6 grid keys in a coherent order: 0.035 s, std::stable_sort 0.045 s).
- * Index must hold n - 1. The buffers are BigVectors: with 4 KiB pages this VM's page faults made the
- * same sort take 0.20 s.
+ * the key order. Index must hold n - 1. The buffers are BigVectors (huge pages where the system
+ * grants them), so that their first touch does not fault 4 KiB at a time.
  */
 template <typename Index>
 BigVector<Index> SortedOrder(const std::uint64_t* keys, std::size_t n)

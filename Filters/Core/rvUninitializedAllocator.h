@@ -88,8 +88,8 @@ using BigVector = std::vector<T, UninitializedAllocator<T>>;
 
 /**
  * Many mid-sized arrays (the sparse matrices' row blocks: ~0.6 MB each, 1,000 of them at 2e6
- * vertices) are each below BigVector's huge-page size, so they would be first touched 4 KiB at a time
- * (the finest matrix at 2e6 vertices: ~200,000 faults, ~1.7 s of fault handling on this VM). An arena
+ * vertices) are each below BigVector's huge-page size, so they would be first touched 4 KiB at a time,
+ * one page fault each (the finest matrix at 2e6 vertices: ~200,000 faults). An arena
  * hands them out back to back from slabs of at least SlabBytes on huge pages. Thread-safe; the memory
  * lives until the arena is destroyed.
  */

@@ -1,5 +1,5 @@
 """pvpython: RidgeValleyLines on a mesh with a cell point id past the last point gives an error
-message and an empty output, and the same session then computes lines on a good mesh.
+message and an empty output, and the same pvpython process then computes lines on a good mesh.
 
 Usage: pvpython TestBadInput.py PLUGIN_LIBRARY
 """
