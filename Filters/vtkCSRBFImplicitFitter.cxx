@@ -261,9 +261,7 @@ int vtkCSRBFImplicitFitter::RequestData(
     {
       if (stats.OutOfRange > 0)
       {
-        vtkErrorMacro("Input has " << stats.OutOfRange << " cells with point ids outside 0.."
-                                   << input->GetNumberOfPoints() - 1 << " (e.g. " << stats.BadId
-                                   << "): not a usable mesh.");
+        vtkErrorMacro(<< vtkRidgeValleyMesh::DescribeOutOfRange(stats, input->GetNumberOfPoints()));
       }
       return 1;
     }

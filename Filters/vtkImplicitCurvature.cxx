@@ -225,9 +225,7 @@ int vtkImplicitCurvature::RequestData(
     : std::vector<std::int64_t>();
   if (triangleStats.OutOfRange > 0)
   {
-    vtkErrorMacro("Input has " << triangleStats.OutOfRange << " cells with point ids outside 0.."
-                               << n - 1 << " (e.g. " << triangleStats.BadId
-                               << "): not a usable mesh.");
+    vtkErrorMacro(<< vtkRidgeValleyMesh::DescribeOutOfRange(triangleStats, n));
     return 1;
   }
   rv::SurfacePointParameters firstPass = params;

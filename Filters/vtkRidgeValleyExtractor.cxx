@@ -234,9 +234,7 @@ int vtkRidgeValleyExtractor::RequestData(
   {
     if (triangleStats.OutOfRange > 0)
     {
-      vtkErrorMacro("Input has " << triangleStats.OutOfRange << " cells with point ids outside 0.."
-                                 << n - 1 << " (e.g. " << triangleStats.BadId
-                                 << "): not a usable mesh.");
+      vtkErrorMacro(<< vtkRidgeValleyMesh::DescribeOutOfRange(triangleStats, n));
     }
     return 1;
   }
@@ -252,8 +250,8 @@ int vtkRidgeValleyExtractor::RequestData(
   }
 
   // Input arrays as contiguous doubles.
-  const bool analytic = this->DerivativeTest == ANALYTIC || this->DerivativeTest == EITHER;
-  bool withSecondDerivatives = analytic;
+  // de/dt is read by the Analytic and Either tests (Either falls back to test (4) without it).
+  bool withSecondDerivatives = this->DerivativeTest != FINITE_DIFFERENCE;
   const char* roles[9] = { "k_max", "k_min", "t_max", "t_min", "e_max", "e_min", "validity",
     "de_max/dt", "de_min/dt" };
   const int components[9] = { 1, 1, 3, 3, 1, 1, 1, 1, 1 };
@@ -417,8 +415,8 @@ int vtkRidgeValleyExtractor::RequestData(
   in.EMax = values[4];
   in.EMin = values[5];
   in.Valid = valid.data();
-  in.DEMax = analytic ? values[7] : nullptr; // checked present above
-  in.DEMin = analytic ? values[8] : nullptr;
+  in.DEMax = withSecondDerivatives ? values[7] : nullptr; // present unless an empty piece
+  in.DEMin = withSecondDerivatives ? values[8] : nullptr;
   in.NearBoundary = controller ? nearBoundary.data() : nullptr;
   in.Edges = controller ? &edges : nullptr;
   in.Exchange = controller ? &exchange : nullptr;

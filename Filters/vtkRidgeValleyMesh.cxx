@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <array>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -196,6 +197,13 @@ std::vector<std::int64_t> ExtractTriangles(vtkPolyData* mesh, TriangleStatistics
     *stats = local;
   }
   return tris;
+}
+
+std::string DescribeOutOfRange(const TriangleStatistics& stats, vtkIdType numberOfPoints)
+{
+  return "Input has " + std::to_string(stats.OutOfRange) + " cells with point ids outside 0.." +
+    std::to_string(numberOfPoints - 1) + " (e.g. " + std::to_string(stats.BadId) +
+    "): not a usable mesh.";
 }
 
 namespace

@@ -10,6 +10,7 @@
 #include "vtkType.h"
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 class vtkDataObject;
@@ -41,6 +42,10 @@ struct TriangleStatistics
  * empty and stats (if given) says why (OutOfRange, BadId).
  */
 std::vector<std::int64_t> ExtractTriangles(vtkPolyData* mesh, TriangleStatistics* stats = nullptr);
+
+/// The error text for a mesh whose cells ExtractTriangles found unusable (stats.OutOfRange > 0),
+/// naming the count, the valid range and the first bad id.
+std::string DescribeOutOfRange(const TriangleStatistics& stats, vtkIdType numberOfPoints);
 
 /**
  * The input as a surface vtkPolyData: a vtkPolyData as it is, or, for a vtkUnstructuredGrid (what
