@@ -25,6 +25,7 @@ set(core_sources
   Core/rvLevelSums.cxx
   Core/rvLineComparison.cxx
   Core/rvMeshEdges.cxx
+  Core/rvMeshFile.cxx
   Core/rvMeshNormals.cxx
   Core/rvPointHierarchy.cxx
   Core/rvPolynomial.cxx
@@ -46,6 +47,7 @@ set(core_headers
   Core/rvLevelSums.h
   Core/rvLineComparison.h
   Core/rvMeshEdges.h
+  Core/rvMeshFile.h
   Core/rvMeshNormals.h
   Core/rvPointHierarchy.h
   Core/rvPolynomial.h

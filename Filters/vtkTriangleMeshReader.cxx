@@ -2,12 +2,14 @@
 #include "vtkTriangleMeshReader.h"
 
 #include "vtkCellArray.h"
+#include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkOBJReader.h"
 #include "vtkObjectFactory.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
-#include "vtkPLYReader.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataReader.h"
@@ -15,9 +17,15 @@
 #include "vtkXMLPolyDataReader.h"
 #include "vtksys/SystemTools.hxx"
 
+#include "rvMeshFile.h"
+
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -34,337 +42,117 @@ std::string Extension(const std::string& name)
   return ext;
 }
 
-/// Minimal PLY parser for files with a `tristrips` element.
-class PLYStripParser
+/// The whole file in memory, or false with the reason. Only regular files: a FIFO or a device
+/// could be endless.
+bool ReadBytes(const std::string& name, std::string& bytes, std::string& error)
 {
-public:
-  std::string Error;
-
-  bool Parse(std::istream& in, vtkPolyData* out)
+  struct stat st;
+  if (::stat(name.c_str(), &st) != 0)
   {
-    std::string line;
-    if (!std::getline(in, line) || line.compare(0, 3, "ply") != 0)
-    {
-      return this->Fail("not a PLY file");
-    }
-    while (std::getline(in, line))
-    {
-      std::istringstream ls(line);
-      std::string word;
-      ls >> word;
-      if (word == "format")
-      {
-        ls >> this->Format;
-      }
-      else if (word == "element")
-      {
-        Element e;
-        ls >> e.Name >> e.Count;
-        this->Elements.push_back(e);
-      }
-      else if (word == "property")
-      {
-        if (this->Elements.empty())
-        {
-          return this->Fail("property before any element");
-        }
-        Property p;
-        std::string type;
-        ls >> type;
-        if (type == "list")
-        {
-          p.IsList = true;
-          ls >> p.CountType >> p.Type >> p.Name;
-        }
-        else
-        {
-          p.Type = type;
-          ls >> p.Name;
-        }
-        this->Elements.back().Properties.push_back(p);
-      }
-      else if (word == "end_header")
-      {
-        break;
-      }
-    }
-    if (this->Format != "ascii" && this->Format != "binary_little_endian" &&
-      this->Format != "binary_big_endian")
-    {
-      return this->Fail("unsupported PLY format '" + this->Format + "'");
-    }
-    vtkNew<vtkPoints> points;
-    points->SetDataTypeToFloat();
-    vtkNew<vtkCellArray> strips, polys;
-    for (const Element& e : this->Elements)
-    {
-      if (e.Name == "vertex")
-      {
-        points->SetNumberOfPoints(e.Count);
-        for (long long i = 0; i < e.Count; ++i)
-        {
-          double xyz[3] = { 0, 0, 0 };
-          for (const Property& p : e.Properties)
-          {
-            if (p.IsList)
-            {
-              return this->Fail("list properties on vertices are not supported");
-            }
-            double v;
-            if (!this->ReadScalar(in, p.Type, v))
-            {
-              return this->Fail("truncated vertex data");
-            }
-            if (p.Name == "x")
-              xyz[0] = v;
-            else if (p.Name == "y")
-              xyz[1] = v;
-            else if (p.Name == "z")
-              xyz[2] = v;
-          }
-          points->SetPoint(i, xyz);
-        }
-      }
-      else
-      {
-        for (long long i = 0; i < e.Count; ++i)
-        {
-          for (const Property& p : e.Properties)
-          {
-            if (!p.IsList)
-            {
-              double ignored;
-              if (!this->ReadScalar(in, p.Type, ignored))
-              {
-                return this->Fail("truncated " + e.Name + " data");
-              }
-              continue;
-            }
-            double count;
-            if (!this->ReadScalar(in, p.CountType, count) || count < 0)
-            {
-              return this->Fail("truncated " + e.Name + " list");
-            }
-            std::vector<vtkIdType> ids(static_cast<std::size_t>(count));
-            for (auto& id : ids)
-            {
-              double v;
-              if (!this->ReadScalar(in, p.Type, v))
-              {
-                return this->Fail("truncated " + e.Name + " list");
-              }
-              id = static_cast<vtkIdType>(v);
-            }
-            const bool isIndexList = p.Name == "vertex_indices" || p.Name == "vertex_index";
-            if (!isIndexList)
-            {
-              continue;
-            }
-            if (e.Name == "tristrips")
-            {
-              std::vector<vtkIdType> strip;
-              for (std::size_t k = 0; k <= ids.size(); ++k)
-              {
-                if (k == ids.size() || ids[k] < 0)
-                {
-                  if (strip.size() >= 3)
-                  {
-                    strips->InsertNextCell(static_cast<vtkIdType>(strip.size()), strip.data());
-                  }
-                  strip.clear();
-                }
-                else
-                {
-                  strip.push_back(ids[k]);
-                }
-              }
-            }
-            else if (e.Name == "face" && ids.size() >= 3)
-            {
-              polys->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
-            }
-          }
-        }
-      }
-    }
-    const vtkIdType n = points->GetNumberOfPoints();
-    for (vtkCellArray* cells : { strips.GetPointer(), polys.GetPointer() })
-    {
-      vtkIdType npts;
-      const vtkIdType* pts;
-      cells->InitTraversal();
-      while (cells->GetNextCell(npts, pts))
-      {
-        for (vtkIdType q = 0; q < npts; ++q)
-        {
-          if (pts[q] >= n)
-          {
-            return this->Fail("a face references vertex " + std::to_string(pts[q]) + " of " +
-              std::to_string(n));
-          }
-        }
-      }
-    }
-    out->SetPoints(points);
-    out->SetStrips(strips);
-    out->SetPolys(polys);
-    return true;
-  }
-
-  bool HasStrips(std::istream& in)
-  {
-    std::string line;
-    while (std::getline(in, line))
-    {
-      if (line.compare(0, 18, "element tristrips ") == 0)
-      {
-        return true;
-      }
-      if (line.compare(0, 10, "end_header") == 0)
-      {
-        return false;
-      }
-    }
+    error = std::strerror(errno);
     return false;
   }
-
-private:
-  struct Property
+  if (!S_ISREG(st.st_mode))
   {
-    std::string Name, Type, CountType;
-    bool IsList = false;
-  };
-  struct Element
-  {
-    std::string Name;
-    long long Count = 0;
-    std::vector<Property> Properties;
-  };
-  std::string Format;
-  std::vector<Element> Elements;
-
-  bool Fail(const std::string& why)
-  {
-    this->Error = why;
+    error = S_ISDIR(st.st_mode) ? "is a directory" : "not a regular file";
     return false;
   }
-
-  template <typename T>
-  bool ReadBinary(std::istream& in, double& v)
+  std::ifstream in(name, std::ios::binary);
+  if (!in)
   {
-    unsigned char bytes[sizeof(T)];
-    if (!in.read(reinterpret_cast<char*>(bytes), sizeof(T)))
-    {
-      return false;
-    }
-    const bool big = this->Format == "binary_big_endian";
-    const std::uint16_t one = 1;
-    const bool hostLittle = *reinterpret_cast<const unsigned char*>(&one) == 1;
-    if (big == hostLittle)
-    {
-      std::reverse(bytes, bytes + sizeof(T));
-    }
-    T value;
-    std::memcpy(&value, bytes, sizeof(T));
-    v = static_cast<double>(value);
-    return true;
-  }
-
-  bool ReadScalar(std::istream& in, const std::string& type, double& v)
-  {
-    if (this->Format == "ascii")
-    {
-      return static_cast<bool>(in >> v);
-    }
-    if (type == "char" || type == "int8")
-      return this->ReadBinary<std::int8_t>(in, v);
-    if (type == "uchar" || type == "uint8")
-      return this->ReadBinary<std::uint8_t>(in, v);
-    if (type == "short" || type == "int16")
-      return this->ReadBinary<std::int16_t>(in, v);
-    if (type == "ushort" || type == "uint16")
-      return this->ReadBinary<std::uint16_t>(in, v);
-    if (type == "int" || type == "int32")
-      return this->ReadBinary<std::int32_t>(in, v);
-    if (type == "uint" || type == "uint32")
-      return this->ReadBinary<std::uint32_t>(in, v);
-    if (type == "float" || type == "float32")
-      return this->ReadBinary<float>(in, v);
-    if (type == "double" || type == "float64")
-      return this->ReadBinary<double>(in, v);
+    error = std::strerror(errno);
     return false;
   }
-};
+  try
+  {
+    bytes.resize(static_cast<std::size_t>(st.st_size));
+  }
+  catch (const std::exception&)
+  {
+    error = "too large to hold in memory (" + std::to_string(st.st_size) + " bytes)";
+    return false;
+  }
+  in.read(&bytes[0], static_cast<std::streamsize>(bytes.size()));
+  if (in.gcount() != static_cast<std::streamsize>(bytes.size()))
+  {
+    error = "read error";
+    return false;
+  }
+  return true;
+}
 
-bool ReadOFF(std::istream& in, vtkPolyData* out, std::string& error)
+vtkSmartPointer<vtkIdTypeArray> IdArray(const std::vector<std::int64_t>& values)
 {
-  std::string word;
-  if (!(in >> word) || (word != "OFF" && word != "COFF" && word != "NOFF"))
-  {
-    error = "missing OFF header";
-    return false;
-  }
-  long long nv = 0, nf = 0, ne = 0;
-  if (!(in >> nv >> nf >> ne) || nv < 0 || nf < 0)
-  {
-    error = "bad OFF counts";
-    return false;
-  }
-  std::string rest;
-  std::getline(in, rest);
+  auto a = vtkSmartPointer<vtkIdTypeArray>::New();
+  a->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
+  std::copy(values.begin(), values.end(), a->GetPointer(0));
+  return a;
+}
+
+void ToPolyData(const rv::MeshFileData& mesh, vtkPolyData* out)
+{
   vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(nv);
-  for (long long i = 0; i < nv; ++i)
-  {
-    std::string line;
-    if (!std::getline(in, line))
-    {
-      error = "truncated OFF vertices";
-      return false;
-    }
-    std::istringstream ls(line);
-    double x, y, z;
-    if (!(ls >> x >> y >> z))
-    {
-      --i; // blank or comment line
-      if (!in)
-      {
-        error = "truncated OFF vertices";
-        return false;
-      }
-      continue;
-    }
-    points->SetPoint(i, x, y, z);
-  }
-  vtkNew<vtkCellArray> polys;
-  for (long long f = 0; f < nf; ++f)
-  {
-    long long k;
-    if (!(in >> k) || k < 0)
-    {
-      error = "truncated OFF faces";
-      return false;
-    }
-    std::vector<vtkIdType> ids(static_cast<std::size_t>(k));
-    for (auto& id : ids)
-    {
-      long long v;
-      if (!(in >> v) || v < 0 || v >= nv)
-      {
-        error = "bad OFF face index";
-        return false;
-      }
-      id = static_cast<vtkIdType>(v);
-    }
-    std::getline(in, rest); // optional colour
-    if (k >= 3)
-    {
-      polys->InsertNextCell(static_cast<vtkIdType>(k), ids.data());
-    }
-  }
+  const vtkIdType n = static_cast<vtkIdType>(mesh.NumberOfPoints());
+  if (mesh.SinglePrecision)
+    points->SetDataTypeToFloat();
+  else
+    points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  for (vtkIdType i = 0; i < n; ++i)
+    points->SetPoint(i, &mesh.Points[3 * i]);
   out->SetPoints(points);
+  if (!mesh.Normals.empty())
+  {
+    vtkNew<vtkFloatArray> normals;
+    normals->SetName("Normals");
+    normals->SetNumberOfComponents(3);
+    normals->SetNumberOfTuples(n);
+    std::copy(mesh.Normals.begin(), mesh.Normals.end(), normals->GetPointer(0));
+    out->GetPointData()->SetNormals(normals);
+  }
+  vtkNew<vtkCellArray> polys, strips;
+  polys->SetData(IdArray(mesh.PolygonOffsets), IdArray(mesh.PolygonConnectivity));
+  strips->SetData(IdArray(mesh.StripOffsets), IdArray(mesh.StripConnectivity));
   out->SetPolys(polys);
+  out->SetStrips(strips);
+}
+
+/// Legacy .vtk: every count on a POINTS, cell or attribute line must fit in the file (an entry
+/// takes at least one byte), so that vtkPolyDataReader never allocates for a count the file lies
+/// about.
+bool CheckLegacyCounts(const std::string& bytes, std::string& error)
+{
+  static const char* const keywords[] = { "POINTS", "VERTICES", "LINES", "POLYGONS",
+    "TRIANGLE_STRIPS", "POINT_DATA", "CELL_DATA", "FIELD", "SCALARS", "NORMALS" };
+  const long double size = static_cast<long double>(bytes.size());
+  std::size_t p = 0;
+  while (p < bytes.size())
+  {
+    std::size_t eol = bytes.find('\n', p);
+    if (eol == std::string::npos)
+      eol = bytes.size();
+    const std::size_t length = std::min<std::size_t>(eol - p, 256);
+    std::istringstream line(bytes.substr(p, length));
+    p = eol + 1;
+    std::string word;
+    line >> word;
+    if (std::find(std::begin(keywords), std::end(keywords), word) == std::end(keywords))
+      continue;
+    std::string token;
+    while (line >> token)
+    {
+      if (token.empty() || !(std::isdigit(static_cast<unsigned char>(token[0])) || token[0] == '-'))
+        continue;
+      const long double count = std::strtold(token.c_str(), nullptr);
+      const long double perEntry = word == "POINTS" ? 3.0L : 1.0L;
+      if (count < 0.0L || count * perEntry > size)
+      {
+        error = "its " + word + " line declares " + token + " entries, more than the " +
+          std::to_string(bytes.size()) + " bytes of the file can hold";
+        return false;
+      }
+    }
+  }
   return true;
 }
 } // namespace
@@ -406,80 +194,90 @@ int vtkTriangleMeshReader::RequestData(
     vtkErrorMacro("No file name set.");
     return 1;
   }
-  if (!vtksys::SystemTools::FileExists(name, true))
+  if (!vtksys::SystemTools::FileExists(name))
   {
     vtkErrorMacro("Cannot read '" << name << "': no such file.");
     return 1;
   }
   const std::string ext = Extension(name);
-  vtkSmartPointer<vtkAlgorithm> reader;
-  if (ext == ".ply")
-  {
-    std::ifstream probe(name, std::ios::binary);
-    PLYStripParser parser;
-    if (parser.HasStrips(probe))
-    {
-      std::ifstream in(name, std::ios::binary);
-      if (!parser.Parse(in, output))
-      {
-        output->Initialize();
-        vtkErrorMacro("Cannot read '" << name << "': " << parser.Error << ".");
-      }
-      return 1;
-    }
-    auto ply = vtkSmartPointer<vtkPLYReader>::New();
-    ply->SetFileName(name.c_str());
-    reader = ply;
-  }
-  else if (ext == ".off")
-  {
-    std::ifstream in(name);
-    std::string error;
-    if (!ReadOFF(in, output, error))
-    {
-      output->Initialize();
-      vtkErrorMacro("Cannot read '" << name << "': " << error << ".");
-    }
-    return 1;
-  }
-  else if (ext == ".obj")
-  {
-    auto r = vtkSmartPointer<vtkOBJReader>::New();
-    r->SetFileName(name.c_str());
-    reader = r;
-  }
-  else if (ext == ".stl")
-  {
-    auto r = vtkSmartPointer<vtkSTLReader>::New();
-    r->SetFileName(name.c_str());
-    reader = r;
-  }
-  else if (ext == ".vtp")
-  {
-    auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-    r->SetFileName(name.c_str());
-    reader = r;
-  }
-  else if (ext == ".vtk")
-  {
-    auto r = vtkSmartPointer<vtkPolyDataReader>::New();
-    r->SetFileName(name.c_str());
-    reader = r;
-  }
-  else
+  if (!IsSupported(name))
   {
     vtkErrorMacro("Cannot read '" << name << "': unknown extension '" << ext
                                   << "' (supported: .ply .obj .stl .vtp .vtk .off).");
     return 1;
   }
-  reader->Update();
-  vtkPolyData* read = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
-  if (read)
+  std::string bytes, error;
+  if (!ReadBytes(name, bytes, error))
   {
-    output->ShallowCopy(read);
+    vtkErrorMacro("Cannot read '" << name << "': " << error << ".");
+    return 1;
+  }
+  if (ext == ".ply" || ext == ".off")
+  {
+    rv::MeshFileData mesh;
+    const bool ok = ext == ".ply" ? rv::ReadPLY(bytes.data(), bytes.size(), mesh, error)
+                                  : rv::ReadOFF(bytes.data(), bytes.size(), mesh, error);
+    if (!ok)
+    {
+      vtkErrorMacro("Cannot read '" << name << "': " << error << ".");
+      return 1;
+    }
+    ToPolyData(mesh, output);
+  }
+  else
+  {
+    if (ext == ".vtk" && !CheckLegacyCounts(bytes, error))
+    {
+      vtkErrorMacro("Cannot read '" << name << "': " << error << ".");
+      return 1;
+    }
+    bytes.clear();
+    bytes.shrink_to_fit();
+    vtkSmartPointer<vtkAlgorithm> reader;
+    if (ext == ".obj")
+    {
+      auto r = vtkSmartPointer<vtkOBJReader>::New();
+      r->SetFileName(name.c_str());
+      reader = r;
+    }
+    else if (ext == ".stl")
+    {
+      auto r = vtkSmartPointer<vtkSTLReader>::New();
+      r->SetFileName(name.c_str());
+      reader = r;
+    }
+    else if (ext == ".vtp")
+    {
+      auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+      r->SetFileName(name.c_str());
+      reader = r;
+    }
+    else
+    {
+      auto r = vtkSmartPointer<vtkPolyDataReader>::New();
+      r->SetFileName(name.c_str());
+      reader = r;
+    }
+    // VTK's readers report through the output window: their messages are collected here and the
+    // first one becomes this reader's single error, so that a bad file gives one line.
+    try
+    {
+      reader->Update();
+    }
+    catch (const std::exception& e)
+    {
+      vtkErrorMacro("Cannot read '" << name << "': " << e.what() << ".");
+      return 1;
+    }
+    vtkPolyData* read = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
+    if (read)
+    {
+      output->ShallowCopy(read);
+    }
   }
   if (output->GetNumberOfPoints() == 0)
   {
+    output->Initialize();
     vtkErrorMacro("Cannot read '" << name << "': the file holds no points (or is not a valid "
                                   << ext << " file).");
   }

@@ -3,13 +3,16 @@
  * @class   vtkTriangleMeshReader
  * @brief   reads a surface mesh from .ply, .obj, .stl, .vtp, .vtk or .off, chosen by file extension
  *
- * One reader for the formats scanned meshes come in. .ply files with a `tristrips` element (as Cyberware
- * and Stanford scans use, e.g. igea.ply), which vtkPLYReader does not read, are parsed here (ASCII and
- * binary, both endiannesses; strips separated by -1) and returned as triangle strips; other .ply files
- * go to vtkPLYReader. .off (ASCII) is parsed here; .obj, .stl, .vtp and legacy .vtk use VTK's readers.
+ * One reader for the formats scanned meshes come in. .ply (all of PLY 1.0, including the `tristrips`
+ * element of Cyberware and Stanford scans such as igea.ply) and ascii .off are parsed here by
+ * rv::ReadPLY and rv::ReadOFF (rvMeshFile.h): points, PLY normals (nx, ny, nz, as the "Normals"
+ * array), polygons and triangle strips. .obj, .stl, .vtp and legacy .vtk use VTK's readers; for
+ * legacy .vtk every count in the file is first checked against the file's size.
  *
- * Unreadable, unknown or malformed files give a vtkErrorMacro naming the file and the problem, and an
- * empty output.
+ * Only regular files are read (a FIFO or a device could be endless); the whole file is read into
+ * memory first. Unreadable, unknown or malformed files give one vtkErrorMacro naming the file and
+ * the reason, and an empty output; nothing the file declares is allocated before it is checked
+ * against the file's size.
  *
  * Pieces: asked for piece p > 0 of several (a distributed pipeline), the output is empty; piece 0 is
  * the whole mesh, for a downstream vtkRedistributeDataSetFilter to spread.

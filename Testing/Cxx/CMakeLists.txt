@@ -19,6 +19,7 @@ add_executable(RidgeValleyTests
   TestImplicitCurvature.cxx
   TestJet.cxx
   TestLineJoining.cxx
+  TestMeshReader.cxx
   TestPartitionedFit.cxx
   TestPartitionedTracing.cxx
   TestPointHierarchy.cxx
