@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTriangleMeshReader.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
+#include "vtkCommand.h"
+#include "vtkExecutive.h"
 #include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
@@ -117,6 +120,64 @@ void ToPolyData(const rv::MeshFileData& mesh, vtkPolyData* out)
   out->SetStrips(strips);
 }
 
+/// .vtp: the counts its XML declares (NumberOfPoints, NumberOfPolys, ..., a DataArray's
+/// NumberOfComponents times NumberOfTuples) must fit in the file, allowing for compression (up to
+/// 10^4 entries per byte with a compressor, more than any of VTK's compressors reach; 1 without).
+/// vtkXMLPolyDataReader aborts the process when an allocation of a declared count fails.
+bool CheckXMLCounts(const std::string& bytes, std::string& error)
+{
+  const std::size_t appended = bytes.find("<AppendedData");
+  const std::string xml = bytes.substr(0, appended == std::string::npos ? bytes.size() : appended);
+  const bool compressed = xml.find("compressor=") != std::string::npos;
+  const long double bound = static_cast<long double>(bytes.size()) * (compressed ? 1.0e4L : 1.0L);
+  std::size_t tag = 0;
+  while ((tag = xml.find('<', tag)) != std::string::npos)
+  {
+    const std::size_t close = std::min(xml.find('>', tag), xml.size());
+    const std::string element = xml.substr(tag, close - tag);
+    tag = close;
+    long double components = 1.0L, tuples = 0.0L;
+    std::size_t at = 0;
+    while ((at = element.find("NumberOf", at)) != std::string::npos)
+    {
+      const std::size_t eq = element.find("=\"", at);
+      if (eq == std::string::npos)
+        break;
+      const std::string name = element.substr(at, eq - at);
+      at = eq + 2;
+      const long double value = std::strtold(element.c_str() + at, nullptr);
+      const long double entries = name == "NumberOfPoints" ? 3.0L * value : value;
+      if (name == "NumberOfComponents")
+        components = value;
+      if (name == "NumberOfTuples")
+        tuples = value;
+      if (!(entries <= bound) || !(components * tuples <= bound))
+      {
+        error = "it declares " + name + "=\"" +
+          element.substr(at, std::min<std::size_t>(element.find('"', at) - at, 24)) +
+          "\", more than its " + std::to_string(bytes.size()) + " bytes can hold";
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+/// Observer of a VTK reader's ErrorEvent: keeps the first message's text ("ERROR: In file, line N\n
+/// vtkClass (0x...): text" -> "text").
+void CaptureFirstMessage(vtkObject*, unsigned long, void* client, void* call)
+{
+  auto* first = static_cast<std::string*>(client);
+  if (!first->empty() || !call)
+    return;
+  std::string text = static_cast<const char*>(call);
+  const std::size_t colon = text.find("): ");
+  if (colon != std::string::npos)
+    text = text.substr(colon + 3);
+  text = text.substr(0, text.find('\n'));
+  *first = text.empty() ? "the file could not be read" : text;
+}
+
 /// Legacy .vtk: every count on a POINTS, cell or attribute line must fit in the file (an entry
 /// takes at least one byte), so that vtkPolyDataReader never allocates for a count the file lies
 /// about.
@@ -226,7 +287,8 @@ int vtkTriangleMeshReader::RequestData(
   }
   else
   {
-    if (ext == ".vtk" && !CheckLegacyCounts(bytes, error))
+    if ((ext == ".vtk" && !CheckLegacyCounts(bytes, error)) ||
+      (ext == ".vtp" && !CheckXMLCounts(bytes, error)))
     {
       vtkErrorMacro("Cannot read '" << name << "': " << error << ".");
       return 1;
@@ -258,8 +320,14 @@ int vtkTriangleMeshReader::RequestData(
       r->SetFileName(name.c_str());
       reader = r;
     }
-    // VTK's readers report through the output window: their messages are collected here and the
-    // first one becomes this reader's single error, so that a bad file gives one line.
+    // The VTK reader's errors (and its executive's) are caught here, and the first becomes this
+    // reader's single error, so that a bad file gives one message.
+    std::string first;
+    vtkNew<vtkCallbackCommand> capture;
+    capture->SetClientData(&first);
+    capture->SetCallback(&CaptureFirstMessage);
+    reader->AddObserver(vtkCommand::ErrorEvent, capture);
+    reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, capture);
     try
     {
       reader->Update();
@@ -267,6 +335,11 @@ int vtkTriangleMeshReader::RequestData(
     catch (const std::exception& e)
     {
       vtkErrorMacro("Cannot read '" << name << "': " << e.what() << ".");
+      return 1;
+    }
+    if (!first.empty())
+    {
+      vtkErrorMacro("Cannot read '" << name << "': " << first);
       return 1;
     }
     vtkPolyData* read = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
