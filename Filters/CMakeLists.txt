@@ -29,6 +29,7 @@ set(core_sources
   Core/rvMeshNormals.cxx
   Core/rvPointHierarchy.cxx
   Core/rvPolynomial.cxx
+  Core/rvPrincipalExtents.cxx
   Core/rvProjection.cxx
   Core/rvRidgeTracing.cxx
   Core/rvSampledLevels.cxx
@@ -51,6 +52,7 @@ set(core_headers
   Core/rvMeshNormals.h
   Core/rvPointHierarchy.h
   Core/rvPolynomial.h
+  Core/rvPrincipalExtents.h
   Core/rvProjection.h
   Core/rvRadixSort.h
   Core/rvRidgeTracing.h

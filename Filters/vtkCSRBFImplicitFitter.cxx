@@ -3,6 +3,7 @@
 
 #include "rvCSRBFFit.h"
 #include "rvMeshNormals.h"
+#include "rvPrincipalExtents.h"
 #include "vtkCSRBFImplicitFunction.h"
 #include "vtkRidgeValleyArrayNames.h"
 #include "vtkRidgeValleyExecution.h"
@@ -21,6 +22,7 @@
 #include "vtkPolyData.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -53,6 +55,10 @@ int vtkCSRBFImplicitFitter::GetNumberOfLevels()
 
 namespace
 {
+/// Points whose second principal spread is at most this fraction of the first lie on a line (the
+/// relative rounding of float coordinates is 6e-8).
+constexpr double CollinearityTolerance = 1e-6;
+
 void AddLevelArray(vtkFieldData* fd, const char* name, const std::vector<rv::CSRBFLevelReport>& levels,
   double (*get)(const rv::CSRBFLevelReport&))
 {
@@ -377,6 +383,38 @@ int vtkCSRBFImplicitFitter::RequestData(
                              "needed to fit a surface.");
     }
     return 1;
+  }
+  // A set that lies on a line (or in a point) spans no surface, whatever normals rounding gave its
+  // slivers: an error, not lines.
+  {
+    double origin[3] = { fitPoints[0], fitPoints[1], fitPoints[2] };
+    rv::PointMoments moments = rv::ComputePointMoments(fitPoints.data(), n, origin);
+    if (controller)
+    {
+      for (double& o : origin)
+        o = vtkRidgeValleyDistributed::AllSum(controller, rank == 0 ? o : 0.0);
+      moments = rv::ComputePointMoments(fitPoints.data(), n, origin);
+      for (double& m : moments)
+        m = vtkRidgeValleyDistributed::AllSum(controller, m);
+    }
+    const std::array<double, 3> extents = rv::PrincipalExtents(moments);
+    if (!(extents[1] > CollinearityTolerance * extents[0]))
+    {
+      if (reporter)
+      {
+        if (extents[0] == 0.0)
+        {
+          vtkErrorMacro("All " << numInput << " points coincide: there is no surface to fit.");
+        }
+        else
+        {
+          vtkErrorMacro("The points lie on a line (spread along their principal axes "
+            << extents[0] << ", " << extents[1] << ", " << extents[2]
+            << "): there is no surface to fit.");
+        }
+      }
+      return 1;
+    }
   }
   if (reporter && (nonFinite > 0 || noNormal > 0))
   {

@@ -42,7 +42,7 @@
  * GetImplicitFunction() returns the fitted function, rebuilt from this output after every update.
  *
  * Errors (empty output): no points; no normals and no triangles to estimate them; fewer than 4 usable
- * points; all points coincident. Points with non-finite coordinates or without a usable normal are left
+ * points; all points coincident or on a line (second principal spread <= 1e-6 of the first). Points with non-finite coordinates or without a usable normal are left
  * out of the fit with one summary warning; a level whose solver does not converge gives one warning.
  *
  * Distributed runs (SetController with several processes, each input one piece of a partitioned mesh,

@@ -55,6 +55,11 @@ int vtkRidgeStrengthFilter::RequestData(
     vtkErrorMacro("No input.");
     return 1;
   }
+  if (!std::isfinite(this->Threshold))
+  {
+    vtkErrorMacro("Threshold is not a number (" << this->Threshold << "): no lines.");
+    return 1;
+  }
   // Distributed (lines from vtkRidgeValleyExtractor: each connected line whole on one rank): the
   // strengths are local, LineId is numbered across ranks and the thickness uses global means.
   vtkMultiProcessController* controller = vtkRidgeValleyDistributed::Active(this->Controller);

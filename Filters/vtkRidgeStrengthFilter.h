@@ -24,6 +24,9 @@
  * the fit is tight, and would draw tubes wider than the part). At a triple junction the curvature is the mean of the three
  * crossings' (the extractor's), and each incident segment gets its own thickness from it.
  *
+ * Errors (empty output): a Threshold that is not a number (NaN: the clamp of SetThreshold passes it);
+ * lines without the point array Curvature.
+ *
  * @sa vtkRidgeValleyExtractor vtkRidgeValleyLines
  */
 #ifndef vtkRidgeStrengthFilter_h

@@ -379,7 +379,35 @@ TEST_F(CSRBFFitterTest, BadInputGivesAClearErrorAndAnEmptyOutput)
   }
   coincident->SetPoints(same);
   coincident->GetPointData()->AddArray(nrm);
-  run(coincident, "do not span");
+  run(coincident, "All 10 points coincide: there is no surface to fit.");
+
+  // Points on a line (in float, so not exactly), in a strip of sliver triangles.
+  vtkNew<vtkPolyData> collinear;
+  vtkNew<vtkPoints> linePts;
+  linePts->SetDataTypeToFloat();
+  vtkNew<vtkCellArray> slivers;
+  for (int i = 0; i < 200; ++i)
+  {
+    const double t = std::fmod(0.618034 * i, 1.0);
+    linePts->InsertNextPoint(t, 2 * t + 0.1, 3 * t - 0.2);
+    if (i >= 2)
+    {
+      const vtkIdType tri[3] = { i - 2, i - 1, i };
+      slivers->InsertNextCell(3, tri);
+    }
+  }
+  collinear->SetPoints(linePts);
+  collinear->SetPolys(slivers);
+  {
+    vtkNew<vtkCSRBFImplicitFitter> fitter;
+    fitter->SetInputData(collinear);
+    rvtest::ScopedExpectMessages expect;
+    fitter->Update();
+    EXPECT_EQ(expect.NumberOfErrors(), 1) << expect.All();
+    EXPECT_TRUE(expect.HasError("The points lie on a line")) << expect.All();
+    EXPECT_TRUE(expect.HasError("): there is no surface to fit.")) << expect.All();
+    EXPECT_EQ(fitter->GetOutput()->GetNumberOfPoints(), 0);
+  }
 
   // Every point NaN.
   vtkNew<vtkPolyData> allNaN;
