@@ -1,6 +1,6 @@
 # Applications: thin mains over the VTK classes.
 
-add_executable(ridgevalley ridgevalley.cxx rvRender.cxx)
+add_executable(ridgevalley ridgevalley.cxx rvOutputFile.cxx rvRender.cxx)
 target_link_libraries(ridgevalley PRIVATE
   RidgeValley::Filters
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeometry VTK::IOImage VTK::IOPLY VTK::IOXML
@@ -16,7 +16,7 @@ target_link_libraries(ridgevalley-benchmark PRIVATE
 
 # The accuracy program (a program, not a test): the defaults on a matrix of analytic surfaces,
 # triangulations, resolutions and noise levels; writes Documentation/accuracy.md's tables.
-add_executable(ridgevalley-accuracy ridgevalley-accuracy.cxx rvRender.cxx)
+add_executable(ridgevalley-accuracy ridgevalley-accuracy.cxx rvOutputFile.cxx rvRender.cxx)
 target_link_libraries(ridgevalley-accuracy PRIVATE
   RidgeValley::Filters VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore
   VTK::FiltersGeneral VTK::FiltersGeometry VTK::IOImage VTK::IOXML VTK::RenderingCore VTK::vtksys

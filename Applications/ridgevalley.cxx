@@ -1,6 +1,7 @@
 // ridgevalley: ridge and valley lines of a triangle mesh from the command line.
 //
 // A thin main over vtkTriangleMeshReader -> vtkRidgeValleyLines -> vtkXMLPolyDataWriter (+ rendering).
+#include "rvOutputFile.h"
 #include "rvRender.h"
 
 #include "vtkCSRBFImplicitFitter.h"
@@ -19,6 +20,7 @@
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
+#include "vtkLogger.h"
 #include "vtkObjectFactory.h"
 #include "vtkOutputWindow.h"
 #include "vtkPLYWriter.h"
@@ -27,13 +29,16 @@
 #include "vtkXMLPolyDataWriter.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <initializer_list>
 #include <iostream>
 #include <string>
 #include <thread>
 #include <utility>
+#include <vector>
 #include <unistd.h>
 
 namespace
@@ -85,28 +90,32 @@ public:
   void DisplayErrorText(const char* text) override
   {
     ++this->Errors;
-    std::cerr << "ridgevalley: error: " << LastLine(text) << "\n";
+    // An executive's "Algorithm ... returned failure for request: vtkInformation ..." follows the
+    // algorithm's own error, which has been printed: not a second line.
+    if (text && std::strstr(text, "returned failure for request"))
+      return;
+    std::cerr << "ridgevalley: error: " << Message(text) << "\n";
   }
   void DisplayWarningText(const char* text) override
   {
-    std::cerr << "ridgevalley: warning: " << LastLine(text) << "\n";
+    std::cerr << "ridgevalley: warning: " << Message(text) << "\n";
   }
   void DisplayGenericWarningText(const char* text) override { this->DisplayWarningText(text); }
   void DisplayText(const char* text) override { std::cerr << text; }
 
 private:
-  /// VTK messages read "ERROR: In file, line N\nvtkClass (0x...): message": keep the message.
-  static std::string LastLine(const char* text)
+  /// VTK messages read "ERROR: In file, line N\nvtkClass (0x...): message\n": keep the message's
+  /// first line.
+  static std::string Message(const char* text)
   {
     std::string s(text ? text : "");
-    while (!s.empty() && (s.back() == '\n' || s.back() == ' '))
-    {
+    const std::size_t colon = s.find("): ");
+    if (colon != std::string::npos)
+      s = s.substr(colon + 3);
+    s = s.substr(0, s.find('\n'));
+    while (!s.empty() && s.back() == ' ')
       s.pop_back();
-    }
-    const std::size_t nl = s.rfind('\n');
-    std::string line = nl == std::string::npos ? s : s.substr(nl + 1);
-    const std::size_t colon = line.find("): ");
-    return colon == std::string::npos ? line : line.substr(colon + 3);
+    return s;
   }
 };
 vtkStandardNewMacro(CommandLineOutputWindow);
@@ -142,9 +151,9 @@ bool Parse(int argc, char** argv, Options& o, std::string& error)
     {
       char* end = nullptr;
       out = v ? std::strtod(v, &end) : 0.0;
-      if (!v || end == v || *end)
+      if (!v || end == v || *end || !std::isfinite(out))
       {
-        error = a + ": not a number: " + (v ? v : "");
+        error = a + ": not a finite number: " + (v ? v : "");
         return false;
       }
       return true;
@@ -302,17 +311,56 @@ struct Progress
   }
 };
 
-bool WritePolyData(vtkPolyData* data, const std::string& file)
+/// Writes a .vtp whole or not at all; false with "cannot write FILE: REASON".
+bool WritePolyData(vtkPolyData* data, const std::string& file, std::string& error)
 {
-  vtkNew<vtkXMLPolyDataWriter> writer;
-  writer->SetInputData(data);
-  writer->SetFileName(file.c_str());
-  // Raw appended data (no base64, as ParaView writes .vtp) compressed with LZ4: at 2e6 vertices the
-  // 24 MB of lines took ~1 s to write with base64 and zlib, one thread.
-  writer->SetDataModeToAppended();
-  writer->EncodeAppendedDataOff();
-  writer->SetCompressorTypeToLZ4();
-  return writer->Write() == 1;
+  return rvapp::WriteAtomically(file,
+    [&](const std::string& temporary, std::string& reason)
+    {
+      vtkNew<vtkXMLPolyDataWriter> writer;
+      writer->SetInputData(data);
+      writer->SetFileName(temporary.c_str());
+      // Raw appended data (no base64, as ParaView writes .vtp) compressed with LZ4.
+      writer->SetDataModeToAppended();
+      writer->EncodeAppendedDataOff();
+      writer->SetCompressorTypeToLZ4();
+      return rvapp::RunWriter(writer, [&] { return writer->Write(); }, reason);
+    },
+    error);
+}
+
+/// The outputs of a run: none may be the input or another output, each must be writable. Exit
+/// status 1 (usage) or 3 (cannot write), 0 if all is well.
+int CheckOutputs(const Options& o)
+{
+  std::vector<std::pair<const char*, std::string>> outputs = { { "-o", o.Output }, { "--png", o.Png },
+    { "--fit", o.Fit }, { "--curvature", o.Curvature }, { "--write-demo-mesh", o.DemoMesh } };
+  for (std::size_t i = 0; i < outputs.size(); ++i)
+  {
+    const std::string& out = outputs[i].second;
+    if (out.empty())
+      continue;
+    if (!o.Input.empty() && (out == o.Input || rvapp::SameFile(out, o.Input)))
+    {
+      std::cerr << "ridgevalley: " << outputs[i].first << " " << out
+                << " is the input file: refusing to overwrite it\n";
+      return 1;
+    }
+    for (std::size_t j = 0; j < i; ++j)
+      if (out == outputs[j].second || rvapp::SameFile(out, outputs[j].second))
+      {
+        std::cerr << "ridgevalley: " << outputs[j].first << " and " << outputs[i].first
+                  << " name the same file " << out << "\n";
+        return 1;
+      }
+    const std::string reason = rvapp::CheckWritable(out);
+    if (!reason.empty())
+    {
+      std::cerr << "ridgevalley: error: cannot write " << out << ": " << reason << "\n";
+      return 3;
+    }
+  }
+  return 0;
 }
 
 int CountLines(vtkPolyData* lines, int type, double& length)
@@ -362,8 +410,12 @@ int main(int argc, char** argv)
     std::cerr << "ridgevalley: " << error << "\n(see ridgevalley --help)\n";
     return 1;
   }
+  if (const int status = CheckOutputs(o))
+    return status;
   vtkNew<CommandLineOutputWindow> messages;
   vtkOutputWindow::SetInstance(messages);
+  // Messages are printed once, by the output window above, not also by VTK's logger.
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
   vtkSMPTools::SetBackend("STDThread");
   vtkSMPTools::Initialize(o.Threads > 0 ? o.Threads : static_cast<int>(std::thread::hardware_concurrency()));
 
@@ -376,22 +428,22 @@ int main(int argc, char** argv)
     source->SetSampleDimensions(60, 60, 60);
     source->SetModelBounds(-1.15, 1.15, -1.15, 1.15, -1.15, 1.15);
     source->Update();
-    bool ok = false;
-    if (o.DemoMesh.size() > 4 && o.DemoMesh.compare(o.DemoMesh.size() - 4, 4, ".ply") == 0)
-    {
-      vtkNew<vtkPLYWriter> writer;
-      writer->SetInputConnection(source->GetOutputPort());
-      writer->SetFileName(o.DemoMesh.c_str());
-      writer->SetFileTypeToBinary();
-      ok = writer->Write() == 1;
-    }
-    else
-    {
-      ok = WritePolyData(source->GetOutput(), o.DemoMesh);
-    }
+    const bool ply =
+      o.DemoMesh.size() > 4 && o.DemoMesh.compare(o.DemoMesh.size() - 4, 4, ".ply") == 0;
+    const bool ok = ply ? rvapp::WriteAtomically(o.DemoMesh,
+                            [&](const std::string& temporary, std::string& reason)
+                            {
+                              vtkNew<vtkPLYWriter> writer;
+                              writer->SetInputConnection(source->GetOutputPort());
+                              writer->SetFileName(temporary.c_str());
+                              writer->SetFileTypeToBinary();
+                              return rvapp::RunWriter(writer, [&] { return writer->Write(); }, reason);
+                            },
+                            error)
+                        : WritePolyData(source->GetOutput(), o.DemoMesh, error);
     if (!ok)
     {
-      std::cerr << "ridgevalley: error: cannot write " << o.DemoMesh << "\n";
+      std::cerr << "ridgevalley: error: " << error << "\n";
       return 3;
     }
     std::cout << "demo mesh (" << source->GetOutput()->GetNumberOfPoints() << " vertices) written to "
@@ -462,20 +514,15 @@ int main(int argc, char** argv)
   const double totalSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   vtkPolyData* result = lines->GetOutput();
 
-  if (!o.Output.empty() && !WritePolyData(result, o.Output))
+  const std::pair<const std::string*, vtkPolyData*> files[] = { { &o.Output, result },
+    { &o.Fit, lines->GetFitter()->GetOutput() }, { &o.Curvature, lines->GetCurvature()->GetOutput() } };
+  for (const auto& file : files)
   {
-    std::cerr << "ridgevalley: error: cannot write " << o.Output << "\n";
-    return 3;
-  }
-  if (!o.Fit.empty() && !WritePolyData(lines->GetFitter()->GetOutput(), o.Fit))
-  {
-    std::cerr << "ridgevalley: error: cannot write " << o.Fit << "\n";
-    return 3;
-  }
-  if (!o.Curvature.empty() && !WritePolyData(lines->GetCurvature()->GetOutput(), o.Curvature))
-  {
-    std::cerr << "ridgevalley: error: cannot write " << o.Curvature << "\n";
-    return 3;
+    if (!file.first->empty() && !WritePolyData(file.second, *file.first, error))
+    {
+      std::cerr << "ridgevalley: error: " << error << "\n";
+      return 3;
+    }
   }
   if (!o.Quiet)
   {
@@ -532,7 +579,11 @@ int main(int argc, char** argv)
   }
   if (!o.Png.empty())
   {
-    if (!rvapp::RenderLines(mesh, result, o.Png, 1000, o.Azimuth, o.Elevation, error))
+    const bool ok = rvapp::WriteAtomically(o.Png,
+      [&](const std::string& temporary, std::string& reason)
+      { return rvapp::RenderLines(mesh, result, temporary, 1000, o.Azimuth, o.Elevation, reason); },
+      error);
+    if (!ok)
     {
       std::cerr << "ridgevalley: error: " << error << "\n";
       return 3;

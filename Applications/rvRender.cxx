@@ -6,6 +6,7 @@
 #include "vtkCamera.h"
 #include "vtkCellData.h"
 #include "vtkPNGWriter.h"
+#include "rvOutputFile.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
@@ -100,7 +101,7 @@ bool RenderLines(vtkPolyData* mesh, vtkPolyData* lines, const std::string& png, 
   vtkNew<vtkPNGWriter> writer;
   writer->SetInputConnection(grab->GetOutputPort());
   writer->SetFileName(png.c_str());
-  writer->Write();
-  return true;
+  return RunWriter(
+    writer, [&] { writer->Write(); return 1; }, error);
 }
 } // namespace rvapp

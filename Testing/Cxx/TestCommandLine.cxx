@@ -116,10 +116,124 @@ TEST_F(CommandLineTest, BadInvocationsAndInputsFailClearly)
     std::ofstream tet(Out + "/tet.off");
     tet << "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
   }
-  const int status = RunTool(Out + "/tet.off -o " + Out + "/tet-lines.vtp");
-  EXPECT_TRUE(status == 0 || status == 2) << Log();
+  // Four vertices fit one level; the lines are empty (one vertex's projection does not converge,
+  // reported in one warning).
+  EXPECT_EQ(RunTool(Out + "/tet.off -o " + Out + "/tet-lines.vtp"), 0) << Log();
+  EXPECT_NE(Log().find("0 ridge lines (length 0), 0 valley lines (length 0)"), std::string::npos)
+    << Log();
   EXPECT_EQ(RunTool("--help"), 0);
   EXPECT_NE(Log().find("Usage"), std::string::npos);
+}
+
+namespace
+{
+std::string ReadFile(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+bool Exists(const std::string& path)
+{
+  return std::ifstream(path).good();
+}
+
+/// The names in `dir` that start with `prefix`.
+int CountFiles(const std::string& dir, const std::string& prefix)
+{
+  const std::string list = Out + "/ls.txt";
+  std::system(("ls -a " + dir + " > " + list).c_str());
+  std::ifstream in(list);
+  int n = 0;
+  for (std::string line; std::getline(in, line);)
+    n += line.compare(0, prefix.size(), prefix) == 0 ? 1 : 0;
+  return n;
+}
+
+/// The log holds exactly `expected` (one line) and nothing else.
+void ExpectOnlyLine(const std::string& expected)
+{
+  EXPECT_EQ(Log(), expected + "\n");
+}
+} // namespace
+
+TEST_F(CommandLineTest, WritesAreWholeOrNotAtAll)
+{
+  const std::string dir = Out + "/writes";
+  std::system(("rm -rf " + dir + " && mkdir -p " + dir + "/folder.vtp").c_str());
+  const std::string mesh = dir + "/fig5.ply";
+  ASSERT_EQ(RunTool("--write-demo-mesh " + mesh), 0) << Log();
+  const std::string meshBytes = ReadFile(mesh);
+
+  // Checked before any work: exit 3, one line naming the path and the reason.
+  EXPECT_EQ(RunTool(mesh + " -o " + dir + "/missing/lines.vtp"), 3);
+  ExpectOnlyLine("ridgevalley: error: cannot write " + dir + "/missing/lines.vtp: no such directory '" +
+    dir + "/missing'");
+  EXPECT_EQ(RunTool(mesh + " -o " + dir + "/folder.vtp"), 3);
+  ExpectOnlyLine("ridgevalley: error: cannot write " + dir + "/folder.vtp: it is a directory");
+  EXPECT_EQ(RunTool(mesh + " -o " + dir + "/lines.vtp --png " + dir + "/missing/picture.png"), 3);
+  ExpectOnlyLine("ridgevalley: error: cannot write " + dir + "/missing/picture.png: no such directory '" +
+    dir + "/missing'");
+  EXPECT_FALSE(Exists(dir + "/lines.vtp"));
+
+  // An output that is the input (by another name too) or another output: usage error, input kept.
+  EXPECT_EQ(RunTool(mesh + " -o " + mesh), 1);
+  ExpectOnlyLine("ridgevalley: -o " + mesh + " is the input file: refusing to overwrite it");
+  EXPECT_EQ(RunTool(mesh + " -o " + dir + "/../writes/fig5.ply"), 1);
+  EXPECT_EQ(RunTool(mesh + " -o " + dir + "/a.vtp --fit " + dir + "/a.vtp"), 1);
+  ExpectOnlyLine("ridgevalley: -o and --fit name the same file " + dir + "/a.vtp");
+  EXPECT_EQ(ReadFile(mesh), meshBytes);
+
+  // A write that fails half-way (a file-size limit of 8 KiB; the lines take more): exit 3, the
+  // earlier file at the target untouched, no temporary left behind.
+  const std::string target = dir + "/limited.vtp";
+  std::ofstream(target) << "earlier";
+  const std::string limited = "bash -c 'ulimit -f 8; exec " + Tool + " " + mesh + " -q -o " + target +
+    "' > " + LogFile() + " 2>&1";
+  const int status = std::system(limited.c_str());
+  EXPECT_TRUE(WIFEXITED(status)) << Log();
+  EXPECT_EQ(WEXITSTATUS(status), 3) << Log();
+  ExpectOnlyLine(
+    "ridgevalley: error: cannot write " + target + ": the file-size limit was reached");
+  EXPECT_EQ(ReadFile(target), "earlier");
+  EXPECT_EQ(CountFiles(dir, ".limited.vtp"), 0);
+
+  // The same run without the limit replaces the file, leaving no temporary either.
+  EXPECT_EQ(RunTool(mesh + " -q -o " + target), 0) << Log();
+  EXPECT_GT(ReadFile(target).size(), 8192u);
+  EXPECT_EQ(CountFiles(dir, ".limited.vtp"), 0);
+}
+
+TEST_F(CommandLineTest, DegenerateInputAndValuesAreRefused)
+{
+  EXPECT_EQ(RunTool("--demo --threshold nan"), 1);
+  EXPECT_EQ(Log(), "ridgevalley: --threshold: not a finite number: nan\n(see ridgevalley --help)\n");
+  EXPECT_EQ(RunTool("--demo --threshold inf"), 1);
+
+  // All points on a line (x = t, y = 2t + 0.1, z = 3t - 0.2), joined by slivers.
+  const std::string line = Out + "/collinear.off";
+  {
+    std::ofstream off(line);
+    off << "OFF\n50 48 0\n";
+    for (int i = 0; i < 50; ++i)
+    {
+      const double t = 0.02 * ((i * 37) % 50);
+      off << t << " " << 2 * t + 0.1 << " " << 3 * t - 0.2 << "\n";
+    }
+    for (int i = 0; i + 2 < 50; ++i)
+      off << "3 " << i << " " << i + 1 << " " << i + 2 << "\n";
+  }
+  EXPECT_EQ(RunTool(line + " -o " + Out + "/collinear.vtp"), 2);
+  EXPECT_NE(Log().find("ridgevalley: error: The points lie on a line"), std::string::npos) << Log();
+  EXPECT_FALSE(Exists(Out + "/collinear.vtp"));
+
+  // A file VTK's XML reader rejects: one line with its reason, not its executive's dump.
+  const std::string vtp = Out + "/no-points.vtp";
+  std::ofstream(vtp) << "<VTKFile type=\"PolyData\"><PolyData><Piece NumberOfPoints=\"4\">"
+                        "</Piece></PolyData></VTKFile>";
+  EXPECT_EQ(RunTool(vtp + " -o " + Out + "/x.vtp"), 2);
+  ExpectOnlyLine("ridgevalley: error: Cannot read '" + vtp +
+    "': A piece is missing its Points element or element does not have exactly 1 array.");
 }
 
 TEST_F(CommandLineTest, ReadsTriangleStripsOfIgea)

@@ -1,0 +1,163 @@
+#include "rvOutputFile.h"
+
+#include "vtkAlgorithm.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkErrorCode.h"
+#include "vtkNew.h"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+
+namespace rvapp
+{
+namespace
+{
+/// The temporary file being written, for the signal handler (async-signal-safe: a fixed buffer).
+char PendingTemporary[4096] = { 0 };
+
+extern "C" void RemovePendingAndExit(int sig)
+{
+  if (PendingTemporary[0])
+    ::unlink(PendingTemporary);
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+
+void InstallHandlers()
+{
+  static bool installed = false;
+  if (installed)
+    return;
+  installed = true;
+  for (int sig : { SIGINT, SIGTERM, SIGHUP })
+    std::signal(sig, RemovePendingAndExit);
+  std::signal(SIGXFSZ, SIG_IGN);
+}
+
+std::string Directory(const std::string& path)
+{
+  const std::size_t slash = path.rfind('/');
+  if (slash == std::string::npos)
+    return ".";
+  return slash == 0 ? "/" : path.substr(0, slash);
+}
+} // namespace
+
+std::string CheckWritable(const std::string& path)
+{
+  struct stat st;
+  if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+    return "it is a directory";
+  const std::string dir = Directory(path);
+  if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
+    return "no such directory '" + dir + "'";
+  if (::access(dir.c_str(), W_OK) != 0)
+    return "the directory '" + dir + "' is not writable";
+  return std::string();
+}
+
+bool SameFile(const std::string& a, const std::string& b)
+{
+  struct stat sa, sb;
+  return ::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0 && sa.st_dev == sb.st_dev &&
+    sa.st_ino == sb.st_ino;
+}
+
+bool WriteAtomically(const std::string& path,
+  const std::function<bool(const std::string& temporary, std::string& reason)>& write,
+  std::string& error)
+{
+  InstallHandlers();
+  std::string reason = CheckWritable(path);
+  if (!reason.empty())
+  {
+    error = "cannot write " + path + ": " + reason;
+    return false;
+  }
+  const std::string dir = Directory(path);
+  const std::size_t slash = path.rfind('/');
+  // The temporary keeps the target's extension (vtkPLYWriter appends ".ply" to a name without it).
+  const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
+  const std::size_t dot = base.rfind('.');
+  const std::string extension = dot == std::string::npos || dot == 0 ? "" : base.substr(dot);
+  std::string pattern = dir + "/." + base + ".partial-XXXXXX" + extension;
+  if (pattern.size() >= sizeof(PendingTemporary))
+  {
+    error = "cannot write " + path + ": the path is too long";
+    return false;
+  }
+  std::strcpy(PendingTemporary, pattern.c_str());
+  const int fd = ::mkstemps(PendingTemporary, static_cast<int>(extension.size()));
+  if (fd < 0)
+  {
+    PendingTemporary[0] = 0;
+    error = "cannot write " + path + ": " + std::strerror(errno);
+    return false;
+  }
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  ::fchmod(fd, 0666 & ~mask);
+  ::close(fd);
+  const std::string temporary = PendingTemporary;
+  bool ok = write(temporary, reason);
+  if (ok && std::rename(temporary.c_str(), path.c_str()) != 0)
+  {
+    reason = std::strerror(errno);
+    ok = false;
+  }
+  if (!ok)
+  {
+    ::unlink(temporary.c_str());
+    error = "cannot write " + path + ": " + (reason.empty() ? "the writer failed" : reason);
+  }
+  PendingTemporary[0] = 0;
+  return ok;
+}
+
+bool RunWriter(vtkAlgorithm* writer, const std::function<int()>& write, std::string& reason)
+{
+  std::string first;
+  vtkNew<vtkCallbackCommand> capture;
+  capture->SetClientData(&first);
+  capture->SetCallback(
+    [](vtkObject*, unsigned long, void* client, void* call)
+    {
+      auto* message = static_cast<std::string*>(client);
+      if (!message->empty() || !call)
+        return;
+      // "ERROR: In file, line N\nvtkClass (0x...): text\n": keep the text's first line.
+      std::string text = static_cast<const char*>(call);
+      const std::size_t colon = text.find("): ");
+      if (colon != std::string::npos)
+        text = text.substr(colon + 3);
+      *message = text.substr(0, text.find('\n'));
+    });
+  const unsigned long errorTag = writer->AddObserver(vtkCommand::ErrorEvent, capture);
+  const unsigned long warningTag = writer->AddObserver(vtkCommand::WarningEvent, capture);
+  errno = 0;
+  const int status = write();
+  const int writeErrno = errno;
+  const int code = static_cast<int>(writer->GetErrorCode());
+  writer->RemoveObserver(errorTag);
+  writer->RemoveObserver(warningTag);
+  if (status == 1 && code == vtkErrorCode::NoError && first.empty())
+    return true;
+  if (writeErrno == EFBIG)
+    reason = "the file-size limit was reached";
+  else if (writeErrno == ENOSPC || code == vtkErrorCode::OutOfDiskSpaceError)
+    reason = "no space left on the device";
+  else if (code != vtkErrorCode::NoError)
+    reason = vtkErrorCode::GetStringFromErrorCode(code);
+  else if (!first.empty())
+    reason = first;
+  else
+    reason = "the writer failed";
+  return false;
+}
+} // namespace rvapp
