@@ -66,6 +66,43 @@ bool ReadAllTriangles(ArrayT* offsets, ArrayT* connectivity, vtkIdType cells,
 
 namespace
 {
+/// Offsets that start at 0, never decrease and end at the connectivity's size (a cell array as a
+/// reader can deliver it from a corrupted file may break any of these, and its cells then overlap
+/// or reach outside the connectivity).
+template <typename ArrayT>
+bool WellFormed(ArrayT* offsets, ArrayT* connectivity)
+{
+  const vtkIdType n = offsets->GetNumberOfValues();
+  if (n == 0)
+  {
+    return connectivity->GetNumberOfValues() == 0;
+  }
+  const auto* off = offsets->GetPointer(0);
+  if (off[0] != 0 || off[n - 1] != connectivity->GetNumberOfValues())
+  {
+    return false;
+  }
+  for (vtkIdType c = 1; c < n; ++c)
+  {
+    if (off[c] < off[c - 1])
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+bool WellFormed(vtkCellArray* cells)
+{
+  if (!cells)
+  {
+    return true;
+  }
+  return cells->IsStorage64Bit()
+    ? WellFormed(cells->GetOffsetsArray64(), cells->GetConnectivityArray64())
+    : WellFormed(cells->GetOffsetsArray32(), cells->GetConnectivityArray32());
+}
+
 /// Removes every triangle whose vertex set equals an earlier one's; returns how many.
 std::size_t DropDuplicateTriangles(std::vector<std::int64_t>& tris)
 {
@@ -110,6 +147,16 @@ std::vector<std::int64_t> ExtractTriangles(vtkPolyData* mesh, TriangleStatistics
 {
   TriangleStatistics local;
   std::vector<std::int64_t> tris;
+  if (!WellFormed(mesh->GetPolys()) || !WellFormed(mesh->GetStrips()))
+  {
+    local.Malformed = true;
+    local.OutOfRange = 1;
+    if (stats)
+    {
+      *stats = local;
+    }
+    return tris;
+  }
   auto add = [&](vtkIdType a, vtkIdType b, vtkIdType c)
   {
     if (a == b || b == c || a == c)
@@ -201,6 +248,11 @@ std::vector<std::int64_t> ExtractTriangles(vtkPolyData* mesh, TriangleStatistics
 
 std::string DescribeOutOfRange(const TriangleStatistics& stats, vtkIdType numberOfPoints)
 {
+  if (stats.Malformed)
+  {
+    return "Input has a malformed polygon or strip array (offsets not increasing from 0 to the "
+           "connectivity's size): not a usable mesh.";
+  }
   return "Input has " + std::to_string(stats.OutOfRange) + " cells with point ids outside 0.." +
     std::to_string(numberOfPoints - 1) + " (e.g. " + std::to_string(stats.BadId) +
     "): not a usable mesh.";

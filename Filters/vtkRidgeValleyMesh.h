@@ -29,6 +29,7 @@ struct TriangleStatistics
   vtkIdType Duplicates = 0;     ///< dropped: the same three vertices as an earlier triangle
   vtkIdType OutOfRange = 0;     ///< triangles with a point id < 0 or >= the number of points
   std::int64_t BadId = 0;       ///< the first such id (with OutOfRange > 0)
+  bool Malformed = false;       ///< the polygon or strip offsets are not a valid cell array (OutOfRange = 1)
   vtkIdType IgnoredCells = 0;   ///< vertices and lines (no surface)
 };
 
@@ -38,13 +39,14 @@ struct TriangleStatistics
  * that all triangles keep the strip's orientation. Triangles with a repeated vertex id are dropped, and
  * so are triangles on the same three vertices as an earlier one (in either orientation): a repeated
  * triangle would make its edges non-manifold, and the lines of a mesh are those of its distinct
- * triangles. A point id outside [0, number of points) makes the mesh unusable: the result is then
- * empty and stats (if given) says why (OutOfRange, BadId).
+ * triangles. A point id outside [0, number of points), or offsets that are not a valid cell array
+ * (not starting at 0, decreasing, not ending at the connectivity's size), make the mesh unusable: the
+ * result is then empty and stats (if given) says why (OutOfRange, BadId, Malformed).
  */
 std::vector<std::int64_t> ExtractTriangles(vtkPolyData* mesh, TriangleStatistics* stats = nullptr);
 
 /// The error text for a mesh whose cells ExtractTriangles found unusable (stats.OutOfRange > 0),
-/// naming the count, the valid range and the first bad id.
+/// naming the count, the valid range and the first bad id (or the malformed cell array).
 std::string DescribeOutOfRange(const TriangleStatistics& stats, vtkIdType numberOfPoints);
 
 /**
