@@ -9,6 +9,8 @@
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkLogger.h"
+#include "vtkOutputWindow.h"
 #include "vtkOBJReader.h"
 #include "vtkObjectFactory.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
@@ -16,6 +18,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataReader.h"
+#include "vtkPolyDataWriter.h"
 #include "vtkSTLReader.h"
 #include "vtkXMLPolyDataReader.h"
 #include "vtksys/SystemTools.hxx"
@@ -23,6 +26,8 @@
 #include "rvMeshFile.h"
 
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
@@ -163,6 +168,115 @@ bool CheckXMLCounts(const std::string& bytes, std::string& error)
   return true;
 }
 
+/// The value of attribute `name` in an XML start tag, or empty.
+std::string Attribute(const std::string& element, const std::string& name)
+{
+  std::size_t at = 0;
+  const std::string key = name + "=\"";
+  while ((at = element.find(key, at)) != std::string::npos)
+  {
+    if (at == 0 || std::isspace(static_cast<unsigned char>(element[at - 1])))
+    {
+      const std::size_t start = at + key.size();
+      const std::size_t end = element.find('"', start);
+      return end == std::string::npos ? std::string() : element.substr(start, end - start);
+    }
+    at += key.size();
+  }
+  return std::string();
+}
+
+/// .vtp with raw appended data: every appended array's header (its byte count, or with a
+/// compressor its block count, block sizes and compressed sizes) must be consistent and lie,
+/// with the bytes it announces, inside the file. vtkXMLDataParser reads past its buffers otherwise
+/// (SIGSEGV in ReadBlock on a corrupted block header).
+bool CheckXMLAppended(const std::string& bytes, std::string& error)
+{
+  const std::size_t appended = bytes.find("<AppendedData");
+  if (appended == std::string::npos)
+    return true;
+  const std::size_t tagEnd = bytes.find('>', appended);
+  if (tagEnd == std::string::npos)
+  {
+    error = "its AppendedData element is not closed";
+    return false;
+  }
+  if (Attribute(bytes.substr(appended, tagEnd - appended), "encoding") != "raw")
+    return true; // base64: decoded and checked by the XML parser
+  const std::size_t underscore = bytes.find('_', tagEnd);
+  if (underscore == std::string::npos)
+  {
+    error = "its appended data has no '_' marker";
+    return false;
+  }
+  const std::size_t data = underscore + 1;
+  const std::size_t fileStart = bytes.find("<VTKFile");
+  const std::string file =
+    fileStart == std::string::npos ? std::string() : bytes.substr(fileStart, bytes.find('>', fileStart) - fileStart);
+  const std::size_t word = Attribute(file, "header_type") == "UInt64" ? 8 : 4;
+  const bool compressed = !Attribute(file, "compressor").empty();
+  const bool swap = Attribute(file, "byte_order") == "BigEndian";
+  const std::size_t available = bytes.size() - data;
+  auto read = [&](std::size_t at, unsigned long long& v)
+  {
+    if (at > available || word > available - at)
+      return false;
+    unsigned char b[8] = { 0 };
+    std::memcpy(b, bytes.data() + data + at, word);
+    if (swap)
+      std::reverse(b, b + word);
+    v = 0;
+    for (std::size_t k = word; k-- > 0;)
+      v = (v << 8) | b[k];
+    return true;
+  };
+  std::size_t tag = 0;
+  while ((tag = bytes.find("<DataArray", tag)) != std::string::npos && tag < appended)
+  {
+    const std::size_t close = bytes.find('>', tag);
+    const std::string element = bytes.substr(tag, close - tag);
+    tag = close;
+    if (Attribute(element, "format") != "appended")
+      continue;
+    const std::string offsetText = Attribute(element, "offset");
+    char* end = nullptr;
+    const unsigned long long offset = std::strtoull(offsetText.c_str(), &end, 10);
+    const std::string name = Attribute(element, "Name");
+    auto bad = [&](const std::string& what)
+    {
+      error = "the appended data of its array '" + name + "' " + what;
+      return false;
+    };
+    if (offsetText.empty() || *end || offset >= available)
+      return bad("starts outside the file (offset '" + offsetText + "')");
+    unsigned long long total = 0;
+    if (!compressed)
+    {
+      unsigned long long size;
+      if (!read(offset, size) || size > available - offset - word)
+        return bad("is larger than the file");
+      continue;
+    }
+    unsigned long long blocks, blockSize, lastSize;
+    if (!read(offset, blocks) || !read(offset + word, blockSize) || !read(offset + 2 * word, lastSize))
+      return bad("has a truncated header");
+    if (blocks > available / word || (blocks > 0 && (blockSize == 0 || blockSize > (1ull << 31))) ||
+      lastSize > blockSize)
+      return bad("has an inconsistent block header");
+    total = (3 + blocks) * word;
+    for (unsigned long long b = 0; b < blocks; ++b)
+    {
+      unsigned long long size;
+      if (!read(offset + (3 + b) * word, size) || size > blockSize + blockSize / 8 + 1024)
+        return bad("has an inconsistent block header");
+      total += size;
+    }
+    if (total > available - offset)
+      return bad("is larger than the file");
+  }
+  return true;
+}
+
 /// Observer of a VTK reader's ErrorEvent: keeps the first message's text ("ERROR: In file, line N\n
 /// vtkClass (0x...): text" -> "text").
 void CaptureFirstMessage(vtkObject*, unsigned long, void* client, void* call)
@@ -216,6 +330,156 @@ bool CheckLegacyCounts(const std::string& bytes, std::string& error)
   }
   return true;
 }
+/// The child process's output window: keeps the first error, prints nothing.
+class FirstErrorWindow : public vtkOutputWindow
+{
+public:
+  static FirstErrorWindow* New();
+  vtkTypeMacro(FirstErrorWindow, vtkOutputWindow);
+  std::string First;
+  void DisplayErrorText(const char* text) override
+  {
+    if (this->First.empty())
+      CaptureFirstMessage(nullptr, 0, &this->First, const_cast<char*>(text));
+  }
+  void DisplayWarningText(const char*) override {}
+  void DisplayGenericWarningText(const char*) override {}
+  void DisplayText(const char*) override {}
+  void DisplayDebugText(const char*) override {}
+};
+vtkStandardNewMacro(FirstErrorWindow);
+
+/// Runs `reader` (file name set) and returns its first error message, or empty.
+std::string RunReader(vtkAlgorithm* reader)
+{
+  std::string first;
+  vtkNew<vtkCallbackCommand> capture;
+  capture->SetClientData(&first);
+  capture->SetCallback(&CaptureFirstMessage);
+  reader->AddObserver(vtkCommand::ErrorEvent, capture);
+  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, capture);
+  try
+  {
+    reader->Update();
+  }
+  catch (const std::exception& e)
+  {
+    first = e.what();
+  }
+  return first;
+}
+
+bool WriteAll(int fd, const char* data, std::size_t size)
+{
+  while (size > 0)
+  {
+    const ssize_t n = ::write(fd, data, size);
+    if (n < 0 && errno == EINTR)
+      continue;
+    if (n <= 0)
+      return false;
+    data += n;
+    size -= static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+/**
+ * VTK's readers are not hardened against hostile files: on corrupt data they can read out of
+ * bounds or abort the process (vtkXMLPolyDataReader on corrupted cell offsets or block headers).
+ * So they run in a child process: it reads the file and sends back its output as legacy binary
+ * .vtk (exact: the same points, cells and arrays) through a pipe, preceded by its error message,
+ * if any; a child that dies is this reader's error, and the calling process goes on.
+ */
+bool ReadInChildProcess(vtkAlgorithm* reader, vtkPolyData* output, std::string& error)
+{
+  int fds[2];
+  if (::pipe(fds) != 0)
+  {
+    error = std::string("cannot start the reader process (") + std::strerror(errno) + ").";
+    return false;
+  }
+  const pid_t pid = ::fork();
+  if (pid < 0)
+  {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    error = std::string("cannot start the reader process (") + std::strerror(errno) + ").";
+    return false;
+  }
+  if (pid == 0)
+  {
+    ::close(fds[0]);
+    vtkNew<FirstErrorWindow> window;
+    vtkOutputWindow::SetInstance(window);
+    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+    std::string message = RunReader(reader), data;
+    if (message.empty())
+      message = window->First;
+    vtkPolyData* read = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
+    if (message.empty() && read && read->GetNumberOfPoints() > 0)
+    {
+      vtkNew<vtkPolyDataWriter> writer;
+      writer->SetInputData(read);
+      writer->SetFileTypeToBinary();
+      writer->WriteToOutputStringOn();
+      writer->Write();
+      data = writer->GetOutputStdString();
+    }
+    const std::uint64_t length = message.size();
+    const bool ok = WriteAll(fds[1], reinterpret_cast<const char*>(&length), sizeof(length)) &&
+      WriteAll(fds[1], message.data(), message.size()) && WriteAll(fds[1], data.data(), data.size());
+    ::_exit(ok ? 0 : 1);
+  }
+  ::close(fds[1]);
+  std::string received;
+  char buffer[1 << 16];
+  for (;;)
+  {
+    const ssize_t n = ::read(fds[0], buffer, sizeof(buffer));
+    if (n < 0 && errno == EINTR)
+      continue;
+    if (n <= 0)
+      break;
+    received.append(buffer, static_cast<std::size_t>(n));
+  }
+  ::close(fds[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR)
+  {
+  }
+  std::uint64_t length = 0;
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || received.size() < sizeof(length))
+  {
+    error = WIFSIGNALED(status)
+      ? "VTK's reader crashed on this file (signal " + std::to_string(WTERMSIG(status)) + ")"
+      : std::string("VTK's reader failed on this file");
+    return false;
+  }
+  std::memcpy(&length, received.data(), sizeof(length));
+  if (length > received.size() - sizeof(length))
+  {
+    error = "VTK's reader failed on this file";
+    return false;
+  }
+  if (length > 0)
+  {
+    error = received.substr(sizeof(length), length);
+    return false;
+  }
+  received.erase(0, sizeof(length));
+  if (received.empty())
+  {
+    return true; // no points: reported by the caller
+  }
+  vtkNew<vtkPolyDataReader> back;
+  back->ReadFromInputStringOn();
+  back->SetInputString(received);
+  back->Update();
+  output->ShallowCopy(back->GetOutput());
+  return true;
+}
+
 } // namespace
 
 vtkTriangleMeshReader::vtkTriangleMeshReader()
@@ -288,7 +552,7 @@ int vtkTriangleMeshReader::RequestData(
   else
   {
     if ((ext == ".vtk" && !CheckLegacyCounts(bytes, error)) ||
-      (ext == ".vtp" && !CheckXMLCounts(bytes, error)))
+      (ext == ".vtp" && (!CheckXMLCounts(bytes, error) || !CheckXMLAppended(bytes, error))))
     {
       vtkErrorMacro("Cannot read '" << name << "': " << error << ".");
       return 1;
@@ -320,32 +584,12 @@ int vtkTriangleMeshReader::RequestData(
       r->SetFileName(name.c_str());
       reader = r;
     }
-    // The VTK reader's errors (and its executive's) are caught here, and the first becomes this
-    // reader's single error, so that a bad file gives one message.
-    std::string first;
-    vtkNew<vtkCallbackCommand> capture;
-    capture->SetClientData(&first);
-    capture->SetCallback(&CaptureFirstMessage);
-    reader->AddObserver(vtkCommand::ErrorEvent, capture);
-    reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, capture);
-    try
+    if (!ReadInChildProcess(reader, output, error))
     {
-      reader->Update();
-    }
-    catch (const std::exception& e)
-    {
-      vtkErrorMacro("Cannot read '" << name << "': " << e.what() << ".");
+      output->Initialize();
+      const bool period = !error.empty() && error.back() == '.';
+      vtkErrorMacro("Cannot read '" << name << "': " << error << (period ? "" : "."));
       return 1;
-    }
-    if (!first.empty())
-    {
-      vtkErrorMacro("Cannot read '" << name << "': " << first);
-      return 1;
-    }
-    vtkPolyData* read = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
-    if (read)
-    {
-      output->ShallowCopy(read);
     }
   }
   if (output->GetNumberOfPoints() == 0)
