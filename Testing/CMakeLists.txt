@@ -1,4 +1,5 @@
 add_subdirectory(Cxx)
+add_subdirectory(Fuzz)
 
 # pvpython: the plugin's proxies by their XML names.
 find_program(RIDGEVALLEY_PVPYTHON pvpython)
