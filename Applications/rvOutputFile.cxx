@@ -80,6 +80,17 @@ bool WriteAtomically(const std::string& path,
     error = "cannot write " + path + ": " + reason;
     return false;
   }
+  struct stat st;
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+  {
+    // A device or a FIFO (/dev/stdout, a pipe): written in place, as it cannot be replaced.
+    if (!write(path, reason))
+    {
+      error = "cannot write " + path + ": " + (reason.empty() ? "the writer failed" : reason);
+      return false;
+    }
+    return true;
+  }
   const std::string dir = Directory(path);
   const std::size_t slash = path.rfind('/');
   // The temporary keeps the target's extension (vtkPLYWriter appends ".ply" to a name without it).

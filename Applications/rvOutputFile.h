@@ -13,7 +13,8 @@ namespace rvapp
  * Writes `path` through a temporary file in the same directory: `write` is given the temporary's
  * name and returns false with a reason on failure; only on success is the temporary renamed onto
  * `path` (with the permissions a new file would get), otherwise it is removed and `path` is left as
- * it was. On failure `error` reads "cannot write PATH: REASON".
+ * it was. On failure `error` reads "cannot write PATH: REASON". An existing target that is not a
+ * regular file (a device such as /dev/stdout, a FIFO) is written in place.
  *
  * While a write is under way, SIGINT, SIGTERM and SIGHUP remove the temporary before the process
  * ends; SIGXFSZ is ignored, so that a file-size limit is a failed write instead of a killed process.

@@ -27,6 +27,7 @@
 
 #include <sys/stat.h>
 #include <sys/wait.h>
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -389,7 +390,7 @@ bool WriteAll(int fd, const char* data, std::size_t size)
  * bounds or abort the process (vtkXMLPolyDataReader on corrupted cell offsets or block headers).
  * So they run in a child process: it reads the file and sends back its output as legacy binary
  * .vtk (exact: the same points, cells and arrays) through a pipe, preceded by its error message,
- * if any; a child that dies is this reader's error, and the calling process goes on.
+ * if any; a child that dies or fails is this reader's error, and the calling process goes on.
  */
 bool ReadInChildProcess(vtkAlgorithm* reader, vtkPolyData* output, std::string& error)
 {
@@ -410,6 +411,11 @@ bool ReadInChildProcess(vtkAlgorithm* reader, vtkPolyData* output, std::string& 
   if (pid == 0)
   {
     ::close(fds[0]);
+    // Nothing of the child reaches the terminal (a sanitizer's report of an allocation VTK
+    // attempts from a corrupt count included): its outcome is its message or its exit status.
+    const int devNull = ::open("/dev/null", O_WRONLY);
+    if (devNull >= 0)
+      ::dup2(devNull, STDERR_FILENO);
     vtkNew<FirstErrorWindow> window;
     vtkOutputWindow::SetInstance(window);
     vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
@@ -451,9 +457,10 @@ bool ReadInChildProcess(vtkAlgorithm* reader, vtkPolyData* output, std::string& 
   std::uint64_t length = 0;
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || received.size() < sizeof(length))
   {
-    error = WIFSIGNALED(status)
-      ? "VTK's reader crashed on this file (signal " + std::to_string(WTERMSIG(status)) + ")"
-      : std::string("VTK's reader failed on this file");
+    error = "VTK's reader failed on this file (" +
+      (WIFSIGNALED(status) ? "it ended with signal " + std::to_string(WTERMSIG(status))
+                           : "it ended with status " + std::to_string(WEXITSTATUS(status))) +
+      ")";
     return false;
   }
   std::memcpy(&length, received.data(), sizeof(length));

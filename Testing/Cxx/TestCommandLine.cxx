@@ -17,6 +17,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <sys/wait.h>
 #include <utility>
@@ -198,10 +199,37 @@ TEST_F(CommandLineTest, WritesAreWholeOrNotAtAll)
   EXPECT_EQ(ReadFile(target), "earlier");
   EXPECT_EQ(CountFiles(dir, ".limited.vtp"), 0);
 
+  // A full device (written in place: a device is not replaced).
+  EXPECT_EQ(RunTool(mesh + " -q -o /dev/full"), 3);
+  ExpectOnlyLine("ridgevalley: error: cannot write /dev/full: no space left on the device");
+
   // The same run without the limit replaces the file, leaving no temporary either.
   EXPECT_EQ(RunTool(mesh + " -q -o " + target), 0) << Log();
   EXPECT_GT(ReadFile(target).size(), 8192u);
   EXPECT_EQ(CountFiles(dir, ".limited.vtp"), 0);
+}
+
+TEST_F(CommandLineTest, EveryWarningIsPrintedOnce)
+{
+  // The tetrahedron with one face repeated and one reversed: each warning is one line, printed once
+  // (not also by VTK's logger), and nothing else is on stderr.
+  const std::string off = Out + "/warnings.off";
+  std::ofstream(off) << "OFF\n4 6 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n"
+                        "3 1 2 3\n3 1 2 3\n3 1 3 2\n";
+  const std::string cmd = Tool + " " + off + " -q -o " + Out + "/warnings.vtp 2> " + LogFile();
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << Log();
+  std::istringstream log(Log());
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(log, line);)
+    lines.push_back(line);
+  ASSERT_FALSE(lines.empty());
+  for (std::size_t i = 0; i < lines.size(); ++i)
+  {
+    EXPECT_EQ(lines[i].compare(0, 21, "ridgevalley: warning:"), 0) << lines[i];
+    for (std::size_t j = 0; j < i; ++j)
+      EXPECT_NE(lines[i], lines[j]);
+  }
+  EXPECT_NE(Log().find("2 repeated triangles"), std::string::npos) << Log();
 }
 
 TEST_F(CommandLineTest, DegenerateInputAndValuesAreRefused)

@@ -9,6 +9,7 @@
 #include "vtkDataArray.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkXMLPolyDataWriter.h"
 
 #include <sys/stat.h>
 
@@ -287,4 +288,52 @@ TEST_F(MeshReaderTest, OffWithCommentsColoursAndCountsOnTheHeaderLine)
     "line 7: face 0 has vertex index '9', but there are 4 vertices");
   ExpectError(Write("offvertex.off", "OFF\n4 1 6\n0 0 0\n1 0\n0 1 0\n0 0 1\n3 0 2 1\n"),
     "line 4: vertex 1 is not three numbers");
+}
+
+TEST_F(MeshReaderTest, ACrashOfVTKsReaderIsAnError)
+{
+  // A raw-appended .vtp of the tetrahedron whose last polygon offset is 10^15: vtkXMLPolyDataReader
+  // aborts its process trying to allocate that many ids; here it runs in a child process, and the
+  // crash is one error of this reader.
+  vtkSmartPointer<vtkPolyData> tetra = Read(Write("tetra.ply", AsciiTetra()));
+  const std::string path = Dir() + "/offsets.vtp";
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetInputData(tetra);
+  writer->SetFileName(path.c_str());
+  writer->SetDataModeToAppended();
+  writer->EncodeAppendedDataOff();
+  writer->SetCompressorTypeToNone();
+  writer->SetHeaderTypeToUInt64();
+  writer->SetIdTypeToInt64();
+  ASSERT_EQ(writer->Write(), 1);
+  std::string bytes;
+  {
+    std::ifstream in(path, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  const std::size_t polys = bytes.find("<Polys>");
+  const std::size_t array = bytes.find("Name=\"offsets\"", polys);
+  const std::size_t at = bytes.find("offset=\"", array) + 8;
+  const std::size_t data = bytes.find('_', bytes.find("<AppendedData")) + 1;
+  ASSERT_NE(polys, std::string::npos);
+  const std::size_t offset = std::stoul(bytes.substr(at));
+  // The array: a UInt64 byte count, then 4 Int64 offsets (3, 6, 9, 12).
+  std::int64_t last;
+  std::memcpy(&last, &bytes[data + offset + 8 + 3 * 8], 8);
+  ASSERT_EQ(last, 12);
+  last = 1000000000000000;
+  std::memcpy(&bytes[data + offset + 8 + 3 * 8], &last, 8);
+  const std::string corrupt = Write("offsets.vtp", bytes);
+  {
+    // How the child ends depends on the build (SIGABRT; a sanitizer's exit status): the message
+    // says so after this fixed part.
+    rvtest::ScopedExpectMessages messages;
+    EXPECT_EQ(Read(corrupt)->GetNumberOfPoints(), 0);
+    EXPECT_EQ(messages.NumberOfErrors(), 1) << messages.All();
+    EXPECT_TRUE(messages.HasError(
+      "Cannot read '" + corrupt + "': VTK's reader failed on this file (it ended with "))
+      << messages.All();
+  }
+  // The reader goes on: the next file reads.
+  ExpectTetrahedron(Read(Write("after.ply", AsciiTetra())));
 }

@@ -10,6 +10,7 @@
 #include "vtkRidgeValleyMesh.h"
 
 #include "vtkCellArray.h"
+#include "vtkIdTypeArray.h"
 #include "vtkCellData.h"
 #include "vtkClipPolyData.h"
 #include "vtkDataArray.h"
@@ -387,27 +388,54 @@ TEST_F(RobustnessTest, IsolatedVerticesAreIgnoredAndMarkedInvalid)
 
 TEST_F(RobustnessTest, CellPointIdsOutOfRangeAreAnErrorInEveryStage)
 {
-  // A triangle referring to a point past the last one, or to a negative id: every stage that reads
-  // the cells reports the mesh as unusable (one error) and gives an empty output, without reading
-  // through the bad ids.
+  // A triangle referring to a point past the last one, or to a negative id, or a cell array whose
+  // offsets are not a cell array (decreasing; not ending at the connectivity's size): every stage
+  // that reads the cells reports the mesh as unusable (one error) and gives an empty output, without
+  // reading through the bad ids.
   vtkNew<vtkPolynomialImplicitFunction> f;
   f->SetToDodecahedronLike();
   vtkSmartPointer<vtkPolyData> mesh = rvtest::MeshImplicit(f, Figure5Bounds, 30);
   const vtkIdType n = mesh->GetNumberOfPoints();
+  std::vector<std::pair<std::string, vtkSmartPointer<vtkCellArray>>> cases;
   for (const vtkIdType bad : { n, n + 1000000, static_cast<vtkIdType>(-1) })
+  {
+    auto polys = vtkSmartPointer<vtkCellArray>::New();
+    polys->DeepCopy(mesh->GetPolys());
+    const vtkIdType ids[3] = { 0, 1, bad };
+    polys->InsertNextCell(3, ids);
+    cases.emplace_back("cells with point ids outside 0.." + std::to_string(n - 1) + " (e.g. " +
+        std::to_string(bad) + "): not a usable mesh.",
+      polys);
+  }
+  const std::string malformed = "Input has a malformed polygon or strip array (offsets not "
+                                "increasing from 0 to the connectivity's size): not a usable mesh.";
+  for (const bool decreasing : { true, false })
+  {
+    vtkNew<vtkIdTypeArray> offsets, connectivity;
+    connectivity->DeepCopy(mesh->GetPolys()->GetConnectivityArray());
+    offsets->DeepCopy(mesh->GetPolys()->GetOffsetsArray());
+    const vtkIdType last = offsets->GetNumberOfValues() - 1;
+    if (decreasing)
+      offsets->SetValue(last / 2, offsets->GetValue(last / 2 - 1) - 2);
+    else
+      offsets->SetValue(last, offsets->GetValue(last) + 1000000);
+    auto polys = vtkSmartPointer<vtkCellArray>::New();
+    polys->SetData(offsets, connectivity);
+    cases.emplace_back(malformed, polys);
+  }
+  for (const auto& c : cases)
   {
     vtkNew<vtkPolyData> broken;
     broken->DeepCopy(mesh);
-    const vtkIdType ids[3] = { 0, 1, bad };
-    broken->GetPolys()->InsertNextCell(3, ids);
-    const std::string what = "id " + std::to_string(bad);
-    // One error naming the bad ids and an empty output.
+    broken->SetPolys(c.second);
+    const std::string& what = c.first;
+    // One error, this one, and an empty output.
     auto expectUnusable = [&what](vtkPolyDataAlgorithm* stage)
     {
       rvtest::ScopedExpectMessages expect;
       stage->Update();
       EXPECT_EQ(expect.NumberOfErrors(), 1) << what << expect.All();
-      EXPECT_TRUE(expect.HasError("point ids outside")) << what << expect.All();
+      EXPECT_TRUE(expect.HasError(what)) << what << "\n" << expect.All();
       EXPECT_EQ(stage->GetOutput()->GetNumberOfPoints(), 0) << what;
     };
     vtkNew<vtkRidgeValleyLines> lines;
@@ -427,7 +455,7 @@ TEST_F(RobustnessTest, CellPointIdsOutOfRangeAreAnErrorInEveryStage)
     clean->Update();
     vtkNew<vtkPolyData> arrays;
     arrays->DeepCopy(clean->GetOutput());
-    arrays->SetPolys(broken->GetPolys());
+    arrays->SetPolys(c.second);
     vtkNew<vtkRidgeValleyExtractor> extract;
     extract->SetInputData(arrays);
     expectUnusable(extract);
