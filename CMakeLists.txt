@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # RidgeValley: ridge and valley lines on triangle meshes via multi-level CS-RBF implicit fitting
 # (Ohtake, Belyaev & Seidel, SIGGRAPH 2004), as VTK filters, a ParaView plugin and a command-line tool.
 cmake_minimum_required(VERSION 3.16)

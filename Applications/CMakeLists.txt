@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Applications: thin mains over the VTK classes.
 
 add_executable(ridgevalley ridgevalley.cxx rvOutputFile.cxx rvRender.cxx)

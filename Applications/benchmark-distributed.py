@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Distributed benchmark: RidgeValleyLines under MPI, per-rank stage times, memory and communication.
 
     ridgevalley-benchmark --sizes 2e6 --write-mesh mesh.vtp

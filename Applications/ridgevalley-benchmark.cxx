@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // ridgevalley-benchmark: per-stage wall time, throughput and peak memory of the RidgeValley pipeline
 // on a scale series, with 1 and 2 threads, printed as JSON (one object per line).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // ridgevalley: ridge and valley lines of a triangle mesh from the command line.
 //
 // A thin main over vtkTriangleMeshReader -> vtkRidgeValleyLines -> vtkXMLPolyDataWriter (+ rendering).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Output files of the command line: written whole or not at all.
 #ifndef rvOutputFile_h
 #define rvOutputFile_h

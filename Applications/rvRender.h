@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Rendering of a mesh with its ridge (blue) and valley (red) lines, as in the paper's figures.
 #ifndef rvRender_h
 #define rvRender_h

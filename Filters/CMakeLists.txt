@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # RidgeValley::Filters: the numerical core (Core/, no VTK) and the VTK classes over it.
 set(classes
   vtkAnalyticSurfaceFunction

@@ -1,3 +1,4 @@
+<!-- SPDX-License-Identifier: BSD-3-Clause -->
 <ServerManagerConfiguration>
   <!-- RidgeValley: ridge and valley lines via implicit surface fitting (Ohtake, Belyaev, Seidel 2004).
        Property names are the C++ setters without "Set"; every property documents its default. -->

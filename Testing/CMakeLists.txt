@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 add_subdirectory(Cxx)
 add_subdirectory(Fuzz)
 

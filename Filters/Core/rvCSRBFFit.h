@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // RidgeValley numerical core (no VTK): the multi-level CS-RBF fit of oriented points.
 #ifndef rvCSRBFFit_h
 #define rvCSRBFFit_h

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // RidgeValley numerical core (no VTK): a multi-level CS-RBF implicit function and its evaluation.
 #ifndef rvCSRBFModel_h
 #define rvCSRBFModel_h

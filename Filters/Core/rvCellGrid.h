@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // RidgeValley numerical core (no VTK): hashed uniform grid for fixed-radius neighbour queries.
 #ifndef rvCellGrid_h
 #define rvCellGrid_h

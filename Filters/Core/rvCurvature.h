@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // RidgeValley numerical core (no VTK): curvatures, principal directions and their derivatives on an
 // implicit surface F = 0, from the derivatives of F. The one place where the sign convention lives.
 #ifndef rvCurvature_h

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // RidgeValley numerical core (no VTK): forward-mode dual numbers (value + one directional derivative).
 #ifndef rvDual_h
 #define rvDual_h

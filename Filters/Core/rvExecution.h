@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // RidgeValley numerical core (no VTK): how core loops run (threads, progress, abort).
 #ifndef rvExecution_h
 #define rvExecution_h

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // RidgeValley numerical core (no VTK): the derivatives of a scalar field at one point.
 #ifndef rvJet_h
 #define rvJet_h

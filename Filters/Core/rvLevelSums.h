@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // RidgeValley numerical core (no VTK): the three kernel sums of one CS-RBF level at a point, with
 // derivatives up to third order, computed over the level's centres in support in blocks of lanes.
 #ifndef rvLevelSums_h

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // RidgeValley numerical core (no VTK): how well one set of lines matches another.
 #ifndef rvLineComparison_h
 #define rvLineComparison_h

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // RidgeValley numerical core (no VTK): the edges of a triangle mesh and the triangles around them.
 #ifndef rvMeshEdges_h
 #define rvMeshEdges_h

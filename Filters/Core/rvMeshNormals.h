@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // RidgeValley numerical core (no VTK): vertex normals of a triangle mesh.
 #ifndef rvMeshNormals_h
 #define rvMeshNormals_h

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "rvPointHierarchy.h"
 
 #include "rvCellGrid.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // RidgeValley numerical core (no VTK): bounding cube and octree clustering of oriented points.
 #ifndef rvPointHierarchy_h
 #define rvPointHierarchy_h

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // RidgeValley numerical core (no VTK): polynomial implicit functions with exact derivatives.
 #ifndef rvPolynomial_h
 #define rvPolynomial_h

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // RidgeValley numerical core (no VTK): Newton projection of a point onto F = 0 (paper, formula (1)).
 #ifndef rvProjection_h
 #define rvProjection_h

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // RidgeValley numerical core (no VTK): the sorting permutation of 64-bit keys by radix sort.
 #ifndef rvRadixSort_h
 #define rvRadixSort_h

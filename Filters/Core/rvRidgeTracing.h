@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // RidgeValley numerical core (no VTK): ridge and valley lines from per-vertex curvature data
 // (Ohtake, Belyaev & Seidel 2004, Section 3, "Tracing Ridges").
 #ifndef rvRidgeTracing_h

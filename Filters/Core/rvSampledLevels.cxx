@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "rvSampledLevels.h"
 
 #include "rvWendland.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // RidgeValley numerical core (no VTK): the coarse levels of a CS-RBF model sampled on grids and
 // Taylor-expanded to the points where the model is evaluated.
 #ifndef rvSampledLevels_h

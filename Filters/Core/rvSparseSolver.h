@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // RidgeValley numerical core (no VTK): sparse symmetric positive definite matrices and diagonally preconditioned CG.
 #ifndef rvSparseSolver_h
 #define rvSparseSolver_h

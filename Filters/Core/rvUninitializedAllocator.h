@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // RidgeValley numerical core (no VTK): an allocator for large arrays that are written right after
 // allocation (no zero-fill, transparent huge pages).
 #ifndef rvUninitializedAllocator_h

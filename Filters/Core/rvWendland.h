@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // RidgeValley numerical core (no VTK): Wendland's C^4 compactly supported kernel and its derivatives.
 #ifndef rvWendland_h
 #define rvWendland_h

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # An example of another CMake project using an installed RidgeValley: find_package + link.
 cmake_minimum_required(VERSION 3.16)
 project(RidgeValleyConsumer LANGUAGES C CXX)

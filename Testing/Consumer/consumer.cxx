@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Ridge lines of the Fig. 5 surface through the installed RidgeValley module.
 #include "vtkImplicitSurfaceSource.h"
 #include "vtkPolyData.h"

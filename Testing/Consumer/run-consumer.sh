@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs the RidgeValley build in BUILD/consumer-install, then configures, builds and runs the
 # consumer project against it. Usage: run-consumer.sh BUILD_DIR CONSUMER_SOURCE_DIR
 set -euo pipefail

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Aborting a run (vtkAlgorithm::AbortExecute, ParaView's progress-bar button) leaves an empty output
 // and no stale state: the next run gives the normal result.
 #include "rvTestUtilities.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The multi-level CS-RBF fit: accuracy against analytic surfaces, determinism, smoothing, bad input.
 #include "rvTestUtilities.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkCSRBFImplicitFunction: exact .vtp round trip, analytic derivatives, use by stock VTK filters.
 #include "rvTestUtilities.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The ridgevalley command-line tool end to end: accuracy with default settings, readers, exit codes.
 #include "rvTestUtilities.h"
 

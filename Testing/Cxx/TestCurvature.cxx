@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Curvatures, directions and their derivatives from F's jet, against closed forms and numerical
 // derivatives along curvature lines.
 #include "rvCurvature.h"

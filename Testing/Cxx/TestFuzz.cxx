@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Fuzz-style robustness: randomly perturbed and corrupted meshes through the whole pipeline never
 // crash and always give structurally valid output (or an empty output with an error message).
 #include "rvTestUtilities.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkImplicitCurvature: closed forms through the filter, the finite-difference fallback, the fit path,
 // invariants and bad input.
 #include "rvTestUtilities.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // rv::JoinLineEnds: line ends facing each other across a gap are joined; others are not.
 #include "rvRidgeTracing.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkTriangleMeshReader on well-formed, unusual and hostile files: each file is written by the test,
 // each outcome is exact (the points and cells read, or the one error line naming the file and the
 // reason).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The rank-local finest level of a distributed fit (rv::CSRBFPartition), without MPI: pieces of one
 // point set fitted separately, their own coefficients exchanged, must evaluate the serial F.
 #include "rvTestUtilities.h"

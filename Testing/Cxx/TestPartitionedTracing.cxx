@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Ridge tracing on the pieces of a partitioned mesh (the distributed path's core, without MPI): the
 // whole-mesh boundary rings through rv::BoundaryExchange and the join of the pieces' lines
 // (rv::JoinPieces) must give exactly the serial lines. Pieces run on threads, as ranks would.

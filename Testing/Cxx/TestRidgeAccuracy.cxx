@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Accuracy of the ridge/valley lines against reference lines computed with exact derivatives
 // (the project's accuracy check, rvRidgeAccuracy.h), on the paper's Fig. 5 surface.
 #include "rvTestUtilities.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Invariants of the ridge/valley lines: orientation flip, rigid rotation, scale, and the strength of
 // an analytic closed ridge line.
 #include "rvTestUtilities.h"

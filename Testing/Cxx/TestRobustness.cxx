@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Awkward input that is still usable: a result, at most a summary warning, never garbage.
 #include "rvTestUtilities.h"
 

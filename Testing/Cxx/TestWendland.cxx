@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Kernel derivative tensors against finite differences, and the kernel's defining properties.
 #include "rvPolynomial.h"
 #include "rvWendland.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Test driver: GTest with RidgeValley's VTK message policy and threads on (STDThread backend).
 #include "rvTestUtilities.h"
 

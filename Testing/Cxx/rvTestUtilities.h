@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Shared helpers of the RidgeValley GTest suites.
 #ifndef rvTestUtilities_h
 #define rvTestUtilities_h

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Fuzzing: ridgevalley-fuzz (mutations of real files of every format through the reader and the
 # one-step filter; any build) and, with clang, the libFuzzer target of the PLY/OFF parsers
 # (run-libfuzzer.sh; .ci/run runs it after the sanitizer pass).

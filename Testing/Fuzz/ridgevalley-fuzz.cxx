@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Mutation fuzzing of the mesh readers and the one-step filter (a program, run by ctest for a short
 // fixed-seed time and by hand for longer; under the sanitizer build a finding is a sanitizer report).
 //

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Coverage-guided fuzzing of the PLY and OFF parsers with libFuzzer (clang), under AddressSanitizer
 # and UndefinedBehaviorSanitizer, from the seed files ridgevalley-fuzz writes.
 # Usage: run-libfuzzer.sh SOURCE_DIR WORK_DIR RIDGEVALLEY_FUZZ SECONDS [SEED]

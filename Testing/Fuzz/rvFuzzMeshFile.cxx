@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target: rv::ReadPLY and rv::ReadOFF (the parsers of Filters/Core/rvMeshFile, VTK-free)
 // on every input. Built with clang -fsanitize=fuzzer,address,undefined by run-libfuzzer.sh.
 #include "rvMeshFile.h"

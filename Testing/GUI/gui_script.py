@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Run inside the ParaView GUI (paraview --script=...): apply RidgeValleyLines to a mesh and show it.
 
 Environment: RIDGEVALLEY_GUI_MESH (input mesh), RIDGEVALLEY_GUI_OUT (output directory).

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # GUI smoke test: ParaView starts with the RidgeValley plugin under Xvfb, a startup script applies
 # RidgeValleyLines to a mesh, and the whole screen is captured (gui.png) next to the view (view.png).
 # Usage: run-gui-test.sh PLUGIN_DIR MESH OUT_DIR

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """RidgeValleyLines on a mesh that ParaView distributes across MPI ranks, against the serial result.
 
 Serial reference (one process, pvpython):

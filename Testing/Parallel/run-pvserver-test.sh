@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Client/server smoke test: pvserver on 2 MPI ranks, pvpython as the client running TestDistributed.py
 # (the plugin loaded on the server, the mesh read and redistributed there, the lines fetched).
 # Usage: run-pvserver-test.sh MPIEXEC PVSERVER PVPYTHON SCRIPT PLUGIN MESH REFERENCE WORKDIR

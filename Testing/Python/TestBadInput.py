@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """pvpython: RidgeValleyLines on a mesh with a cell point id past the last point gives an error
 message and an empty output, and the same pvpython process then computes lines on a good mesh.
 

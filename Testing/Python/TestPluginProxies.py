@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """pvpython: load the RidgeValley plugin and run the five proxies by their XML names.
 
 Usage: pvpython TestPluginProxies.py PLUGIN_LIBRARY

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Plain VTK Python (no plugin): the wrapped RidgeValley classes in a pipeline.
 
 Run with /usr/bin/python3 or pvpython and PYTHONPATH holding the build's python3/dist-packages.

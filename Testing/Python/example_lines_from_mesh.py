@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Example: ridge and valley lines of a mesh file with pvpython or pvbatch.
 
     pvpython example_lines_from_mesh.py PLUGIN MESH OUTPUT.vtp [THRESHOLD]
