@@ -56,7 +56,8 @@
  * centre of F once. Inconsistent triangle orientation is repaired within each piece only.
  *
  * @warning Threaded with vtkSMPTools (neighbour search, assembly, the solver's products, evaluation);
- * results are identical for any number of threads. This VTK's default SMP backend is Sequential.
+ * results are identical for any number of threads. Without a backend chosen (VTK_SMP_BACKEND_IN_USE
+ * unset, VTK's default Sequential) it runs on STDThread with every core (vtkRidgeValleyExecution.h).
  * @sa vtkCSRBFImplicitFunction vtkImplicitCurvature
  */
 #ifndef vtkCSRBFImplicitFitter_h

@@ -3,8 +3,13 @@
  * @file vtkRidgeValleyExecution.h
  * @brief (private) binds the numerical core's ExecutionContext to vtkSMPTools and a vtkAlgorithm.
  *
- * Threads come from vtkSMPTools, so the backend the application chose applies (in this VTK build the
- * default backend is Sequential; the command-line tool and the tests select STDThread). Progress is
+ * Threads come from vtkSMPTools: the backend the application chose applies, except VTK's default
+ * Sequential when nobody chose it (VTK_SMP_BACKEND_IN_USE unset, the backend never changed from
+ * Sequential): then the filters run on STDThread with the default number of threads (all hardware
+ * threads, or VTK_SMP_MAX_THREADS), so that ParaView, pvpython and VTK Python use every core as the
+ * command line does. An explicit choice is VTK_SMP_BACKEND_IN_USE (e.g. Sequential) or another
+ * backend set with vtkSMPTools::SetBackend (a SetBackend("Sequential") cannot be told from the
+ * default: use the environment variable). Progress is
  * mapped into [begin, end] of the algorithm's progress and reported from the calling thread; abort is
  * the algorithm's CheckAbort() (its AbortExecute flag or its container's), polled from that thread.
  */
@@ -17,9 +22,32 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <cstdlib>
+#include <cstring>
 
 namespace vtkRidgeValleyExecution
 {
+/// True when the filters choose the backend (see the file's description).
+inline bool ChoosesBackend()
+{
+  static const bool unset = std::getenv("VTK_SMP_BACKEND_IN_USE") == nullptr;
+  return unset && std::strcmp(vtkSMPTools::GetBackend(), "Sequential") == 0;
+}
+
+/// Runs `body` with the backend the filters run on.
+template <typename Body>
+void WithBackend(Body&& body)
+{
+  if (ChoosesBackend())
+  {
+    vtkSMPTools::LocalScope(vtkSMPTools::Config{ 0, "STDThread", false }, body);
+  }
+  else
+  {
+    body();
+  }
+}
+
 inline rv::ExecutionContext Make(vtkAlgorithm* algorithm, double begin = 0.0, double end = 1.0)
 {
   rv::ExecutionContext ctx;
@@ -30,14 +58,18 @@ inline rv::ExecutionContext Make(vtkAlgorithm* algorithm, double begin = 0.0, do
     // and queues one job per grain, and the core's grains (256-2,048 indices) are sized for work per
     // index, not for that dispatch. The CG's vector passes over 2e6 rows were ~1,000-2,000 jobs of
     // about a microsecond each, and two threads were 1.5 busy during the finest level's solve.
-    constexpr std::size_t JobsPerThread = 16;
-    const std::size_t threads =
-      static_cast<std::size_t>(std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads()));
-    const std::size_t jobs = JobsPerThread * threads;
-    grain = std::max(grain, (e - b + jobs - 1) / jobs);
-    vtkSMPTools::For(static_cast<vtkIdType>(b), static_cast<vtkIdType>(e),
-      static_cast<vtkIdType>(grain), [&body](vtkIdType i0, vtkIdType i1)
-      { body(static_cast<std::size_t>(i0), static_cast<std::size_t>(i1)); });
+    WithBackend(
+      [&]()
+      {
+        constexpr std::size_t JobsPerThread = 16;
+        const std::size_t threads =
+          static_cast<std::size_t>(std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads()));
+        const std::size_t jobs = JobsPerThread * threads;
+        const std::size_t g = std::max(grain, (e - b + jobs - 1) / jobs);
+        vtkSMPTools::For(static_cast<vtkIdType>(b), static_cast<vtkIdType>(e),
+          static_cast<vtkIdType>(g), [&body](vtkIdType i0, vtkIdType i1)
+          { body(static_cast<std::size_t>(i0), static_cast<std::size_t>(i1)); });
+      });
   };
   if (algorithm)
   {

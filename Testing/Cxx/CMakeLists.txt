@@ -15,6 +15,7 @@ add_executable(RidgeValleyTests
   TestCSRBFFitter.cxx
   TestCSRBFFunction.cxx
   TestCurvature.cxx
+  TestExecution.cxx
   TestDefaultsAccuracy.cxx
   TestFuzz.cxx
   TestImplicitCurvature.cxx
