@@ -2,6 +2,7 @@
 # Applications: thin mains over the VTK classes.
 
 add_executable(ridgevalley ridgevalley.cxx rvOutputFile.cxx rvRender.cxx)
+target_compile_definitions(ridgevalley PRIVATE RIDGEVALLEY_VERSION="${PROJECT_VERSION}")
 target_link_libraries(ridgevalley PRIVATE
   RidgeValley::Filters
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeometry VTK::IOImage VTK::IOPLY VTK::IOXML

@@ -22,6 +22,9 @@
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkLogger.h"
+#include "vtkMath.h"
+#include "vtkPointData.h"
+#include "vtkVersion.h"
 #include "vtkObjectFactory.h"
 #include "vtkOutputWindow.h"
 #include "vtkPLYWriter.h"
@@ -30,10 +33,12 @@
 #include "vtkXMLPolyDataWriter.h"
 
 #include <chrono>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <initializer_list>
 #include <iostream>
 #include <string>
@@ -73,11 +78,15 @@ Options:
   --view AZ,EL          camera azimuth and elevation for --png in degrees (default 30,20)
   --fit FILE            also write the fitted implicit surface (.vtp, see vtkCSRBFImplicitFunction)
   --curvature FILE      also write the mesh with its curvature arrays (.vtp)
+  --stats FILE          also write one row per line (.csv): LineId, FeatureType, Strength, length,
+                        mean and max |k|, number of points
   --demo                run on the built-in example (the paper's Fig. 5 surface) and report accuracy
   --write-demo-mesh F   write the demo surface polygonised on a 60^3 grid (about 1e4 vertices) to F
                         (.ply or .vtp) and exit
-  -q, --quiet           no progress or summary
+  -q, --quiet           no progress, summary or warnings (errors only)
+  --version             the version and exit
   -h, --help            this text
+Options taking a value accept --option=value too.
 Exit status: 0 success, 1 bad usage, 2 unreadable or unusable input, 3 processing failed.
 )";
 
@@ -97,9 +106,11 @@ public:
       return;
     std::cerr << "ridgevalley: error: " << Message(text) << "\n";
   }
+  bool Quiet = false;
   void DisplayWarningText(const char* text) override
   {
-    std::cerr << "ridgevalley: warning: " << Message(text) << "\n";
+    if (!this->Quiet)
+      std::cerr << "ridgevalley: warning: " << Message(text) << "\n";
   }
   void DisplayGenericWarningText(const char* text) override { this->DisplayWarningText(text); }
   void DisplayText(const char* text) override { std::cerr << text; }
@@ -123,7 +134,7 @@ vtkStandardNewMacro(CommandLineOutputWindow);
 
 struct Options
 {
-  std::string Input, Output, Png, Fit, Curvature, DemoMesh;
+  std::string Input, Output, Png, Fit, Curvature, DemoMesh, Stats;
   double Threshold = 0.0;
   int Smoothing = 0;
   int MaxLevel = 16;
@@ -189,6 +200,12 @@ bool Parse(int argc, char** argv, Options& o, std::string& error)
       std::cout << Usage;
       std::exit(0);
     }
+    else if (a == "--version")
+    {
+      std::cout << "ridgevalley " << RIDGEVALLEY_VERSION << " (VTK " << vtkVersion::GetVTKVersion()
+                << ")\n";
+      std::exit(0);
+    }
     else if (a == "-o" || a == "--output")
     {
       const char* v = value("a file name");
@@ -203,12 +220,12 @@ bool Parse(int argc, char** argv, Options& o, std::string& error)
         return false;
       o.DemoMesh = v;
     }
-    else if (a == "--png" || a == "--fit" || a == "--curvature")
+    else if (a == "--png" || a == "--fit" || a == "--curvature" || a == "--stats")
     {
       const char* v = value("a file name");
       if (!v)
         return false;
-      (a == "--png" ? o.Png : a == "--fit" ? o.Fit : o.Curvature) = v;
+      (a == "--png" ? o.Png : a == "--fit" ? o.Fit : a == "--curvature" ? o.Curvature : o.Stats) = v;
     }
     else if (a == "--threshold")
     {
@@ -335,7 +352,8 @@ bool WritePolyData(vtkPolyData* data, const std::string& file, std::string& erro
 int CheckOutputs(const Options& o)
 {
   std::vector<std::pair<const char*, std::string>> outputs = { { "-o", o.Output }, { "--png", o.Png },
-    { "--fit", o.Fit }, { "--curvature", o.Curvature }, { "--write-demo-mesh", o.DemoMesh } };
+    { "--fit", o.Fit }, { "--curvature", o.Curvature }, { "--stats", o.Stats },
+    { "--write-demo-mesh", o.DemoMesh } };
   for (std::size_t i = 0; i < outputs.size(); ++i)
   {
     const std::string& out = outputs[i].second;
@@ -362,6 +380,74 @@ int CheckOutputs(const Options& o)
     }
   }
   return 0;
+}
+
+/// One CSV row per line (LineId): its type, strength, length, mean (by length) and max |k|, points.
+bool WriteStatistics(vtkPolyData* lines, const std::string& file, std::string& error)
+{
+  return rvapp::WriteAtomically(file,
+    [&](const std::string& temporary, std::string& reason)
+    {
+      struct Row
+      {
+        int Type = 0;
+        double Strength = 0.0, Length = 0.0, KLength = 0.0, MaxK = 0.0;
+        vtkIdType Points = 0;
+      };
+      std::vector<Row> rows;
+      vtkDataArray* types = lines->GetCellData()->GetArray(vtkRidgeValleyArrayNames::FeatureType);
+      vtkDataArray* ids = lines->GetCellData()->GetArray(vtkRidgeValleyArrayNames::LineId);
+      vtkDataArray* strength = lines->GetCellData()->GetArray(vtkRidgeValleyArrayNames::Strength);
+      vtkDataArray* k = lines->GetPointData()->GetArray(vtkRidgeValleyArrayNames::Curvature);
+      for (vtkIdType c = 0; types && ids && strength && k && c < lines->GetNumberOfCells(); ++c)
+      {
+        const int id = static_cast<int>(ids->GetComponent(c, 0));
+        if (id < 0)
+          continue;
+        if (id >= static_cast<int>(rows.size()))
+          rows.resize(id + 1);
+        Row& r = rows[id];
+        r.Type = static_cast<int>(types->GetComponent(c, 0));
+        r.Strength = strength->GetComponent(c, 0);
+        vtkIdType npts;
+        const vtkIdType* pts;
+        lines->GetCellPoints(c, npts, pts);
+        r.Points += npts;
+        for (vtkIdType q = 0; q < npts; ++q)
+        {
+          const double kq = std::abs(k->GetComponent(pts[q], 0));
+          r.MaxK = std::max(r.MaxK, kq);
+          if (q + 1 < npts)
+          {
+            double a[3], b[3];
+            lines->GetPoint(pts[q], a);
+            lines->GetPoint(pts[q + 1], b);
+            const double d = std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
+            r.Length += d;
+            r.KLength += 0.5 * (kq + std::abs(k->GetComponent(pts[q + 1], 0))) * d;
+          }
+        }
+      }
+      std::ofstream out(temporary);
+      out << "LineId,FeatureType,Strength,Length,MeanAbsCurvature,MaxAbsCurvature,Points\n";
+      out.precision(9);
+      for (std::size_t id = 0; id < rows.size(); ++id)
+      {
+        const Row& r = rows[id];
+        out << id << "," << (r.Type == 1 ? "ridge" : "valley") << "," << r.Strength << ","
+            << r.Length << "," << (r.Length > 0.0 ? r.KLength / r.Length : 0.0) << "," << r.MaxK
+            << "," << r.Points << "\n";
+      }
+      out.close();
+      if (!out)
+      {
+        reason = errno == EFBIG ? "the file-size limit was reached"
+                                : errno == ENOSPC ? "no space left on the device" : std::strerror(errno);
+        return false;
+      }
+      return true;
+    },
+    error);
 }
 
 int CountLines(vtkPolyData* lines, int type, double& length)
@@ -406,14 +492,39 @@ int main(int argc, char** argv)
 {
   Options o;
   std::string error;
-  if (!Parse(argc, argv, o, error))
+  // --option=value as --option value.
+  std::vector<std::string> words;
+  for (int i = 0; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    const std::size_t eq = a.find('=');
+    if (i > 0 && a.compare(0, 2, "--") == 0 && eq != std::string::npos)
+    {
+      words.push_back(a.substr(0, eq));
+      words.push_back(a.substr(eq + 1));
+    }
+    else
+    {
+      words.push_back(a);
+    }
+  }
+  std::vector<char*> args;
+  for (std::string& w : words)
+    args.push_back(&w[0]);
+  if (!Parse(static_cast<int>(args.size()), args.data(), o, error))
   {
     std::cerr << "ridgevalley: " << error << "\n(see ridgevalley --help)\n";
     return 1;
   }
   if (const int status = CheckOutputs(o))
     return status;
+  if (!o.Png.empty() && !rvapp::HasDisplay())
+  {
+    std::cerr << "ridgevalley: error: cannot write " << o.Png << ": " << rvapp::NoDisplayReason << "\n";
+    return 3;
+  }
   vtkNew<CommandLineOutputWindow> messages;
+  messages->Quiet = o.Quiet;
   vtkOutputWindow::SetInstance(messages);
   // Messages are printed once, by the output window above, not also by VTK's logger.
   vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
@@ -525,6 +636,11 @@ int main(int argc, char** argv)
       return 3;
     }
   }
+  if (!o.Stats.empty() && !WriteStatistics(result, o.Stats, error))
+  {
+    std::cerr << "ridgevalley: error: " << error << "\n";
+    return 3;
+  }
   if (!o.Quiet)
   {
     double ridgeLength, valleyLength;
@@ -555,7 +671,7 @@ int main(int argc, char** argv)
     if (!o.Output.empty())
       std::cout << "  lines written to " << o.Output << "\n";
   }
-  if (o.Demo)
+  if (o.Demo && !o.Quiet)
   {
     // Accuracy against lines traced with the surface's exact derivatives on a finer mesh.
     vtkNew<vtkImplicitSurfaceSource> fine;

@@ -24,13 +24,21 @@
 
 namespace rvapp
 {
+const char* const NoDisplayReason =
+  "rendering needs an X display: run under xvfb-run (e.g. xvfb-run -a ridgevalley ...)";
+
+bool HasDisplay()
+{
+  const char* display = std::getenv("DISPLAY");
+  return display && *display;
+}
+
 bool RenderLines(vtkPolyData* mesh, vtkPolyData* lines, const std::string& png, int size,
   double azimuth, double elevation, std::string& error)
 {
-  const char* display = std::getenv("DISPLAY");
-  if (!display || !*display)
+  if (!HasDisplay())
   {
-    error = "rendering needs an X display: run under xvfb-run (e.g. xvfb-run -a ridgevalley ...)";
+    error = NoDisplayReason;
     return false;
   }
   vtkNew<vtkRenderer> renderer;

@@ -9,6 +9,10 @@ class vtkPolyData;
 
 namespace rvapp
 {
+/// True if an X display is named (DISPLAY set), which rendering needs; NoDisplayReason says so.
+bool HasDisplay();
+extern const char* const NoDisplayReason;
+
 /**
  * Writes a PNG of the grey mesh with the lines as tubes (blue ridges, red valleys, radius from the
  * Thickness array), from direction (azimuth, elevation) in degrees. Needs an X display (use xvfb-run).

@@ -217,7 +217,7 @@ TEST_F(CommandLineTest, EveryWarningIsPrintedOnce)
   const std::string off = Out + "/warnings.off";
   std::ofstream(off) << "OFF\n4 6 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n"
                         "3 1 2 3\n3 1 2 3\n3 1 3 2\n";
-  const std::string cmd = Tool + " " + off + " -q -o " + Out + "/warnings.vtp 2> " + LogFile();
+  const std::string cmd = Tool + " " + off + " -o " + Out + "/warnings.vtp > /dev/null 2> " + LogFile();
   ASSERT_EQ(std::system(cmd.c_str()), 0) << Log();
   std::istringstream log(Log());
   std::vector<std::string> lines;
@@ -231,6 +231,59 @@ TEST_F(CommandLineTest, EveryWarningIsPrintedOnce)
       EXPECT_NE(lines[i], lines[j]);
   }
   EXPECT_NE(Log().find("2 repeated triangles"), std::string::npos) << Log();
+  // -q: nothing that is not an error.
+  ASSERT_EQ(RunTool(off + " -q -o " + Out + "/warnings.vtp"), 0);
+  EXPECT_EQ(Log(), "");
+}
+
+TEST_F(CommandLineTest, VersionStatsQuietAndEarlyDisplayCheck)
+{
+  EXPECT_EQ(RunTool("--version"), 0);
+  EXPECT_EQ(Log().compare(0, 18, "ridgevalley 0.1.0 "), 0) << Log();
+
+  // --png without a display fails before any work: the only line is the reason.
+  const std::string png = Out + "/no-display.png";
+  const std::string cmd = "env -u DISPLAY " + Tool + " --demo --png " + png + " > " + LogFile() + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 3);
+  ExpectOnlyLine("ridgevalley: error: cannot write " + png +
+    ": rendering needs an X display: run under xvfb-run (e.g. xvfb-run -a ridgevalley ...)");
+
+  // --stats (with --option=value): one row per line of the .vtp, T = mean |k| x length.
+  const std::string vtp = Out + "/stats-lines.vtp", csv = Out + "/stats.csv";
+  ASSERT_EQ(RunTool("--demo -q --threshold=0.2 -o " + vtp + " --stats=" + csv), 0) << Log();
+  EXPECT_EQ(Log(), ""); // -q: nothing but errors
+  std::ifstream in(csv);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, "LineId,FeatureType,Strength,Length,MeanAbsCurvature,MaxAbsCurvature,Points");
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName(vtp.c_str());
+  reader->Update();
+  vtkDataArray* ids = reader->GetOutput()->GetCellData()->GetArray("LineId");
+  ASSERT_NE(ids, nullptr);
+  int rows = 0, ridges = 0, valleys = 0;
+  for (std::string line; std::getline(in, line); ++rows)
+  {
+    std::istringstream fields(line);
+    std::vector<std::string> f;
+    for (std::string x; std::getline(fields, x, ',');)
+      f.push_back(x);
+    ASSERT_EQ(f.size(), 7u) << line;
+    EXPECT_EQ(std::stoi(f[0]), rows);
+    ridges += f[1] == "ridge" ? 1 : 0;
+    valleys += f[1] == "valley" ? 1 : 0;
+    const double strength = std::stod(f[2]), length = std::stod(f[3]), mean = std::stod(f[4]);
+    EXPECT_GE(strength, 0.2) << line;
+    EXPECT_NEAR(strength, mean * length, 1e-6 * strength) << line;
+    EXPECT_GE(std::stod(f[5]), mean) << line;
+    EXPECT_GE(std::stoi(f[6]), 2) << line;
+  }
+  EXPECT_EQ(ridges + valleys, rows);
+  EXPECT_EQ(rows, static_cast<int>(ids->GetRange()[1]) + 1);
+  EXPECT_GT(ridges, 0);
+  EXPECT_GT(valleys, 0);
 }
 
 TEST_F(CommandLineTest, DegenerateInputAndValuesAreRefused)
