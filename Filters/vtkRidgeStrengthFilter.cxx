@@ -202,6 +202,7 @@ int vtkRidgeStrengthFilter::RequestData(
   }
   output->GetCellData()->AddArray(strength);
   output->GetCellData()->AddArray(lineId);
+  output->GetCellData()->SetActiveScalars(names::FeatureType); // what ParaView colours by on Apply
 
   vtkNew<vtkDoubleArray> thickness;
   thickness->SetName(names::Thickness);

@@ -17,7 +17,7 @@
  * independent of the mesh's scale. Lines with T < Threshold (default 0: keep all) are dropped.
  *
  * Output: the kept polylines with cell arrays Strength (T of the polyline's line), LineId (0..m-1,
- * one per kept line) and FeatureType, and point arrays passed from the input plus Thickness:
+ * one per kept line) and FeatureType (the active cell scalars: ParaView colours by it on Apply), and point arrays passed from the input plus Thickness:
  * ThicknessScale * min(|k| / mean |k|, 4) * (mean segment length), mean values over the kept lines, so
  * that a segment's thickness interpolates its ends' and is proportional to the mean of their curvatures
  * with one coefficient for all segments, up to four times the mean (|k| at a sharp crease is as large as

@@ -132,6 +132,7 @@ void WriteLines(const rv::RidgeLines& lines, Keep keep, const std::vector<int>* 
     output->GetPointData()->AddArray(edgePiece);
   }
   output->GetCellData()->AddArray(type);
+  output->GetCellData()->SetActiveScalars(names::FeatureType); // what ParaView colours by on Apply
 }
 
 /// Every rank's lines and crossing keys, gathered, joined into the whole mesh's lines.

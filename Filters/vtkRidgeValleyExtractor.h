@@ -50,7 +50,7 @@
  *   first (rv::JoinLineEnds). Meant for noisy meshes, where vtkRidgeValleyLines' noise adaptation
  *   sets 3; serial runs only (a distributed run does not join).
  *
- * Output polylines with cell array FeatureType (1 ridge, 2 valley) and point arrays Curvature (k_max
+ * Output polylines with cell array FeatureType (1 ridge, 2 valley; the active cell scalars) and point arrays Curvature (k_max
  * interpolated as in the paper for ridge points, k_min for valley points; the mean of the three at a
  * junction), MeshEdge (2 ids of the crossed edge, -1 -1 at junctions) and EdgeParameter (s with
  * p = (1 - s) v1 + s v2, -1 at junctions). Points are interpolated on the input's points.

@@ -338,6 +338,8 @@
         <Documentation>Join line ends that face each other (within 45 degrees) across gaps of up to this many mean edge lengths (default 0: off; the noise adaptation of Ridge Valley Lines uses 3).</Documentation>
       </DoubleVectorProperty>
       <Hints>
+        <!-- the mesh stays visible under the lines -->
+        <Visibility replace_input="0"/>
         <ShowInMenu category="Ridge-Valley"/>
       </Hints>
     </SourceProxy>
@@ -371,6 +373,8 @@
         <Documentation>Mean rendering thickness in mean segment lengths; thickness is proportional to |k| (default 0.5).</Documentation>
       </DoubleVectorProperty>
       <Hints>
+        <!-- the mesh stays visible under the lines -->
+        <Visibility replace_input="0"/>
         <ShowInMenu category="Ridge-Valley"/>
       </Hints>
     </SourceProxy>
@@ -493,6 +497,8 @@
         <Property name="BridgeGaps"/>
       </PropertyGroup>
       <Hints>
+        <!-- the mesh stays visible under the lines -->
+        <Visibility replace_input="0"/>
         <ShowInMenu category="Ridge-Valley"/>
         <WarnOnCreate title="Ridge Valley Lines">
           <DataTypeDomain name="input_type">
@@ -501,6 +507,26 @@
           <MemoryUsage relative="20" />
           Fitting the implicit surface of a large mesh takes time and memory (about 20 times the mesh).
         </WarnOnCreate>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+
+  <ProxyGroup name="sources">
+    <SourceProxy name="TriangleMeshReader" class="vtkTriangleMeshReader" label="RidgeValley Mesh Reader">
+      <Documentation
+        short_help="Read a triangle mesh: PLY (faces or triangle strips) or OFF."
+        long_help="vtkTriangleMeshReader: PLY 1.0 in every encoding, including the tristrips element of Stanford and Cyberware scans (e.g. igea.ply), which the stock PLY reader reads without triangles; ascii OFF. Every count is checked against the file before anything is allocated.">
+        Reads .ply (faces and triangle strips, ascii and binary) and ascii .off files as triangle meshes,
+        with their normals if the file has them. A malformed file gives one error naming the reason
+        and an empty output.
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
+                            animateable="0" panel_visibility="never">
+        <FileListDomain name="files"/>
+        <Documentation>The mesh file (.ply or .off).</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="ply off" file_description="RidgeValley mesh (PLY with triangle strips, OFF)"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

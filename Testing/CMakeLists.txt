@@ -17,6 +17,12 @@ if(RIDGEVALLEY_PVPYTHON)
   set_tests_properties(Python.BadInput PROPERTIES TIMEOUT 300
     PASS_REGULAR_EXPRESSION "cells with point ids outside 0\\.\\.3 \\(e\\.g\\. 9\\): not a usable mesh.*bad id: empty output and still running"
     FAIL_REGULAR_EXPRESSION "Traceback|Segmentation|Abort")
+  # The plugin's reader: offered for .ply/.off, reads triangle strips.
+  add_test(NAME Python.PluginReader
+    COMMAND "${RIDGEVALLEY_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPluginReader.py"
+            "$<TARGET_FILE:RidgeValley>" "${CMAKE_CURRENT_BINARY_DIR}/plugin-reader")
+  set_tests_properties(Python.PluginReader PROPERTIES TIMEOUT 300
+    PASS_REGULAR_EXPRESSION "reader test OK" FAIL_REGULAR_EXPRESSION "ERROR|Traceback")
   # The user-facing example script, with pvpython and with pvbatch.
   find_program(RIDGEVALLEY_PVBATCH pvbatch)
   foreach(runner IN ITEMS RIDGEVALLEY_PVPYTHON RIDGEVALLEY_PVBATCH)

@@ -33,6 +33,10 @@ lines=$(cat "$out/lines.txt")
 if [ "$lines" -lt 1 ]; then
   echo "GUI test FAILED: RidgeValleyLines produced no lines"; exit 1
 fi
+display=$(cat "$out/display.txt")
+if [ "$display" != "CELLS FeatureType 1" ]; then
+  echo "GUI test FAILED: by default the lines are not coloured by FeatureType over the visible mesh ($display)"; exit 1
+fi
 if grep -q "ERROR" "$out/paraview.log"; then
   echo "GUI test FAILED: errors in the ParaView log"; cat "$out/paraview.log"; exit 1
 fi
