@@ -30,7 +30,7 @@ find_package(ParaView 5.11 REQUIRED COMPONENTS
 # directory-scoped and must be visible where ParaView's config imported the VTK targets.
 find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMisc FiltersCore FiltersGeneral FiltersGeometry
-  FiltersModeling FiltersSources ImagingHybrid IOGeometry IOImage IOLegacy IOPLY IOXML ParallelCore vtksys
+  FiltersModeling FiltersSources ImagingHybrid IOGeometry IOImage IOInfovis IOLegacy IOPLY IOXML ParallelCore vtksys
   RenderingCore RenderingOpenGL2 InteractionStyle)
 if(RIDGEVALLEY_WRAP_PYTHON)
   find_package(VTK REQUIRED COMPONENTS WrappingPythonCore Python)

@@ -1,11 +1,11 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # Applications: thin mains over the VTK classes.
 
-add_executable(ridgevalley ridgevalley.cxx rvOutputFile.cxx rvRender.cxx)
+add_executable(ridgevalley ridgevalley.cxx rvLineFiles.cxx rvOutputFile.cxx rvRender.cxx)
 target_compile_definitions(ridgevalley PRIVATE RIDGEVALLEY_VERSION="${PROJECT_VERSION}")
 target_link_libraries(ridgevalley PRIVATE
   RidgeValley::Filters
-  VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeometry VTK::IOImage VTK::IOPLY VTK::IOXML
+  VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeometry VTK::IOGeometry VTK::IOImage VTK::IOLegacy VTK::IOPLY VTK::IOXML
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle)
 vtk_module_autoinit(TARGETS ridgevalley MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 install(TARGETS ridgevalley RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

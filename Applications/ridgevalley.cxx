@@ -2,6 +2,7 @@
 // ridgevalley: ridge and valley lines of a triangle mesh from the command line.
 //
 // A thin main over vtkTriangleMeshReader -> vtkRidgeValleyLines -> vtkXMLPolyDataWriter (+ rendering).
+#include "rvLineFiles.h"
 #include "rvOutputFile.h"
 #include "rvRender.h"
 
@@ -58,7 +59,9 @@ OUTPUT: polylines with cell arrays FeatureType (1 ridge, 2 valley), Strength, Li
 Curvature, Thickness, MeshEdge, EdgeParameter.
 
 Options:
-  -o, --output FILE     write the lines (.vtp)
+  -o, --output FILE     write the lines: .vtp (all arrays), .vtk (legacy), .obj (l polylines),
+                        .ply (vertices with curvature, edges with type, line id and strength) or
+                        .csv (one row per line point: LineId, FeatureType, Strength, x, y, z, Curvature)
   --threshold T         drop lines whose strength (integral of |k| ds) is below T (default 0)
   --smoothing N         evaluate curvature on the fit without its N finest levels (default 0)
   --noise-adaptation M  off (default): take the mesh as exact; auto: estimate the vertex noise
@@ -212,6 +215,11 @@ bool Parse(int argc, char** argv, Options& o, std::string& error)
       if (!v)
         return false;
       o.Output = v;
+      if (!rvapp::IsLineFormat(o.Output))
+      {
+        error = "-o " + o.Output + ": unsupported extension (use .vtp, .vtk, .ply, .obj or .csv)";
+        return false;
+      }
     }
     else if (a == "--write-demo-mesh")
     {
@@ -329,24 +337,6 @@ struct Progress
   }
 };
 
-/// Writes a .vtp whole or not at all; false with "cannot write FILE: REASON".
-bool WritePolyData(vtkPolyData* data, const std::string& file, std::string& error)
-{
-  return rvapp::WriteAtomically(file,
-    [&](const std::string& temporary, std::string& reason)
-    {
-      vtkNew<vtkXMLPolyDataWriter> writer;
-      writer->SetInputData(data);
-      writer->SetFileName(temporary.c_str());
-      // Raw appended data (no base64, as ParaView writes .vtp) compressed with LZ4.
-      writer->SetDataModeToAppended();
-      writer->EncodeAppendedDataOff();
-      writer->SetCompressorTypeToLZ4();
-      return rvapp::RunWriter(writer, [&] { return writer->Write(); }, reason);
-    },
-    error);
-}
-
 /// The outputs of a run: none may be the input or another output, each must be writable. Exit
 /// status 1 (usage) or 3 (cannot write), 0 if all is well.
 int CheckOutputs(const Options& o)
@@ -380,74 +370,6 @@ int CheckOutputs(const Options& o)
     }
   }
   return 0;
-}
-
-/// One CSV row per line (LineId): its type, strength, length, mean (by length) and max |k|, points.
-bool WriteStatistics(vtkPolyData* lines, const std::string& file, std::string& error)
-{
-  return rvapp::WriteAtomically(file,
-    [&](const std::string& temporary, std::string& reason)
-    {
-      struct Row
-      {
-        int Type = 0;
-        double Strength = 0.0, Length = 0.0, KLength = 0.0, MaxK = 0.0;
-        vtkIdType Points = 0;
-      };
-      std::vector<Row> rows;
-      vtkDataArray* types = lines->GetCellData()->GetArray(vtkRidgeValleyArrayNames::FeatureType);
-      vtkDataArray* ids = lines->GetCellData()->GetArray(vtkRidgeValleyArrayNames::LineId);
-      vtkDataArray* strength = lines->GetCellData()->GetArray(vtkRidgeValleyArrayNames::Strength);
-      vtkDataArray* k = lines->GetPointData()->GetArray(vtkRidgeValleyArrayNames::Curvature);
-      for (vtkIdType c = 0; types && ids && strength && k && c < lines->GetNumberOfCells(); ++c)
-      {
-        const int id = static_cast<int>(ids->GetComponent(c, 0));
-        if (id < 0)
-          continue;
-        if (id >= static_cast<int>(rows.size()))
-          rows.resize(id + 1);
-        Row& r = rows[id];
-        r.Type = static_cast<int>(types->GetComponent(c, 0));
-        r.Strength = strength->GetComponent(c, 0);
-        vtkIdType npts;
-        const vtkIdType* pts;
-        lines->GetCellPoints(c, npts, pts);
-        r.Points += npts;
-        for (vtkIdType q = 0; q < npts; ++q)
-        {
-          const double kq = std::abs(k->GetComponent(pts[q], 0));
-          r.MaxK = std::max(r.MaxK, kq);
-          if (q + 1 < npts)
-          {
-            double a[3], b[3];
-            lines->GetPoint(pts[q], a);
-            lines->GetPoint(pts[q + 1], b);
-            const double d = std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
-            r.Length += d;
-            r.KLength += 0.5 * (kq + std::abs(k->GetComponent(pts[q + 1], 0))) * d;
-          }
-        }
-      }
-      std::ofstream out(temporary);
-      out << "LineId,FeatureType,Strength,Length,MeanAbsCurvature,MaxAbsCurvature,Points\n";
-      out.precision(9);
-      for (std::size_t id = 0; id < rows.size(); ++id)
-      {
-        const Row& r = rows[id];
-        out << id << "," << (r.Type == 1 ? "ridge" : "valley") << "," << r.Strength << ","
-            << r.Length << "," << (r.Length > 0.0 ? r.KLength / r.Length : 0.0) << "," << r.MaxK
-            << "," << r.Points << "\n";
-      }
-      out.close();
-      if (!out)
-      {
-        reason = errno == EFBIG ? "the file-size limit was reached"
-                                : errno == ENOSPC ? "no space left on the device" : std::strerror(errno);
-        return false;
-      }
-      return true;
-    },
-    error);
 }
 
 int CountLines(vtkPolyData* lines, int type, double& length)
@@ -552,7 +474,7 @@ int main(int argc, char** argv)
                               return rvapp::RunWriter(writer, [&] { return writer->Write(); }, reason);
                             },
                             error)
-                        : WritePolyData(source->GetOutput(), o.DemoMesh, error);
+                        : rvapp::WriteVTP(source->GetOutput(), o.DemoMesh, error);
     if (!ok)
     {
       std::cerr << "ridgevalley: error: " << error << "\n";
@@ -626,17 +548,22 @@ int main(int argc, char** argv)
   const double totalSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   vtkPolyData* result = lines->GetOutput();
 
-  const std::pair<const std::string*, vtkPolyData*> files[] = { { &o.Output, result },
+  if (!o.Output.empty() && !rvapp::WriteLines(result, o.Output, error))
+  {
+    std::cerr << "ridgevalley: error: " << error << "\n";
+    return 3;
+  }
+  const std::pair<const std::string*, vtkPolyData*> files[] = {
     { &o.Fit, lines->GetFitter()->GetOutput() }, { &o.Curvature, lines->GetCurvature()->GetOutput() } };
   for (const auto& file : files)
   {
-    if (!file.first->empty() && !WritePolyData(file.second, *file.first, error))
+    if (!file.first->empty() && !rvapp::WriteVTP(file.second, *file.first, error))
     {
       std::cerr << "ridgevalley: error: " << error << "\n";
       return 3;
     }
   }
-  if (!o.Stats.empty() && !WriteStatistics(result, o.Stats, error))
+  if (!o.Stats.empty() && !rvapp::WriteLineStatistics(result, o.Stats, error))
   {
     std::cerr << "ridgevalley: error: " << error << "\n";
     return 3;

@@ -30,7 +30,7 @@ add_executable(RidgeValleyTests
 target_link_libraries(RidgeValleyTests PRIVATE
   RidgeValley::Filters
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources VTK::FiltersModeling
-  VTK::ImagingHybrid VTK::IOGeometry VTK::IOPLY VTK::IOXML
+  VTK::ImagingHybrid VTK::IOGeometry VTK::IOInfovis VTK::IOLegacy VTK::IOPLY VTK::IOXML
   GTest::gtest)
 if(RIDGEVALLEY_DATA_DIR)
   target_compile_definitions(RidgeValleyTests PRIVATE

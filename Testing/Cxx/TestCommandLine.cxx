@@ -15,6 +15,13 @@
 #include "vtkPolyDataWriter.h"
 #include "vtkSTLWriter.h"
 #include "vtkAlgorithm.h"
+#include "vtkDelimitedTextReader.h"
+#include "vtkOBJReader.h"
+#include "vtkPLYReader.h"
+#include "vtkPolyDataReader.h"
+#include "vtkTable.h"
+#include "vtkVariant.h"
+#include "vtkCellArray.h"
 
 #include <cstdlib>
 #include <fstream>
@@ -284,6 +291,68 @@ TEST_F(CommandLineTest, VersionStatsQuietAndEarlyDisplayCheck)
   EXPECT_EQ(rows, static_cast<int>(ids->GetRange()[1]) + 1);
   EXPECT_GT(ridges, 0);
   EXPECT_GT(valleys, 0);
+}
+
+TEST_F(CommandLineTest, WritesEveryLineFormatForItsStockReader)
+{
+  // The demo's lines in each format, read back by VTK's reader of that format, against the .vtp.
+  const std::string base = Out + "/formats-lines";
+  ASSERT_EQ(RunTool("--demo -q -o " + base + ".vtp"), 0) << Log();
+  vtkNew<vtkXMLPolyDataReader> vtp;
+  vtp->SetFileName((base + ".vtp").c_str());
+  vtp->Update();
+  vtkPolyData* ref = vtp->GetOutput();
+  const vtkIdType points = ref->GetNumberOfPoints(), lines = ref->GetNumberOfLines();
+  const vtkIdType ids = ref->GetLines()->GetNumberOfConnectivityIds();
+  ASSERT_GT(lines, 10);
+  for (const char* ext : { "vtk", "ply", "obj", "csv" })
+    ASSERT_EQ(RunTool("--demo -q -o " + base + "." + ext), 0) << ext << Log();
+
+  vtkNew<vtkPolyDataReader> legacy;
+  legacy->SetFileName((base + ".vtk").c_str());
+  legacy->Update();
+  EXPECT_EQ(legacy->GetOutput()->GetNumberOfPoints(), points);
+  EXPECT_EQ(legacy->GetOutput()->GetNumberOfLines(), lines);
+  for (const char* name : { "FeatureType", "Strength", "LineId" })
+    EXPECT_NE(legacy->GetOutput()->GetCellData()->GetArray(name), nullptr) << name;
+
+  vtkNew<vtkOBJReader> obj;
+  obj->SetFileName((base + ".obj").c_str());
+  obj->Update();
+  EXPECT_EQ(obj->GetOutput()->GetNumberOfPoints(), points);
+  EXPECT_EQ(obj->GetOutput()->GetNumberOfLines(), lines);
+  EXPECT_EQ(obj->GetOutput()->GetLines()->GetNumberOfConnectivityIds(), ids);
+
+  // PLY: VTK's reader takes the vertices (it has no use for edges); one edge per segment.
+  vtkNew<vtkPLYReader> ply;
+  ply->SetFileName((base + ".ply").c_str());
+  ply->Update();
+  EXPECT_EQ(ply->GetOutput()->GetNumberOfPoints(), points);
+  const std::string plyText = ReadFile(base + ".ply");
+  EXPECT_NE(plyText.find("element edge " + std::to_string(ids - lines) + "\n"), std::string::npos);
+
+  vtkNew<vtkDelimitedTextReader> csv;
+  csv->SetFileName((base + ".csv").c_str());
+  csv->SetHaveHeaders(true);
+  csv->SetDetectNumericColumns(true);
+  csv->Update();
+  vtkTable* table = csv->GetOutput();
+  EXPECT_EQ(table->GetNumberOfRows(), ids);
+  ASSERT_EQ(table->GetNumberOfColumns(), 7);
+  const char* columns[] = { "LineId", "FeatureType", "Strength", "x", "y", "z", "Curvature" };
+  for (int c = 0; c < 7; ++c)
+    EXPECT_STREQ(table->GetColumnName(c), columns[c]);
+  double first[3];
+  vtkIdType n;
+  const vtkIdType* cell;
+  ref->GetLines()->InitTraversal();
+  ref->GetLines()->GetNextCell(n, cell);
+  ref->GetPoint(cell[0], first);
+  EXPECT_DOUBLE_EQ(table->GetValue(0, 3).ToDouble(), first[0]);
+  EXPECT_DOUBLE_EQ(table->GetValue(0, 5).ToDouble(), first[2]);
+
+  EXPECT_EQ(RunTool("--demo -q -o " + base + ".xyz"), 1);
+  EXPECT_NE(Log().find("unsupported extension"), std::string::npos) << Log();
 }
 
 TEST_F(CommandLineTest, DegenerateInputAndValuesAreRefused)
