@@ -372,11 +372,13 @@ int CheckOutputs(const Options& o)
   return 0;
 }
 
-int CountLines(vtkPolyData* lines, int type, double& length)
+/// The lines (distinct LineIds) of one type, their polylines (cells) and total length.
+int CountLines(vtkPolyData* lines, int type, double& length, int& polylines)
 {
   vtkDataArray* types = lines->GetCellData()->GetArray(vtkRidgeValleyArrayNames::FeatureType);
   vtkDataArray* ids = lines->GetCellData()->GetArray(vtkRidgeValleyArrayNames::LineId);
   length = 0.0;
+  polylines = 0;
   if (!types || !ids)
     return 0;
   int maxId = -1, count = 0;
@@ -385,6 +387,7 @@ int CountLines(vtkPolyData* lines, int type, double& length)
   {
     if (static_cast<int>(types->GetComponent(c, 0)) != type)
       continue;
+    ++polylines;
     const int id = static_cast<int>(ids->GetComponent(c, 0));
     if (id >= static_cast<int>(seen.size()))
       seen.resize(id + 1, 0);
@@ -571,21 +574,23 @@ int main(int argc, char** argv)
   if (!o.Quiet)
   {
     double ridgeLength, valleyLength;
-    const int ridges = CountLines(result, vtkRidgeValleyArrayNames::Ridge, ridgeLength);
-    const int valleys = CountLines(result, vtkRidgeValleyArrayNames::Valley, valleyLength);
+    int ridgePolylines, valleyPolylines;
+    const int ridges = CountLines(result, vtkRidgeValleyArrayNames::Ridge, ridgeLength, ridgePolylines);
+    const int valleys =
+      CountLines(result, vtkRidgeValleyArrayNames::Valley, valleyLength, valleyPolylines);
     vtkCSRBFImplicitFunction* f = lines->GetFitter()->GetImplicitFunction();
-    vtkFieldData* fd = lines->GetFitter()->GetOutput()->GetFieldData();
-    vtkDataArray* seconds = fd->GetArray(vtkRidgeValleyArrayNames::FitLevelSeconds);
-    double fitSeconds = 0.0;
-    for (vtkIdType k = 0; seconds && k < seconds->GetNumberOfTuples(); ++k)
-      fitSeconds += seconds->GetComponent(k, 0);
+    // The stages' wall times of this run (the fit's includes a noise-adapted refit).
+    vtkDataArray* stages = result->GetFieldData()->GetArray(vtkRidgeValleyArrayNames::StageSeconds);
+    auto stage = [stages](int k) { return stages ? stages->GetComponent(k, 0) : 0.0; };
     std::cout << (o.Demo ? "demo (Fig. 5 surface)" : o.Input) << ": " << mesh->GetNumberOfPoints()
               << " vertices; fit " << f->GetNumberOfLevels() << " levels, " << f->GetNumberOfCenters()
-              << " centres, " << fitSeconds << " s; "
-              << lines->GetCurvature()->GetNumberOfInvalidPoints() << " invalid vertices\n"
-              << "  " << ridges << " ridge lines (length " << ridgeLength << "), " << valleys
-              << " valley lines (length " << valleyLength << ") with strength >= " << o.Threshold
-              << "; " << totalSeconds << " s total (" << readSeconds << " s input)\n";
+              << " centres; " << lines->GetCurvature()->GetNumberOfInvalidPoints()
+              << " invalid vertices\n"
+              << "  " << ridges << " ridge lines (" << ridgePolylines << " polylines, length "
+              << ridgeLength << "), " << valleys << " valley lines (" << valleyPolylines
+              << " polylines, length " << valleyLength << ") with strength >= " << o.Threshold << "\n"
+              << "  " << totalSeconds << " s: input " << readSeconds << " s, fit " << stage(0)
+              << " s, curvature " << stage(1) << " s, lines " << stage(2) + stage(3) << " s\n";
     vtkFieldData* out = result->GetFieldData();
     if (vtkDataArray* noise = out->GetArray(vtkRidgeValleyArrayNames::NoiseEstimate))
     {

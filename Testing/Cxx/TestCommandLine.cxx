@@ -128,7 +128,8 @@ TEST_F(CommandLineTest, BadInvocationsAndInputsFailClearly)
   // Four vertices fit one level; the lines are empty (one vertex's projection does not converge,
   // reported in one warning).
   EXPECT_EQ(RunTool(Out + "/tet.off -o " + Out + "/tet-lines.vtp"), 0) << Log();
-  EXPECT_NE(Log().find("0 ridge lines (length 0), 0 valley lines (length 0)"), std::string::npos)
+  EXPECT_NE(Log().find("0 ridge lines (0 polylines, length 0), 0 valley lines (0 polylines, length 0)"),
+    std::string::npos)
     << Log();
   EXPECT_EQ(RunTool("--help"), 0);
   EXPECT_NE(Log().find("Usage"), std::string::npos);
