@@ -83,9 +83,13 @@ if(RIDGEVALLEY_WRAP_PYTHON)
     INSTALL_HEADERS OFF)
   set(ridgevalley_init "${CMAKE_BINARY_DIR}/${ridgevalley_python_destination}/ridgevalley/__init__.py")
   file(WRITE "${ridgevalley_init}"
-    "\"\"\"RidgeValley: ridge and valley lines via implicit surface fitting (VTK classes).\"\"\"\n"
+    "\"\"\"RidgeValley: ridge and valley lines via implicit surface fitting (VTK classes; numpy\n"
+    "arrays of the lines of a file: ridgevalley.lines.lines_from_file).\"\"\"\n"
     "from .RidgeValleyFilters import *  # noqa: F401,F403\n")
-  install(FILES "${ridgevalley_init}" DESTINATION "${ridgevalley_python_destination}/ridgevalley")
+  configure_file("${CMAKE_CURRENT_SOURCE_DIR}/Filters/Python/lines.py"
+    "${CMAKE_BINARY_DIR}/${ridgevalley_python_destination}/ridgevalley/lines.py" COPYONLY)
+  install(FILES "${ridgevalley_init}" "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Python/lines.py"
+    DESTINATION "${ridgevalley_python_destination}/ridgevalley")
 endif()
 
 # The ParaView plugin (XML over the module's classes).
