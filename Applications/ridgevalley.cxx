@@ -78,7 +78,8 @@ Options:
   --no-bridge-gaps      do not join line ends across single mesh edges (see vtkRidgeValleyExtractor)
   --threads N           threads (default: all cores)
   --png FILE            render mesh and lines to a PNG (needs an X display: xvfb-run -a ...)
-  --view AZ,EL          camera azimuth and elevation for --png in degrees (default 30,20)
+  --view AZ,EL          for --png: azimuth and elevation in degrees from the mesh's front (default
+                        30,20; front: along its axis of least spread, from its side with more lines)
   --fit FILE            also write the fitted implicit surface (.vtp, see vtkCSRBFImplicitFunction)
   --curvature FILE      also write the mesh with its curvature arrays (.vtp)
   --stats FILE          also write one row per line (.csv): LineId, FeatureType, Strength, length,

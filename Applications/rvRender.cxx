@@ -1,13 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "rvRender.h"
 
+#include "rvOutputFile.h"
+
 #include "vtkRidgeValleyArrayNames.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkCellData.h"
+#include "vtkMath.h"
 #include "vtkPNGWriter.h"
-#include "rvOutputFile.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
@@ -20,6 +22,7 @@
 #include "vtkTubeFilter.h"
 #include "vtkWindowToImageFilter.h"
 
+#include <cmath>
 #include <cstdlib>
 
 namespace rvapp
@@ -31,6 +34,56 @@ bool HasDisplay()
 {
   const char* display = std::getenv("DISPLAY");
   return display && *display;
+}
+
+void FrontView(vtkPolyData* mesh, vtkPolyData* lines, double front[3], double up[3])
+{
+  const vtkIdType n = mesh->GetNumberOfPoints();
+  double c[3] = { 0, 0, 0 };
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3];
+    mesh->GetPoint(i, p);
+    for (int a = 0; a < 3; ++a)
+      c[a] += p[a] / static_cast<double>(n);
+  }
+  double cov[3][3] = { { 0, 0, 0 }, { 0, 0, 0 }, { 0, 0, 0 } };
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3];
+    mesh->GetPoint(i, p);
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b)
+        cov[a][b] += (p[a] - c[a]) * (p[b] - c[b]);
+  }
+  double* rows[3] = { cov[0], cov[1], cov[2] };
+  double values[3], vectors[3][3];
+  double* columns[3] = { vectors[0], vectors[1], vectors[2] };
+  vtkMath::Jacobi(rows, values, columns); // decreasing eigenvalues, eigenvectors in the columns
+  for (int a = 0; a < 3; ++a)
+  {
+    up[a] = vectors[a][0];
+    front[a] = vectors[a][2];
+  }
+  // The side with more line length faces the camera.
+  double side = 0.0;
+  vtkIdType npts;
+  const vtkIdType* pts;
+  for (vtkIdType cell = 0; cell < lines->GetNumberOfCells(); ++cell)
+  {
+    lines->GetCellPoints(cell, npts, pts);
+    for (vtkIdType q = 0; q + 1 < npts; ++q)
+    {
+      double p0[3], p1[3];
+      lines->GetPoint(pts[q], p0);
+      lines->GetPoint(pts[q + 1], p1);
+      const double mid = vtkMath::Dot(front, p0) + vtkMath::Dot(front, p1) - 2.0 * vtkMath::Dot(front, c);
+      side += (mid > 0.0 ? 1.0 : -1.0) * std::sqrt(vtkMath::Distance2BetweenPoints(p0, p1));
+    }
+  }
+  if (side < 0.0)
+    for (int a = 0; a < 3; ++a)
+      front[a] = -front[a];
 }
 
 bool RenderLines(vtkPolyData* mesh, vtkPolyData* lines, const std::string& png, int size,
@@ -98,12 +151,22 @@ bool RenderLines(vtkPolyData* mesh, vtkPolyData* lines, const std::string& png, 
   window->SetOffScreenRendering(1);
   window->SetSize(size, size);
   window->AddRenderer(renderer);
+  // The front: along the mesh's axis of least spread, from the side that holds more line length;
+  // its axis of largest spread up. Then azimuth and elevation from there.
+  double front[3], up[3];
+  FrontView(mesh, lines, front, up);
+  vtkCamera* camera = renderer->GetActiveCamera();
+  double center[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
+    0.5 * (bounds[4] + bounds[5]) };
+  camera->SetFocalPoint(center);
+  camera->SetPosition(center[0] + front[0], center[1] + front[1], center[2] + front[2]);
+  camera->SetViewUp(up);
   renderer->ResetCamera();
-  renderer->GetActiveCamera()->Azimuth(azimuth);
-  renderer->GetActiveCamera()->Elevation(elevation);
-  renderer->GetActiveCamera()->OrthogonalizeViewUp();
+  camera->Azimuth(azimuth);
+  camera->Elevation(elevation);
+  camera->OrthogonalizeViewUp();
   renderer->ResetCamera();
-  renderer->GetActiveCamera()->Zoom(1.3);
+  renderer->GetActiveCamera()->Zoom(1.15);
   window->Render();
   vtkNew<vtkWindowToImageFilter> grab;
   grab->SetInput(window);
