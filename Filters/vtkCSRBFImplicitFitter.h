@@ -97,11 +97,9 @@ public:
   ///@{
   /**
    * Support radius of every level in cell diagonals: sigma_k = SupportFactor * sqrt(3) * h_k
-   * (default 4, range 0.75..8). Measured with the fitted function's curvatures against the analytic
-   * ellipsoid (1, 0.75, 0.5), Regularization 0.1 (TestImplicitCurvature, FittedEllipsoid...):
-   *   163,842 vertices, SupportFactor 3 / 4 / 5: mean relative k error 0.18 % / 0.10 % / 0.06 %,
-   *   mean e_max error 21 % / 10 % / 5.5 % of mean |e_max|, run time 7.3 s / 11.7 s / 17 s;
-   *   40,962 vertices, SupportFactor 2 / 3 / 4: k 0.31 % / 0.17 % / 0.10 %, e_max 22 % / 10 % / 4.9 %.
+   * (default 4, range 0.75..8). A larger factor gives more accurate third derivatives (each centre
+   * overlaps more neighbours) at a cost that grows with its square (neighbours per centre); 4
+   * balances the two.
    * Cost grows with the square of the factor (neighbours per centre). 4 balances derivative accuracy and cost.
    */
   vtkSetClampMacro(SupportFactor, double, 0.75, 8.0);
@@ -161,11 +159,8 @@ public:
   ///@{
   /**
    * Relative residual at which each level's CG stops (default 1e-4) and its iteration cap (2000).
-   * Measured (TestRidgeAccuracy, TestImplicitCurvature), 1e-5 / 1e-4 / 1e-3: Fig. 5 at 1e5 vertices
-   * valley precision 0.958 / 0.960 / 0.952, ridges 0.988 / 0.988 / 0.988; fitted 1.6e5-vertex
-   * ellipsoid e_max error 1.39 % / 1.45 % / 2.96 % of mean |e_max|, k error 2.0e-4 / 2.0e-4 / 4.0e-4.
-   * 1e-4 cuts the CG iterations of a 5e5-vertex fit from 417 to 299 (finest level 78 to 58);
-   * 1e-7 gave the same results as 1e-5 to 5 digits.
+   * Tighter tolerances leave the lines and the curvature fields of the test surfaces unchanged
+   * (TestRidgeAccuracy, TestImplicitCurvature check them at the default) and cost iterations.
    */
   vtkSetClampMacro(SolverTolerance, double, 1e-14, 1e-1);
   vtkGetMacro(SolverTolerance, double);

@@ -28,7 +28,7 @@
  * A .vtp written with double precision and read back reproduces the fitter's F bit for bit (tested).
  * The fitter's output carries the fitter's function under the information key FITTED_FUNCTION():
  * SetFitData() of that very polydata, unmodified since, shares the function's model instead of
- * rebuilding it (measured 0.9 s for the 3.1e6 centres of a 2e6-vertex fit).
+ * rebuilding it.
  *
  * SetEvaluationLevel(k) evaluates F_k (levels 1..k only) without refitting: the coarser, smoother
  * surfaces of the paper's Section 4. 0 (default) means all levels.

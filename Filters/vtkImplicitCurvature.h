@@ -125,9 +125,8 @@ public:
    * are both ridge-dominated (k_max > |k_min|) or both valley-dominated and whose e changes sign
    * along it (after the extractor's flip of t at the second end). Elsewhere the two arrays hold NaN.
    * The other arrays are those of a run without second derivatives; the de/dt values are bitwise
-   * those of a full run. The 4th-derivative evaluations are the expensive part: with the noisy-mesh
-   * fit of vtkRidgeValleyLines (support factor 8) the 86,688-vertex noisy Fig. 5 test took 72 s with
-   * de/dt at every vertex and 10 s with this; 24 % of the vertices of the 60^3 Fig. 5 mesh qualify.
+   * those of a full run. The 4th-derivative evaluations are the expensive part, and only a fraction of
+   * the vertices lie on such edges.
    */
   vtkSetMacro(SecondDerivativesAtCrossingsOnly, bool);
   vtkGetMacro(SecondDerivativesAtCrossingsOnly, bool);
@@ -154,10 +153,8 @@ public:
    * level k (rv::DifferenceFourth; the lower orders stay exact), instead of the exact 4th-order
    * evaluation (default on). The error is O(h), not O(h^2): the C^4 kernel's 5th derivatives jump
    * at its centres; on a 60^3 Fig. 5 fit de/dt is within 3.5e-6 (k_max) and 7.7e-5 (k_min) of the
-   * largest |de/dt|, with no sign change. Six 3rd-order evaluations cost less than one 4th-order one (generic
-   * per-centre kernel tensors). Measured on the noisy 18,888-vertex Fig. 5 meshes under
-   * vtkRidgeValleyLines' noise adaptation: the same T >= 1 ridge precision and recall to four digits
-   * for three noise seeds, and the three runs 23.7 -> 10.9 s; see the README for the scans.
+   * largest |de/dt|, with no sign change (TestImplicitCurvature). Six 3rd-order evaluations cost less
+   * than one 4th-order one (generic per-centre kernel tensors).
    */
   vtkSetMacro(DifferencedFourthDerivatives, bool);
   vtkGetMacro(DifferencedFourthDerivatives, bool);

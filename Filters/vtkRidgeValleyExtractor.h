@@ -43,8 +43,7 @@
  *   into pieces that a strength threshold then drops one by one. An edge with a zero crossing of e
  *   that satisfies conditions (3) but fails the extremum test becomes a crossing when each of its two
  *   triangles holds exactly one other crossing, i.e. when two line ends face each other across it.
- *   Measured on the 18,888-vertex Fig. 5 mesh: 90 ridge polylines with 180 loose ends -> 32 with 64;
- *   ridge recall of the lines with T >= 1 (both sides) 0.75 -> 0.99, precision 1.00 both ways.
+ *   This keeps the crests of the test surfaces whole (TestRidgeAccuracy, Documentation/method.md).
  * - longer gaps (JoinGaps, default 0 = off): line ends at most JoinGaps mean edge lengths apart whose
  *   lines point at each other (within 45 degrees of the gap) are joined by a segment, closest pairs
  *   first (rv::JoinLineEnds). Meant for noisy meshes, where vtkRidgeValleyLines' noise adaptation

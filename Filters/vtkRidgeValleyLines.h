@@ -14,30 +14,25 @@
  * finest levels of the n fitted ones without refitting; MaximumLevel caps the fit itself.
  *
  * Noise (NoiseAdaptation, default OFF): the finest level interpolates every vertex, so vertex noise of
- * even 5 % of the mesh spacing turns the third derivatives in e into noise (measured on the Fig. 5
- * mesh: ridge precision and recall of the T >= 1 lines about 0.2 without adaptation). Unless
- * NoiseAdaptation is OFF, after the default
- * fit the noise is estimated as sigma = median |F_{n-1}(v)| / |grad F_{n-1}(v)| / 0.6745 over (up to
- * 4,000) vertices v: their distances to the fit without its finest level, which follows the shape but
- * not the noise (measured within 4 % of the true sigma of Gaussian vertex noise of 6-23 % of the
- * spacing). When sigma > 0.04 h (h: mean edge length), or always with ON, the mesh counts as noisy: the fit is redone with
- * Regularization and SupportFactor raised to at least 2 and 8 (each level averages over more centres and
- * fits them loosely), every level blending its tangent planes (MinimumBlendCellSize 0: the coarse
- * level evaluated needs them) and the clustered centres placed on quadrics fitted over 4 cell edges instead of
- * the nearest point (vtkCSRBFImplicitFitter::RepresentativeFitRadius: they average the noise of many points),
- * curvature is evaluated on F_k, k the finest level below n whose octree cells are at least 20 sigma
- * wide, but none coarser than level 5 (cells of 1/32 of the bounding cube, so that features of a few
- * percent of the object's size survive), and the lines use the analytic derivative test (DerivativeTest
- * 1, whatever it is set to): on the smoothed F_k the finite-difference test (4) breaks the crests into
- * pieces that a strength threshold drops one by one (Fig. 5, 86,688 vertices, 0.1 % noise: T >= 1 ridge
- * recall 0.79 with it, 0.94 with the analytic test), and line ends facing each other across up to 3
- * mean edge lengths are joined (vtkRidgeValleyExtractor::JoinGaps; 18,888 vertices, T >= 1 ridge
- * recall of the first noise seed 0.898 -> 0.908). SmoothingLevels > 0 overrides the level choice.
- * The analytic test's de/dt is computed only where the extractor reads it
- * (vtkImplicitCurvature::SecondDerivativesAtCrossingsOnly).
- * Measured sigma / h: the clean Fig. 5 meshes 0.001 (unchanged output), igea 0.023, nefertiti 0.031
- * (unchanged), bunny 0.044, rocker arm 0.046, fandisk 0.050 (adapted; on the CAD fandisk the estimate
- * comes from its sharp edges, not from noise). See the README for the accuracy this gives.
+ * even a few percent of the mesh spacing turns the third derivatives in e into noise. Unless
+ * NoiseAdaptation is OFF, after the default fit the noise is estimated as
+ * sigma = median |F_{n-1}(v)| / |grad F_{n-1}(v)| / 0.6745 over (up to 4,000) vertices v: their
+ * distances to the fit without its finest level, which follows the shape but not the noise. When
+ * sigma > 0.04 h (h: mean edge length), or always with ON, the mesh counts as noisy: the fit is redone
+ * with Regularization and SupportFactor raised to at least 2 and 8 (each level averages over more
+ * centres and fits them loosely), every level blending its tangent planes (MinimumBlendCellSize 0:
+ * the coarse level evaluated needs them) and the clustered centres placed on quadrics fitted over 4
+ * cell edges instead of the nearest point (vtkCSRBFImplicitFitter::RepresentativeFitRadius: they
+ * average the noise of many points); curvature is evaluated on F_k, k the finest level below n whose
+ * octree cells are at least 20 sigma wide, but none coarser than level 5 (cells of 1/32 of the
+ * bounding cube, so that features of a few percent of the object's size survive); the lines use the
+ * analytic derivative test (DerivativeTest 1, whatever it is set to: on the smoothed F_k the
+ * finite-difference test (4) breaks the crests into pieces that a strength threshold drops one by
+ * one), and line ends facing each other across up to 3 mean edge lengths are joined
+ * (vtkRidgeValleyExtractor::JoinGaps). SmoothingLevels > 0 overrides the level choice. The analytic
+ * test's de/dt is computed only where the extractor reads it
+ * (vtkImplicitCurvature::SecondDerivativesAtCrossingsOnly). What this gives on the noisy test
+ * surfaces, and where it falls short, is in Documentation/accuracy.md.
  *
  * Output: the lines of vtkRidgeStrengthFilter (cell arrays FeatureType, Strength, LineId; point arrays
  * Curvature, MeshEdge, EdgeParameter, Thickness; MeshEdgePiece in distributed runs) and field data

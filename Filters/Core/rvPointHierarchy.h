@@ -93,7 +93,7 @@ public:
    * normalised. This removes both defects of the other two choices: the centroid of a curved patch
    * lies inside it by ~w^2 kappa / 8, and the nearest input point is off the centroid by a
    * pseudo-random tangential and (with noisy input) normal offset; both show up as noise in the third
-   * derivatives of the fit (measured in the README). A cell whose points within R weigh less than
+   * derivatives of the fit. A cell whose points within R weigh less than
    * `MinimumFitWeight` in total (about 12 points), an ill-conditioned fit (collinear points), a fitted
    * point more than R / 2 from the centroid or a normal turned by more than 60 degrees from n keeps
    * the nearest input point and the normal sum (Fitted 0). Where more than ~4,096 points are in

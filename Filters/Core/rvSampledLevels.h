@@ -18,9 +18,8 @@ struct SampledLevelsParameters
 {
   /// Grid spacing of a sampled level k: its support radius sigma_k over this.
   double SamplesPerRadius = 24.0;
-  /// A level is sampled only if it needs at most this many samples per evaluation point. Measured,
-  /// curvature of the 5e5-vertex benchmark mesh on one thread: 0.0625 / 0.125 / 0.25 / 0.5 / 1:
-  /// 10.2 / 9.4 / 8.2 / 11.5 / 24.5 s (every level direct: 11.4 s).
+  /// A level is sampled only if it needs at most this many samples per evaluation point (finer
+  /// levels cost more to sample than to sum directly).
   double MaximumSamplesPerPoint = 0.25;
 };
 
@@ -32,9 +31,8 @@ struct SampledLevelsParameters
  * point x in such a cell gets O_k's jet from c's by Taylor expansion (ShiftJet). The k-th derivative
  * of O_k is then off by O(|x - c|^(5 - k)) times O_k's 5th derivatives, ~ sigma_k^-2 times its third
  * derivatives for the third: with |x - c| <= (sqrt 3 / 2) h_k, a relative error of about
- * (0.87 / SamplesPerRadius)^2 / 2 of that level's own third derivatives (0.07 % at the default 24).
- * Measured on the fitted 163,842-vertex ellipsoid: mean relative k error 2.02e-4 -> 2.09e-4, e_max
- * 1.40 % -> 1.49 % (SamplesPerRadius 16: 2.40e-4, 1.59 %; 8: 9.3e-4, 3.3 %). The 4th derivatives of
+ * (0.87 / SamplesPerRadius)^2 / 2 of that level's own third derivatives (0.07 % at the default 24;
+ * TestCSRBFFunction compares it with the direct evaluation). The 4th derivatives of
  * a sample come from central differences of third ones (see LevelJet in the .cxx).
  *
  * Which levels: the grid spacings are h_f 2^(f - k) for the finest sampled level f, so the grids nest;

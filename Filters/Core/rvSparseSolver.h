@@ -26,13 +26,10 @@ namespace rv
  * within its eight columns, else it opens a chunk at itself; the chunk's columns without an entry hold
  * stored zeros. A chunk is its first column (a 32-bit offset from its row block's first row) and eight
  * 16-bit values, 20 bytes, so a product reads x and writes the transposed part's window eight columns
- * at a time with one loop per row (the previous format, one indexed entry at a time, took ~3.5 cycles
- * per entry; variable-length runs instead of chunks mispredicted a branch per run and were no faster).
+ * at a time with one loop per row.
  * Kernel matrices of a spatially sorted fit level have their entries in contiguous stretches of the
  * centre order: the 5e5-vertex benchmark's finest level holds 78.5 entries per upper row in 15.0
- * chunks (301 bytes instead of 314 at 4 bytes per entry); one product there took 0.0267 s instead of
- * 0.0424 s on one thread and 0.0122 s instead of 0.0209 s on two (throwaway timers in the CG loop);
- * 2e6 vertices, 2 threads: 0.050 s per finest-level product instead of 0.095-0.11 s.
+ * chunks (301 bytes instead of 314 at 4 bytes per entry).
  * - values as 16-bit fixed point: a_ij in [-M, M] (M = the bound given to Assemble) is stored as
  *   q = round(32767 a_ij / M), clamped to [-32767, 32767] (Quantize), so the rounding is at most M / 65534
  *   (7.6e-6 of a kernel matrix's largest possible entry phi(0) = 1). Measured on the fits of the test
@@ -61,9 +58,6 @@ namespace rv
  *       w.Add(j, a_rj); ... }});       // row r's strict-upper entries, columns ascending, |a| <= M
  *   A.Diagonal[r] = ...;               // sized (zeros) by Assemble
  * @endcode
- * (The previous two-pass construction, a counting pass before the fill: the 2e6-vertex benchmark's
- * three finest assemblies took 4.65 and 4.75 s on 2 threads, against 4.09 and 3.84 s in one pass,
- * interleaved runs.)
  */
 class SparseSymmetricMatrix
 {

@@ -20,14 +20,12 @@ namespace rv
 
 /**
  * An allocator whose value-less construction leaves elements uninitialised: resize() of a vector of
- * hundreds of millions of matrix entries that are written right after costs no memset (measured 6 %
- * of the fit at 5e5 vertices, plus the page faults of touching the memory twice).
+ * hundreds of millions of matrix entries that are written right after costs no memset (and no second
+ * round of page faults from touching the memory twice).
  *
  * Blocks of 16 MiB and more are 2 MiB aligned and advised as transparent huge pages (where the kernel
  * offers them on request, as Debian's default "madvise" mode does): one page fault per 2 MiB instead
- * of per 4 KiB, and fewer TLB misses. On virtual machines a fault can be expensive (this project's
- * 2-core VM: ~7 us per 4 KiB page). Measured on the finest level of the 5e5-vertex benchmark (800 MB
- * of matrix entries, 2 threads): first touch of the memory 1.38 -> 0.63 s, assembly 2.4 -> 1.4 s.
+ * of per 4 KiB, and fewer TLB misses (page faults are expensive on virtual machines).
  */
 template <typename T>
 struct UninitializedAllocator : std::allocator<T>
