@@ -88,6 +88,8 @@ Options:
   --write-demo-mesh F   write the demo surface polygonised on a 60^3 grid (about 1e4 vertices) to F
                         (.ply or .vtp) and exit
   -q, --quiet           no progress, summary or warnings (errors only)
+  -v, --verbose         also the fit's report per level (centres, support radius, CG iterations,
+                        relative residual, seconds)
   --version             the version and exit
   -h, --help            this text
 Options taking a value accept --option=value too.
@@ -142,7 +144,7 @@ struct Options
   double Threshold = 0.0;
   int Smoothing = 0;
   int MaxLevel = 16;
-  bool Ridges = true, Valleys = true, Demo = false, Quiet = false, BridgeGaps = true;
+  bool Ridges = true, Valleys = true, Demo = false, Quiet = false, Verbose = false, BridgeGaps = true;
   int NoiseAdaptation = 0; // vtkRidgeValleyLines::NOISE_ADAPTATION_OFF
   int Threads = 0;
   int DerivativeTest = 2; // vtkRidgeValleyExtractor::EITHER
@@ -277,6 +279,8 @@ bool Parse(int argc, char** argv, Options& o, std::string& error)
       o.Demo = true;
     else if (a == "-q" || a == "--quiet")
       o.Quiet = true;
+    else if (a == "-v" || a == "--verbose")
+      o.Verbose = true;
     else if (!a.empty() && a[0] == '-')
     {
       error = "unknown option " + a;
@@ -600,6 +604,23 @@ int main(int argc, char** argv)
                 << " of the mean edge length); traced on level "
                 << out->GetArray(vtkRidgeValleyArrayNames::EvaluationLevel)->GetComponent(0, 0) << " of "
                 << f->GetNumberOfLevels() << " (0: all)\n";
+    }
+    if (o.Verbose)
+    {
+      vtkFieldData* fit = lines->GetFitter()->GetOutput()->GetFieldData();
+      namespace names = vtkRidgeValleyArrayNames;
+      vtkDataArray* columns[] = { fit->GetArray(names::FitLevelCenters),
+        fit->GetArray(names::FitLevelSupportRadius), fit->GetArray(names::FitLevelIterations),
+        fit->GetArray(names::FitLevelResidual), fit->GetArray(names::FitLevelSeconds) };
+      std::cout << "  level  centres  support radius  CG iterations  residual  seconds\n";
+      const vtkIdType levels = columns[0] ? columns[0]->GetNumberOfTuples() : 0;
+      for (vtkIdType k = 0; k < levels; ++k)
+      {
+        std::cout << "  " << k + 1;
+        for (vtkDataArray* c : columns)
+          std::cout << "  " << (c && k < c->GetNumberOfTuples() ? c->GetComponent(k, 0) : 0.0);
+        std::cout << "\n";
+      }
     }
     if (!o.Output.empty())
       std::cout << "  lines written to " << o.Output << "\n";

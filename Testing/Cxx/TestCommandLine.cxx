@@ -248,6 +248,12 @@ TEST_F(CommandLineTest, VersionStatsQuietAndEarlyDisplayCheck)
 {
   EXPECT_EQ(RunTool("--version"), 0);
   EXPECT_EQ(Log().compare(0, 18, "ridgevalley 0.1.0 "), 0) << Log();
+  // -v: the fit's table, one row per level (the demo fits 7).
+  EXPECT_EQ(RunTool("--demo -v -o " + Out + "/verbose.vtp"), 0) << Log();
+  EXPECT_NE(Log().find("  level  centres  support radius  CG iterations  residual  seconds\n  1  "),
+    std::string::npos) << Log();
+  EXPECT_NE(Log().find("\n  7  "), std::string::npos) << Log();
+  EXPECT_EQ(Log().find("\n  8  "), std::string::npos) << Log();
 
   // --png without a display fails before any work: the only line is the reason.
   const std::string png = Out + "/no-display.png";
