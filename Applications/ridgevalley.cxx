@@ -15,6 +15,7 @@
 #include "vtkRidgeValleyAccuracy.h"
 #include "vtkRidgeValleyArrayNames.h"
 #include "vtkRidgeValleyLines.h"
+#include "vtkRidgeValleyMessages.h"
 #include "vtkTriangleMeshReader.h"
 
 #include "vtkCallbackCommand.h"
@@ -122,19 +123,7 @@ public:
   void DisplayText(const char* text) override { std::cerr << text; }
 
 private:
-  /// VTK messages read "ERROR: In file, line N\nvtkClass (0x...): message\n": keep the message's
-  /// first line.
-  static std::string Message(const char* text)
-  {
-    std::string s(text ? text : "");
-    const std::size_t colon = s.find("): ");
-    if (colon != std::string::npos)
-      s = s.substr(colon + 3);
-    s = s.substr(0, s.find('\n'));
-    while (!s.empty() && s.back() == ' ')
-      s.pop_back();
-    return s;
-  }
+  static std::string Message(const char* text) { return vtkRidgeValleyMessages::Text(text); }
 };
 vtkStandardNewMacro(CommandLineOutputWindow);
 

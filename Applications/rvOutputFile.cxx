@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "rvOutputFile.h"
 
+#include "vtkRidgeValleyMessages.h"
+
 #include "vtkAlgorithm.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
@@ -141,14 +143,8 @@ bool RunWriter(vtkAlgorithm* writer, const std::function<int()>& write, std::str
     [](vtkObject*, unsigned long, void* client, void* call)
     {
       auto* message = static_cast<std::string*>(client);
-      if (!message->empty() || !call)
-        return;
-      // "ERROR: In file, line N\nvtkClass (0x...): text\n": keep the text's first line.
-      std::string text = static_cast<const char*>(call);
-      const std::size_t colon = text.find("): ");
-      if (colon != std::string::npos)
-        text = text.substr(colon + 3);
-      *message = text.substr(0, text.find('\n'));
+      if (message->empty() && call)
+        *message = vtkRidgeValleyMessages::Text(static_cast<const char*>(call));
     });
   const unsigned long errorTag = writer->AddObserver(vtkCommand::ErrorEvent, capture);
   const unsigned long warningTag = writer->AddObserver(vtkCommand::WarningEvent, capture);

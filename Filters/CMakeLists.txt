@@ -65,7 +65,7 @@ set(core_headers
 
 vtk_module_add_module(RidgeValley::Filters
   CLASSES ${classes}
-  HEADERS vtkRidgeValleyArrayNames.h ${core_headers}
+  HEADERS vtkRidgeValleyArrayNames.h vtkRidgeValleyMessages.h ${core_headers}
   SOURCES ${core_sources} vtkRidgeValleyMesh.cxx vtkRidgeValleyDistributed.cxx
   PRIVATE_HEADERS vtkRidgeValleyDistributed.h vtkRidgeValleyExecution.h vtkRidgeValleyMesh.h)
 # Core headers are included without a prefix, so installed headers stay flat under include/RidgeValley.

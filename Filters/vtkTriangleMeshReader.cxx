@@ -24,6 +24,7 @@
 #include "vtksys/SystemTools.hxx"
 
 #include "rvMeshFile.h"
+#include "vtkRidgeValleyMessages.h"
 
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -285,11 +286,7 @@ void CaptureFirstMessage(vtkObject*, unsigned long, void* client, void* call)
   auto* first = static_cast<std::string*>(client);
   if (!first->empty() || !call)
     return;
-  std::string text = static_cast<const char*>(call);
-  const std::size_t colon = text.find("): ");
-  if (colon != std::string::npos)
-    text = text.substr(colon + 3);
-  text = text.substr(0, text.find('\n'));
+  const std::string text = vtkRidgeValleyMessages::Text(static_cast<const char*>(call));
   *first = text.empty() ? "the file could not be read" : text;
 }
 
