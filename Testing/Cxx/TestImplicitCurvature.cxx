@@ -299,25 +299,6 @@ TEST_F(ImplicitCurvatureTest, BadInputIsReportedClearly)
   }
 }
 
-namespace
-{
-/// Two tracings with more than 10 polylines and the same points, bitwise, in the same order.
-void ExpectSameLines(vtkPolyData* a, vtkPolyData* b)
-{
-  ASSERT_GT(a->GetNumberOfCells(), 10);
-  ASSERT_EQ(b->GetNumberOfPoints(), a->GetNumberOfPoints());
-  ASSERT_EQ(b->GetNumberOfCells(), a->GetNumberOfCells());
-  for (vtkIdType p = 0; p < a->GetNumberOfPoints(); ++p)
-  {
-    double x[3], y[3];
-    a->GetPoint(p, x);
-    b->GetPoint(p, y);
-    ASSERT_EQ(x[0], y[0]) << p;
-    ASSERT_EQ(x[1], y[1]) << p;
-    ASSERT_EQ(x[2], y[2]) << p;
-  }
-}
-} // namespace
 
 TEST_F(ImplicitCurvatureTest, SecondDerivativesAtCrossingsOnlyGiveTheSameLines)
 {
@@ -367,7 +348,7 @@ TEST_F(ImplicitCurvatureTest, SecondDerivativesAtCrossingsOnlyGiveTheSameLines)
     }
     EXPECT_EQ(finite, evaluated[1]) << name;
   }
-  ExpectSameLines(lines[0], lines[1]);
+  rvtest::ExpectSameLines(lines[0], lines[1]);
 }
 
 TEST_F(ImplicitCurvatureTest, SecondDerivativesForTheEitherTestGiveTheSameLines)
@@ -394,7 +375,7 @@ TEST_F(ImplicitCurvatureTest, SecondDerivativesForTheEitherTestGiveTheSameLines)
   std::cout << "de/dt at " << evaluated[1] << " of " << evaluated[0] << " vertices\n";
   EXPECT_GT(evaluated[1], 0);
   EXPECT_LT(evaluated[1], evaluated[0] / 5);
-  ExpectSameLines(lines[0], lines[1]);
+  rvtest::ExpectSameLines(lines[0], lines[1]);
 }
 
 TEST_F(ImplicitCurvatureTest, DifferencedFourthDerivativesGiveTheExactSecondDerivatives)

@@ -277,6 +277,46 @@ TEST_F(RobustnessTest, DuplicateTrianglesNonManifoldFinsAndSeveralComponents)
   }
 }
 
+TEST_F(RobustnessTest, RepeatedTrianglesGiveTheLinesOfTheCleanMesh)
+{
+  // 5 % of the triangles repeated after themselves, and every triangle repeated reversed: one
+  // warning with the count, and the clean mesh's lines bit for bit.
+  vtkNew<vtkPolynomialImplicitFunction> f;
+  f->SetToDodecahedronLike();
+  vtkSmartPointer<vtkPolyData> mesh = rvtest::MeshImplicit(f, Figure5Bounds, 40);
+  vtkSmartPointer<vtkPolyData> clean = rvtest::RidgeValleyLines(mesh);
+  for (const int every : { 20, 1 })
+  {
+    vtkNew<vtkCellArray> polys;
+    vtkIdType n, repeated = 0, k = 0;
+    const vtkIdType* ids;
+    mesh->GetPolys()->InitTraversal();
+    while (mesh->GetPolys()->GetNextCell(n, ids))
+    {
+      polys->InsertNextCell(n, ids);
+      if (k++ % every == 0)
+      {
+        const vtkIdType copy[3] = { ids[0], every == 1 ? ids[2] : ids[1], every == 1 ? ids[1] : ids[2] };
+        polys->InsertNextCell(3, copy);
+        ++repeated;
+      }
+    }
+    vtkNew<vtkPolyData> doubled;
+    doubled->SetPoints(mesh->GetPoints());
+    doubled->SetPolys(polys);
+    vtkNew<vtkRidgeValleyLines> lines;
+    lines->SetInputData(doubled);
+    rvtest::ScopedExpectMessages expect;
+    lines->Update();
+    EXPECT_EQ(expect.NumberOfErrors(), 0) << expect.All();
+    EXPECT_EQ(expect.NumberOfWarnings(), 1) << expect.All();
+    EXPECT_TRUE(expect.HasWarning(std::to_string(repeated) +
+      " repeated triangles (the same three vertices as an earlier one) ignored."))
+      << expect.All();
+    rvtest::ExpectSameLines(clean, lines->GetOutput());
+  }
+}
+
 TEST(TriangleExtractionTest, AllTriangleArraysGiveWhatTheCellIteratorGives)
 {
   // All triangles (read from the arrays directly, 64- and 32-bit storage), one of them degenerate,

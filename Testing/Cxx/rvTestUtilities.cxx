@@ -284,4 +284,20 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
   vtkSmartPointer<vtkPolyData> out = reader->GetOutput();
   return out;
 }
+void ExpectSameLines(vtkPolyData* a, vtkPolyData* b)
+{
+  ASSERT_GT(a->GetNumberOfCells(), 10);
+  ASSERT_EQ(b->GetNumberOfPoints(), a->GetNumberOfPoints());
+  ASSERT_EQ(b->GetNumberOfCells(), a->GetNumberOfCells());
+  for (vtkIdType p = 0; p < a->GetNumberOfPoints(); ++p)
+  {
+    double x[3], y[3];
+    a->GetPoint(p, x);
+    b->GetPoint(p, y);
+    ASSERT_EQ(x[0], y[0]) << p;
+    ASSERT_EQ(x[1], y[1]) << p;
+    ASSERT_EQ(x[2], y[2]) << p;
+  }
+}
+
 } // namespace rvtest

@@ -55,6 +55,9 @@ vtkSmartPointer<vtkPolyData> RidgeValleyLines(vtkPolyData* mesh);
 /// Icosphere-based ellipsoid mesh (subdivision level `subdiv`: 10 * 4^subdiv + 2 vertices).
 vtkSmartPointer<vtkPolyData> MakeEllipsoid(double a, double b, double c, int subdiv);
 
+/// Two tracings with more than 10 polylines and the same points, bitwise, in the same order.
+void ExpectSameLines(vtkPolyData* a, vtkPolyData* b);
+
 /// Directory of the real scans (RIDGEVALLEY_DATA_DIR at configure time or in the environment); empty if
 /// none.
 std::string DataDirectory();
