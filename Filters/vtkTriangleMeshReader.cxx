@@ -21,6 +21,7 @@
 #include "vtkPolyDataWriter.h"
 #include "vtkSTLReader.h"
 #include "vtkXMLPolyDataReader.h"
+#include "vtkXMLPolyDataWriter.h"
 #include "vtksys/SystemTools.hxx"
 
 #include "rvMeshFile.h"
@@ -385,16 +386,36 @@ bool WriteAll(int fd, const char* data, std::size_t size)
 /**
  * VTK's readers are not hardened against hostile files: on corrupt data they can read out of
  * bounds or abort the process (vtkXMLPolyDataReader on corrupted cell offsets or block headers).
- * So they run in a child process: it reads the file and sends back its output as legacy binary
- * .vtk (exact: the same points, cells and arrays) through a pipe, preceded by its error message,
- * if any; a child that dies or fails is this reader's error, and the calling process goes on.
+ * So they run in a child process: it reads the file and writes its output as VTK XML with raw
+ * appended data (exact: the same points, cells and arrays) to a temporary file, which is read back
+ * and removed, and its error message, if any, through a pipe; a child that dies or fails is this
+ * reader's error, and the calling process goes on.
  */
 bool ReadInChildProcess(vtkAlgorithm* reader, vtkPolyData* output, std::string& error)
 {
+  // The mesh comes back through a temporary file (VTK's string streams are several times slower
+  // than its file I/O for meshes of millions of points), the child's message through a pipe.
+  const char* tmp = std::getenv("TMPDIR");
+  std::string name = std::string(tmp && *tmp ? tmp : "/tmp") + "/ridgevalley-read-XXXXXX";
+  std::vector<char> pattern(name.begin(), name.end());
+  pattern.push_back('\0');
+  const int file = ::mkstemp(pattern.data());
+  if (file < 0)
+  {
+    error = std::string("cannot make a temporary file for the reader (") + std::strerror(errno) + ")";
+    return false;
+  }
+  ::close(file);
+  const std::string temporary(pattern.data());
+  struct RemoveAtEnd
+  {
+    const std::string& Path;
+    ~RemoveAtEnd() { ::unlink(this->Path.c_str()); }
+  } remove{ temporary };
   int fds[2];
   if (::pipe(fds) != 0)
   {
-    error = std::string("cannot start the reader process (") + std::strerror(errno) + ").";
+    error = std::string("cannot start the reader process (") + std::strerror(errno) + ")";
     return false;
   }
   const pid_t pid = ::fork();
@@ -402,7 +423,7 @@ bool ReadInChildProcess(vtkAlgorithm* reader, vtkPolyData* output, std::string& 
   {
     ::close(fds[0]);
     ::close(fds[1]);
-    error = std::string("cannot start the reader process (") + std::strerror(errno) + ").";
+    error = std::string("cannot start the reader process (") + std::strerror(errno) + ")";
     return false;
   }
   if (pid == 0)
@@ -416,27 +437,34 @@ bool ReadInChildProcess(vtkAlgorithm* reader, vtkPolyData* output, std::string& 
     vtkNew<FirstErrorWindow> window;
     vtkOutputWindow::SetInstance(window);
     vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
-    std::string message = RunReader(reader), data;
+    std::string message = RunReader(reader);
     if (message.empty())
       message = window->First;
     vtkPolyData* read = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
+    char points = 0;
     if (message.empty() && read && read->GetNumberOfPoints() > 0)
     {
-      vtkNew<vtkPolyDataWriter> writer;
+      // VTK XML with raw appended data: exact (the same points, cells and arrays) and fast.
+      vtkNew<vtkXMLPolyDataWriter> writer;
       writer->SetInputData(read);
-      writer->SetFileTypeToBinary();
-      writer->WriteToOutputStringOn();
-      writer->Write();
-      data = writer->GetOutputStdString();
+      writer->SetFileName(temporary.c_str());
+      writer->SetDataModeToAppended();
+      writer->EncodeAppendedDataOff();
+      writer->SetCompressorTypeToNone();
+      writer->SetHeaderTypeToUInt64();
+      if (writer->Write() != 1 || writer->GetErrorCode() != 0)
+        message = "cannot write the temporary file " + temporary;
+      points = 1;
     }
     const std::uint64_t length = message.size();
-    const bool ok = WriteAll(fds[1], reinterpret_cast<const char*>(&length), sizeof(length)) &&
-      WriteAll(fds[1], message.data(), message.size()) && WriteAll(fds[1], data.data(), data.size());
+    const bool ok = WriteAll(fds[1], &points, 1) &&
+      WriteAll(fds[1], reinterpret_cast<const char*>(&length), sizeof(length)) &&
+      WriteAll(fds[1], message.data(), message.size());
     ::_exit(ok ? 0 : 1);
   }
   ::close(fds[1]);
   std::string received;
-  char buffer[1 << 16];
+  char buffer[4096];
   for (;;)
   {
     const ssize_t n = ::read(fds[0], buffer, sizeof(buffer));
@@ -452,7 +480,7 @@ bool ReadInChildProcess(vtkAlgorithm* reader, vtkPolyData* output, std::string& 
   {
   }
   std::uint64_t length = 0;
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || received.size() < sizeof(length))
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || received.size() < 1 + sizeof(length))
   {
     error = "VTK's reader failed on this file (" +
       (WIFSIGNALED(status) ? "it ended with signal " + std::to_string(WTERMSIG(status))
@@ -460,25 +488,23 @@ bool ReadInChildProcess(vtkAlgorithm* reader, vtkPolyData* output, std::string& 
       ")";
     return false;
   }
-  std::memcpy(&length, received.data(), sizeof(length));
-  if (length > received.size() - sizeof(length))
+  std::memcpy(&length, received.data() + 1, sizeof(length));
+  if (length != received.size() - 1 - sizeof(length))
   {
     error = "VTK's reader failed on this file";
     return false;
   }
   if (length > 0)
   {
-    error = received.substr(sizeof(length), length);
+    error = received.substr(1 + sizeof(length));
     return false;
   }
-  received.erase(0, sizeof(length));
-  if (received.empty())
+  if (received[0] == 0)
   {
     return true; // no points: reported by the caller
   }
-  vtkNew<vtkPolyDataReader> back;
-  back->ReadFromInputStringOn();
-  back->SetInputString(received);
+  vtkNew<vtkXMLPolyDataReader> back;
+  back->SetFileName(temporary.c_str());
   back->Update();
   output->ShallowCopy(back->GetOutput());
   return true;

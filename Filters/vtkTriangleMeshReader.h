@@ -8,8 +8,9 @@
  * rv::ReadPLY and rv::ReadOFF (rvMeshFile.h): points, PLY normals (nx, ny, nz, as the "Normals"
  * array), polygons and triangle strips. .obj, .stl, .vtp and legacy .vtk use VTK's readers; for
  * legacy .vtk every count in the file is first checked against the file's size. VTK's readers run
- * in a child process (fork) that sends the mesh back through a pipe, so that one that crashes or
- * aborts on a corrupt file gives this reader's error instead of ending the caller.
+ * in a child process (fork) that hands the mesh back through a temporary file in TMPDIR (or /tmp),
+ * so that one that crashes or aborts on a corrupt file gives this reader's error instead of ending
+ * the caller.
  *
  * Only regular files are read (a FIFO or a device could be endless); the whole file is read into
  * memory first. Unreadable, unknown or malformed files give one vtkErrorMacro naming the file and
