@@ -248,12 +248,14 @@ TEST_F(CommandLineTest, VersionStatsQuietAndEarlyDisplayCheck)
 {
   EXPECT_EQ(RunTool("--version"), 0);
   EXPECT_EQ(Log().compare(0, 18, "ridgevalley 0.1.0 "), 0) << Log();
-  // -v: the fit's table, one row per level (the demo fits 7).
-  EXPECT_EQ(RunTool("--demo -v -o " + Out + "/verbose.vtp"), 0) << Log();
+  // -v: the fit's table, one row per level (the 1e4-vertex demo mesh fits 6).
+  const std::string mesh = Out + "/verbose-mesh.ply";
+  ASSERT_EQ(RunTool("--write-demo-mesh " + mesh), 0) << Log();
+  EXPECT_EQ(RunTool(mesh + " -v -o " + Out + "/verbose.vtp"), 0) << Log();
   EXPECT_NE(Log().find("  level  centres  support radius  CG iterations  residual  seconds\n  1  "),
     std::string::npos) << Log();
-  EXPECT_NE(Log().find("\n  7  "), std::string::npos) << Log();
-  EXPECT_EQ(Log().find("\n  8  "), std::string::npos) << Log();
+  EXPECT_NE(Log().find("\n  6  "), std::string::npos) << Log();
+  EXPECT_EQ(Log().find("\n  7  "), std::string::npos) << Log();
 
   // --png without a display fails before any work: the only line is the reason.
   const std::string png = Out + "/no-display.png";
@@ -266,7 +268,7 @@ TEST_F(CommandLineTest, VersionStatsQuietAndEarlyDisplayCheck)
 
   // --stats (with --option=value): one row per line of the .vtp, T = mean |k| x length.
   const std::string vtp = Out + "/stats-lines.vtp", csv = Out + "/stats.csv";
-  ASSERT_EQ(RunTool("--demo -q --threshold=0.2 -o " + vtp + " --stats=" + csv), 0) << Log();
+  ASSERT_EQ(RunTool(mesh + " -q --threshold=0.1 -o " + vtp + " --stats=" + csv), 0) << Log();
   EXPECT_EQ(Log(), ""); // -q: nothing but errors
   std::ifstream in(csv);
   std::string header;
@@ -289,7 +291,7 @@ TEST_F(CommandLineTest, VersionStatsQuietAndEarlyDisplayCheck)
     ridges += f[1] == "ridge" ? 1 : 0;
     valleys += f[1] == "valley" ? 1 : 0;
     const double strength = std::stod(f[2]), length = std::stod(f[3]), mean = std::stod(f[4]);
-    EXPECT_GE(strength, 0.2) << line;
+    EXPECT_GE(strength, 0.1) << line;
     EXPECT_NEAR(strength, mean * length, 1e-6 * strength) << line;
     EXPECT_GE(std::stod(f[5]), mean) << line;
     EXPECT_GE(std::stoi(f[6]), 2) << line;
@@ -302,9 +304,11 @@ TEST_F(CommandLineTest, VersionStatsQuietAndEarlyDisplayCheck)
 
 TEST_F(CommandLineTest, WritesEveryLineFormatForItsStockReader)
 {
-  // The demo's lines in each format, read back by VTK's reader of that format, against the .vtp.
-  const std::string base = Out + "/formats-lines";
-  ASSERT_EQ(RunTool("--demo -q -o " + base + ".vtp"), 0) << Log();
+  // The lines of the demo mesh (1e4 vertices) in each format, read back by VTK's reader of that
+  // format, against the .vtp.
+  const std::string base = Out + "/formats-lines", mesh = Out + "/formats-mesh.ply";
+  ASSERT_EQ(RunTool("--write-demo-mesh " + mesh), 0) << Log();
+  ASSERT_EQ(RunTool(mesh + " -q -o " + base + ".vtp"), 0) << Log();
   vtkNew<vtkXMLPolyDataReader> vtp;
   vtp->SetFileName((base + ".vtp").c_str());
   vtp->Update();
@@ -313,7 +317,7 @@ TEST_F(CommandLineTest, WritesEveryLineFormatForItsStockReader)
   const vtkIdType ids = ref->GetLines()->GetNumberOfConnectivityIds();
   ASSERT_GT(lines, 10);
   for (const char* ext : { "vtk", "ply", "obj", "csv" })
-    ASSERT_EQ(RunTool("--demo -q -o " + base + "." + ext), 0) << ext << Log();
+    ASSERT_EQ(RunTool(mesh + " -q -o " + base + "." + ext), 0) << ext << Log();
 
   vtkNew<vtkPolyDataReader> legacy;
   legacy->SetFileName((base + ".vtk").c_str());
@@ -358,7 +362,7 @@ TEST_F(CommandLineTest, WritesEveryLineFormatForItsStockReader)
   EXPECT_DOUBLE_EQ(table->GetValue(0, 3).ToDouble(), first[0]);
   EXPECT_DOUBLE_EQ(table->GetValue(0, 5).ToDouble(), first[2]);
 
-  EXPECT_EQ(RunTool("--demo -q -o " + base + ".xyz"), 1);
+  EXPECT_EQ(RunTool(mesh + " -q -o " + base + ".xyz"), 1);
   EXPECT_NE(Log().find("unsupported extension"), std::string::npos) << Log();
 }
 

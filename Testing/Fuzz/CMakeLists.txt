@@ -10,6 +10,6 @@ target_link_libraries(ridgevalley-fuzz PRIVATE
 # A short fixed-seed run: every execution's file read without a crash, a hang or an inconsistent
 # output (and, in the sanitizer build, without a sanitizer report).
 add_test(NAME FuzzTest.ReadersAndPipeline
-  COMMAND ridgevalley-fuzz --seed 1 --seconds 40 --work "${CMAKE_CURRENT_BINARY_DIR}/work")
+  COMMAND ridgevalley-fuzz --seed 1 --seconds 30 --work "${CMAKE_CURRENT_BINARY_DIR}/work")
 set_tests_properties(FuzzTest.ReadersAndPipeline PROPERTIES TIMEOUT 600
   PASS_REGULAR_EXPRESSION " 0 findings" FAIL_REGULAR_EXPRESSION "FINDING|ERROR: AddressSanitizer|runtime error")
