@@ -45,10 +45,8 @@ std::string Extension(const std::string& file)
 /// The reason an ofstream failed (after close()).
 std::string StreamFailure()
 {
-  return errno == EFBIG ? "the file-size limit was reached"
-    : errno == ENOSPC   ? "no space left on the device"
-    : errno != 0        ? std::strerror(errno)
-                        : "the write failed";
+  const std::string reason = WriteFailure(errno);
+  return reason.empty() ? "the write failed" : reason;
 }
 
 double Value(vtkDataArray* a, vtkIdType i)
@@ -258,6 +256,7 @@ bool WriteLineStatistics(vtkPolyData* lines, const std::string& file, std::strin
           }
         }
       }
+      errno = 0;
       std::ofstream out(temporary);
       out << "LineId,FeatureType,Strength,Length,MeanAbsCurvature,MaxAbsCurvature,Points\n";
       out.precision(9);
@@ -271,8 +270,7 @@ bool WriteLineStatistics(vtkPolyData* lines, const std::string& file, std::strin
       out.close();
       if (!out)
       {
-        reason = errno == EFBIG ? "the file-size limit was reached"
-                                : errno == ENOSPC ? "no space left on the device" : std::strerror(errno);
+        reason = StreamFailure();
         return false;
       }
       return true;

@@ -52,6 +52,15 @@ std::string Directory(const std::string& path)
 }
 } // namespace
 
+std::string WriteFailure(int err)
+{
+  if (err == EFBIG)
+    return "the file-size limit was reached";
+  if (err == ENOSPC)
+    return "no space left on the device";
+  return err != 0 ? std::strerror(err) : std::string();
+}
+
 std::string CheckWritable(const std::string& path)
 {
   struct stat st;
@@ -156,10 +165,10 @@ bool RunWriter(vtkAlgorithm* writer, const std::function<int()>& write, std::str
   writer->RemoveObserver(warningTag);
   if (status == 1 && code == vtkErrorCode::NoError && first.empty())
     return true;
-  if (writeErrno == EFBIG)
-    reason = "the file-size limit was reached";
-  else if (writeErrno == ENOSPC || code == vtkErrorCode::OutOfDiskSpaceError)
-    reason = "no space left on the device";
+  if (writeErrno == EFBIG || writeErrno == ENOSPC)
+    reason = WriteFailure(writeErrno);
+  else if (code == vtkErrorCode::OutOfDiskSpaceError)
+    reason = WriteFailure(ENOSPC);
   else if (code != vtkErrorCode::NoError)
     reason = vtkErrorCode::GetStringFromErrorCode(code);
   else if (!first.empty())

@@ -28,6 +28,10 @@ bool WriteAtomically(const std::string& path,
 /// reason if it reports an error (its own messages are taken as the reason instead of being printed).
 bool RunWriter(vtkAlgorithm* writer, const std::function<int()>& write, std::string& reason);
 
+/// The reason a write failed with `err` (an errno value): the file-size limit, a full device,
+/// strerror otherwise; empty for 0 (the caller knows better).
+std::string WriteFailure(int err);
+
 /// Why `path` cannot be written (its directory is missing, it is a directory), or empty.
 std::string CheckWritable(const std::string& path);
 
