@@ -387,13 +387,16 @@ int vtkCSRBFImplicitFitter::RequestData(
   // A set that lies on a line (or in a point) spans no surface, whatever normals rounding gave its
   // slivers: an error, not lines.
   {
+    // Moments about one point of the set (rank 0's first, distributed): no cancellation far from 0.
     double origin[3] = { fitPoints[0], fitPoints[1], fitPoints[2] };
-    rv::PointMoments moments = rv::ComputePointMoments(fitPoints.data(), n, origin);
     if (controller)
     {
       for (double& o : origin)
         o = vtkRidgeValleyDistributed::AllSum(controller, rank == 0 ? o : 0.0);
-      moments = rv::ComputePointMoments(fitPoints.data(), n, origin);
+    }
+    rv::PointMoments moments = rv::ComputePointMoments(fitPoints.data(), n, origin);
+    if (controller)
+    {
       for (double& m : moments)
         m = vtkRidgeValleyDistributed::AllSum(controller, m);
     }
