@@ -53,9 +53,8 @@ std::string Extension(const std::string& name)
   return ext;
 }
 
-/// The whole file in memory, or false with the reason. Only regular files: a FIFO or a device
-/// could be endless.
-bool ReadBytes(const std::string& name, std::string& bytes, std::string& error)
+/// True for a regular file (a FIFO or a device could be endless), with its size; else the reason.
+bool IsRegularFile(const std::string& name, std::size_t& size, std::string& error)
 {
   struct stat st;
   if (::stat(name.c_str(), &st) != 0)
@@ -68,6 +67,18 @@ bool ReadBytes(const std::string& name, std::string& bytes, std::string& error)
     error = S_ISDIR(st.st_mode) ? "is a directory" : "not a regular file";
     return false;
   }
+  size = static_cast<std::size_t>(st.st_size);
+  return true;
+}
+
+/// The whole of a regular file in memory, or false with the reason.
+bool ReadBytes(const std::string& name, std::string& bytes, std::string& error)
+{
+  std::size_t size = 0;
+  if (!IsRegularFile(name, size, error))
+  {
+    return false;
+  }
   std::ifstream in(name, std::ios::binary);
   if (!in)
   {
@@ -76,11 +87,11 @@ bool ReadBytes(const std::string& name, std::string& bytes, std::string& error)
   }
   try
   {
-    bytes.resize(static_cast<std::size_t>(st.st_size));
+    bytes.resize(size);
   }
   catch (const std::exception&)
   {
-    error = "too large to hold in memory (" + std::to_string(st.st_size) + " bytes)";
+    error = "too large to hold in memory (" + std::to_string(size) + " bytes)";
     return false;
   }
   in.read(&bytes[0], static_cast<std::streamsize>(bytes.size()));
@@ -561,8 +572,12 @@ int vtkTriangleMeshReader::RequestData(
                                   << "' (supported: .ply .obj .stl .vtp .vtk .off).");
     return 1;
   }
+  // The bytes are read where they are checked here (.ply .off, and the counts of .vtk .vtp);
+  // .obj and .stl go to VTK's readers unread.
   std::string bytes, error;
-  if (!ReadBytes(name, bytes, error))
+  std::size_t size = 0;
+  const bool checked = ext == ".ply" || ext == ".off" || ext == ".vtk" || ext == ".vtp";
+  if (checked ? !ReadBytes(name, bytes, error) : !IsRegularFile(name, size, error))
   {
     vtkErrorMacro("Cannot read '" << name << "': " << error << ".");
     return 1;

@@ -12,8 +12,8 @@
  * so that one that crashes or aborts on a corrupt file gives this reader's error instead of ending
  * the caller.
  *
- * Only regular files are read (a FIFO or a device could be endless); the whole file is read into
- * memory first. Unreadable, unknown or malformed files give one vtkErrorMacro naming the file and
+ * Only regular files are read (a FIFO or a device could be endless); .ply, .off, .vtk and .vtp are
+ * read into memory whole first. Unreadable, unknown or malformed files give one vtkErrorMacro naming the file and
  * the reason, and an empty output; nothing the file declares is allocated before it is checked
  * against the file's size.
  *
