@@ -17,8 +17,10 @@
  * with the majority of their connected component, with one summary warning
  * (rv::OrientConsistently). Input normals are used as given.
  *
- * The fit: the points' bounding cube (edge a) is subdivided as an octree. Level k = 1..n-1 are the
- * non-empty cells at depth k (cells of edge h_k = a / 2^k), each represented by the centroid of its
+ * The fit: the points' bounding cube (edge a) in their principal frame (axes of decreasing spread,
+ * rv::ComputePrincipalFrame; the input's axes where the points do not determine them) is subdivided
+ * as an octree, so that the fit turns with the mesh. Level k = 1..n-1 are the
+ * non-empty cells at depth k (cells of edge h_k = a / 2^k), each represented by the point of its
  * points nearest to their centroid (a point on the surface) and the normalised sum of their normals;
  * level n is the input points themselves. n is the smallest depth at which at least half as many cells
  * as points are occupied (the depth whose cells match the point spacing), capped by MaximumLevel; when
@@ -35,7 +37,8 @@
  * that define F) plus field data reporting each level: FitLevelNumberOfCenters, FitLevelNumberOfNonZeros,
  * FitLevelIterations, FitLevelRelativeResidual, FitLevelConverged, FitLevelSeconds (assembly and
  * solve), FitLevelAssemblySeconds (of which matrix and right-hand side),
- * FitLevelSupportRadius (one tuple per level), and FitBoundingCube (origin, edge). The non-zeros are
+ * FitLevelSupportRadius (one tuple per level), and FitBoundingCube (origin, edge: the octree's cube,
+ * in the points' principal frame, rv::ComputePrincipalFrame). The non-zeros are
  * the entries assembled: kernel values below half a step of the matrix's 16-bit fixed point
  * (r > 0.901 sigma) are exact zeros and left out (rv::SparseSymmetricMatrix::ZeroCodeBound), and the
  * zeros the matrix stores in its chunks' gaps are not counted.

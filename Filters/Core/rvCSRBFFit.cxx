@@ -175,7 +175,22 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
     result.Error = "no points to fit";
     return result;
   }
-  result.Cube = ComputeBoundingCube(points, n);
+  // The octree is built in the points' principal frame (rvPrincipalExtents.h): the clustering, the
+  // cube and with them every level's support radius turn with the input.
+  result.Frame = ComputePrincipalFrame(points, n);
+  std::vector<double> framePoints, frameNormals;
+  const double* treePoints = points;
+  const double* treeNormals = normals;
+  if (!result.Frame.Identity)
+  {
+    framePoints.resize(3 * n);
+    frameNormals.resize(3 * n);
+    result.Frame.ToFrame(points, n, framePoints.data());
+    result.Frame.RotateToFrame(normals, n, frameNormals.data());
+    treePoints = framePoints.data();
+    treeNormals = frameNormals.data();
+  }
+  result.Cube = ComputeBoundingCube(treePoints, n);
   if (!(result.Cube.Edge > 0.0) || !std::isfinite(result.Cube.Edge))
   {
     result.Error = "the points do not span a bounding box (all coincide or are not finite)";
@@ -187,7 +202,7 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
   // Normalised frame of the paper: cube edge 20, diagonal d = 20 sqrt(3).
   model.GradientScale = 20.0 / cube.Edge;
 
-  const PointOctree tree(points, n, cube);
+  const PointOctree tree(treePoints, n, cube);
   const int autoDepth = ChooseFinestDepth(tree, n, params.FinestLevelOccupancy);
   const int maxLevel = params.MaximumLevel < 1 ? 1 : params.MaximumLevel;
   const bool capped = autoDepth > maxLevel;
@@ -213,7 +228,7 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
         }
         else
         {
-          clustered[k] = tree.Cluster(normals, k + 1);
+          clustered[k] = tree.Cluster(treeNormals, k + 1);
         }
       }
     });
@@ -224,6 +239,17 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
   {
     tree.PlaceOnQuadrics(k + 1, clusterOptions, clustered[k], ctx);
     levels[k] = std::move(clustered[k].Centers);
+    if (!result.Frame.Identity)
+    {
+      // Back to the input's coordinates, in which F is fitted and evaluated.
+      std::vector<double> frameCenters = std::move(levels[k].Points);
+      std::vector<double> frameCenterNormals = std::move(levels[k].Normals);
+      levels[k].Points.resize(frameCenters.size());
+      levels[k].Normals.resize(frameCenterNormals.size());
+      result.Frame.FromFrame(frameCenters.data(), frameCenters.size() / 3, levels[k].Points.data());
+      result.Frame.RotateFromFrame(
+        frameCenterNormals.data(), frameCenterNormals.size() / 3, levels[k].Normals.data());
+    }
     representatives[k] = std::move(clustered[k].NearestPoint);
     fitted[k] = std::move(clustered[k].Fitted);
     dropped[k] = clustered[k].Dropped;

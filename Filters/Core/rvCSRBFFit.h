@@ -6,6 +6,7 @@
 #include "rvCSRBFModel.h"
 #include "rvExecution.h"
 #include "rvPointHierarchy.h"
+#include "rvPrincipalExtents.h"
 
 #include <cstddef>
 #include <functional>
@@ -19,7 +20,8 @@ namespace rv
  * Parameters of the fit (Ohtake, Belyaev & Seidel 2004, Section 2; Ohtake et al., SMI 2003).
  *
  * Levels k = 1..n use the octree of the points' bounding cube (edge a) at depth k, cells of edge
- * h_k = a / 2^k. Level k's support radius is sigma_k = SupportFactor * sqrt(3) * h_k, i.e. SupportFactor
+ * h_k = a / 2^k, built in the points' principal frame (ComputePrincipalFrame): a rigid motion of the
+ * input moves the clustering, the cube and so F with it. Level k's support radius is sigma_k = SupportFactor * sqrt(3) * h_k, i.e. SupportFactor
  * cell diagonals. The finest level n is the input points themselves, with support radius
  * FinestSupportFactor * s, s the measured point spacing (EstimatePointSpacing), at most 0.9 sigma_{n-1};
  * n is the smallest depth at
@@ -103,7 +105,8 @@ struct CSRBFFitResult
   bool Aborted = false;
   std::string Error;
   CSRBFModel Model;
-  BoundingCube Cube;
+  PrincipalFrame Frame; ///< the frame the octree was built in (rvPrincipalExtents.h)
+  BoundingCube Cube;    ///< the octree's cube, in Frame's coordinates
   double PointSpacing = 0.0; ///< median nearest-neighbour distance of the input points
   std::vector<CSRBFLevelReport> Levels;
   double Seconds = 0.0;

@@ -46,4 +46,105 @@ std::array<double, 3> PrincipalExtents(const PointMoments& m)
     extents[k] = std::sqrt(std::max(0.0, solver.eigenvalues()[2 - k]));
   return extents;
 }
+
+void PrincipalFrame::ToFrame(const double* p, std::size_t n, double* q) const
+{
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const double d[3] = { p[3 * i] - this->Center[0], p[3 * i + 1] - this->Center[1],
+      p[3 * i + 2] - this->Center[2] };
+    for (int a = 0; a < 3; ++a)
+      q[3 * i + a] = this->Axes[a][0] * d[0] + this->Axes[a][1] * d[1] + this->Axes[a][2] * d[2];
+  }
+}
+
+void PrincipalFrame::FromFrame(const double* q, std::size_t n, double* p) const
+{
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const double* w = q + 3 * i;
+    for (int a = 0; a < 3; ++a)
+      p[3 * i + a] = this->Axes[0][a] * w[0] + this->Axes[1][a] * w[1] + this->Axes[2][a] * w[2] +
+        this->Center[a];
+  }
+}
+
+void PrincipalFrame::RotateToFrame(const double* v, std::size_t n, double* w) const
+{
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const double* x = v + 3 * i;
+    for (int a = 0; a < 3; ++a)
+      w[3 * i + a] = this->Axes[a][0] * x[0] + this->Axes[a][1] * x[1] + this->Axes[a][2] * x[2];
+  }
+}
+
+void PrincipalFrame::RotateFromFrame(const double* w, std::size_t n, double* v) const
+{
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const double* x = w + 3 * i;
+    for (int a = 0; a < 3; ++a)
+      v[3 * i + a] = this->Axes[0][a] * x[0] + this->Axes[1][a] * x[1] + this->Axes[2][a] * x[2];
+  }
+}
+
+PrincipalFrame ComputePrincipalFrame(const double* points, std::size_t n)
+{
+  PrincipalFrame frame;
+  const double origin[3] = { n > 0 ? points[0] : 0.0, n > 0 ? points[1] : 0.0,
+    n > 0 ? points[2] : 0.0 };
+  const PointMoments m = ComputePointMoments(points, n, origin);
+  if (m[0] < 2.0)
+    return frame;
+  const double count = m[0];
+  const Eigen::Vector3d mean(m[1] / count, m[2] / count, m[3] / count);
+  for (int a = 0; a < 3; ++a)
+    frame.Center[a] = origin[a] + mean[a];
+  Eigen::Matrix3d c;
+  c << m[4] / count, m[5] / count, m[6] / count, m[5] / count, m[7] / count, m[8] / count,
+    m[6] / count, m[8] / count, m[9] / count;
+  c -= mean * mean.transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(c);
+  if (solver.info() != Eigen::Success)
+    return frame;
+  double spread[3];
+  Eigen::Vector3d axes[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    spread[k] = std::sqrt(std::max(0.0, solver.eigenvalues()[2 - k]));
+    axes[k] = solver.eigenvectors().col(2 - k);
+  }
+  constexpr double distinct = 0.01; // relative gap of two spreads that tells their axes apart
+  if (!(spread[2] > 0.0) || spread[0] - spread[1] <= distinct * spread[0] ||
+    spread[1] - spread[2] <= distinct * spread[1])
+    return frame;
+  // Third central moments along the axes fix their signs.
+  double third[3] = { 0.0, 0.0, 0.0 };
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const double* q = points + 3 * i;
+    if (!std::isfinite(q[0]) || !std::isfinite(q[1]) || !std::isfinite(q[2]))
+      continue;
+    const Eigen::Vector3d d(q[0] - frame.Center[0], q[1] - frame.Center[1], q[2] - frame.Center[2]);
+    for (int k = 0; k < 3; ++k)
+    {
+      const double t = axes[k].dot(d);
+      third[k] += t * t * t;
+    }
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    third[k] /= count;
+    if (!(std::abs(third[k]) > 1e-3 * spread[k] * spread[k] * spread[k]))
+      return frame;
+    if (third[k] < 0.0)
+      axes[k] = -axes[k];
+  }
+  for (int k = 0; k < 3; ++k)
+    for (int a = 0; a < 3; ++a)
+      frame.Axes[k][a] = axes[k][a];
+  frame.Identity = false;
+  return frame;
+}
 } // namespace rv

@@ -3,9 +3,13 @@
 #include "rvTestUtilities.h"
 
 #include "rvCSRBFModel.h"
+#include "rvPrincipalExtents.h"
 #include "rvProjection.h"
 #include "vtkCSRBFImplicitFitter.h"
 #include "vtkCSRBFImplicitFunction.h"
+#include "vtkAnalyticSurfaceFunction.h"
+#include "vtkAnalyticSurfaceMeshes.h"
+#include "vtkRidgeValleyAccuracy.h"
 #include "vtkRidgeValleyArrayNames.h"
 
 #include "vtkCellArray.h"
@@ -18,6 +22,8 @@
 #include "vtkPolyData.h"
 #include "vtkReverseSense.h"
 #include "vtkSMPTools.h"
+#include "vtkTransform.h"
+#include "vtkTransformPolyDataFilter.h"
 
 #include <cmath>
 #include <limits>
@@ -267,6 +273,60 @@ TEST_F(CSRBFFitterTest, CoarserLevelsAreSmootherOnANoisyMesh)
   EXPECT_LT(coarser, 0.7 * fine);
   EXPECT_LT(coarsest, 0.5 * fine);
   EXPECT_LT(coarsest, 0.3);
+}
+
+TEST_F(CSRBFFitterTest, TheFitOfARotatedMeshIsTheRotatedFit)
+{
+  // The octree is built in the points' principal frame, so a rigid motion of the mesh moves F with
+  // it: F'(R p + t) = F(p) up to rounding. The blob of four Gaussians has distinct principal spreads
+  // and third moments, so the frame is its own (not the input axes).
+  vtkNew<vtkAnalyticSurfaceFunction> blob;
+  ASSERT_TRUE(blob->SetSurfaceByName("blob"));
+  vtkSmartPointer<vtkPolyData> mesh =
+    vtkAnalyticSurfaceMeshes::MakeMesh(blob, 1e4, vtkAnalyticSurfaceMeshes::DECIMATED);
+  vtkNew<vtkTransform> motion;
+  motion->Translate(3.0, -1.0, 2.0);
+  motion->RotateX(45.0);
+  motion->RotateZ(30.0);
+  vtkNew<vtkTransformPolyDataFilter> moved;
+  moved->SetInputData(mesh);
+  moved->SetTransform(motion);
+  moved->Update();
+  std::vector<double> points(3 * mesh->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+    mesh->GetPoint(i, &points[3 * i]);
+  const rv::PrincipalFrame frame = rv::ComputePrincipalFrame(points.data(), points.size() / 3);
+  EXPECT_FALSE(frame.Identity);
+
+  auto fit = [](vtkPolyData* input)
+  {
+    vtkNew<vtkCSRBFImplicitFitter> fitter;
+    fitter->SetInputData(input);
+    fitter->Update();
+    auto f = vtkSmartPointer<vtkCSRBFImplicitFunction>::New();
+    EXPECT_TRUE(f->SetFitData(fitter->GetOutput()));
+    return f;
+  };
+  vtkSmartPointer<vtkCSRBFImplicitFunction> f = fit(mesh);
+  vtkSmartPointer<vtkCSRBFImplicitFunction> g = fit(moved->GetOutput());
+  const double diagonal = vtkRidgeValleyAccuracy::Diagonal(mesh);
+  double worst = 0.0;
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); i += 7)
+  {
+    double p[3], q[3], grad[3];
+    mesh->GetPoint(i, p);
+    // Off the surface too: half a mean spacing along the normal.
+    f->EvaluateGradient(p, grad);
+    const double norm = vtkMath::Norm(grad);
+    for (int a = 0; a < 3; ++a)
+      p[a] += 0.01 * grad[a] / norm;
+    motion->TransformPoint(p, q);
+    worst = std::max(worst, std::abs(f->EvaluateFunction(p) - g->EvaluateFunction(q)) / norm);
+  }
+  // A distance: the two fits differ only by rounding, which moves the CG's stopping point (relative
+  // residual 1e-4) and a few 16-bit kernel values; measured 5e-7 of the diagonal. An octree in the
+  // input's axes gives 7e-4 here (the line comparisons' tolerance is 5e-3).
+  EXPECT_LT(worst, 1e-5 * diagonal);
 }
 
 TEST_F(CSRBFFitterTest, SameResultWithOneAndTwoThreads)
