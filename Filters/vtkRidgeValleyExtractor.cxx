@@ -16,6 +16,7 @@
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMath.h"
 #include "vtkIntArray.h"
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
@@ -24,6 +25,7 @@
 #include "vtkPolyData.h"
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <string>
 
@@ -137,7 +139,7 @@ void WriteLines(const rv::RidgeLines& lines, Keep keep, const std::vector<int>* 
 
 /// Every rank's lines and crossing keys, gathered, joined into the whole mesh's lines.
 rv::JoinedLines GatherAndJoin(vtkMultiProcessController* controller, const rv::RidgeLines& lines,
-  const vtkRidgeValleyDistributed::SharedPoints& shared)
+  const vtkRidgeValleyDistributed::SharedPoints& shared, double maxGap)
 {
   std::vector<double> points;
   points.reserve(PointRecord * lines.NumberOfPoints());
@@ -200,7 +202,7 @@ rv::JoinedLines GatherAndJoin(vtkMultiProcessController* controller, const rv::R
       cOffset += 2 + len;
     }
   }
-  return rv::JoinPieces(pieces, keys);
+  return rv::JoinPieces(pieces, keys, maxGap);
 }
 } // namespace
 
@@ -430,7 +432,23 @@ int vtkRidgeValleyExtractor::RequestData(
     return 1;
   }
   // The whole mesh's lines on every rank; each rank outputs the connected lines assigned to it.
-  const rv::JoinedLines joined = GatherAndJoin(controller, lines, *shared);
+  // Gap joining (JoinGaps) needs the whole mesh's lines: after the pieces' lines are joined, with
+  // the mean edge length over all pieces (an edge on a border counts once per piece holding it).
+  double maxGap = 0.0;
+  if (params.JoinGaps > 0.0)
+  {
+    double sum = 0.0;
+    for (std::size_t i = 0; i < edges.A.size(); ++i)
+    {
+      sum += std::sqrt(
+        vtkMath::Distance2BetweenPoints(&points[3 * edges.A[i]], &points[3 * edges.B[i]]));
+    }
+    sum = vtkRidgeValleyDistributed::AllSum(controller, sum);
+    const double count =
+      vtkRidgeValleyDistributed::AllSum(controller, static_cast<double>(edges.A.size()));
+    maxGap = count > 0.0 ? params.JoinGaps * sum / count : 0.0;
+  }
+  const rv::JoinedLines joined = GatherAndJoin(controller, lines, *shared, maxGap);
   const int rank = controller->GetLocalProcessId();
   WriteLines(
     joined.Lines, [&](std::size_t l) { return joined.PieceOfLine[l] == rank; }, &joined.PieceOfPoint,

@@ -632,8 +632,8 @@ void ChainSegments(
   }
 }
 
-JoinedLines JoinPieces(
-  const std::vector<RidgeLines>& pieces, const std::vector<std::vector<std::int64_t>>& keys)
+JoinedLines JoinPieces(const std::vector<RidgeLines>& pieces,
+  const std::vector<std::vector<std::int64_t>>& keys, double maxGap)
 {
   JoinedLines joined;
   RidgeLines& out = joined.Lines;
@@ -697,6 +697,8 @@ JoinedLines JoinPieces(
         }
       }
     }
+    // The whole mesh's segment graph: the gaps a serial run joins, including those across borders.
+    JoinLineEnds(out.Points, maxGap, segments);
     ChainSegments(segments, cls, out);
   }
   // Each connected line goes to the lowest piece holding one of its points.

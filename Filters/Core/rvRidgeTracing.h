@@ -68,8 +68,8 @@ struct RidgeParameters
   bool BridgeGaps = true;
   /// Join line ends across gaps of up to this many mean mesh edge lengths (0: off, the default):
   /// JoinLineEnds on each class's segment graph. For noisy meshes, where a crest is traced in pieces
-  /// a few edges apart (vtkRidgeValleyLines' noise adaptation turns it on). Serial runs only: a
-  /// partitioned run (RidgeInput::Exchange) does not join.
+  /// a few edges apart (vtkRidgeValleyLines' noise adaptation turns it on). A partitioned run
+  /// (RidgeInput::Exchange) joins after its pieces' lines are joined (JoinPieces), not per piece.
   double JoinGaps = 0.0;
 };
 
@@ -177,7 +177,9 @@ void ChainSegments(const std::vector<std::pair<std::int64_t, std::int64_t>>& seg
  * gives it, or is -1 for a point only piece r has (a junction, a crossing on an edge of no other piece).
  * Crossings with equal key and class are one point (the lowest piece's copy); all segments are chained
  * again (ChainSegments), so a line across piece borders is one polyline, as in a serial run, and the
- * whole joined output equals the serial output up to the order of points and lines.
+ * whole joined output equals the serial output up to the order of points and lines. With maxGap > 0
+ * the line ends of the joined graph are then joined across gaps (JoinLineEnds; maxGap is
+ * RidgeParameters::JoinGaps times the mean edge length of the whole mesh), as a serial run joins them.
  */
 struct JoinedLines
 {
@@ -189,8 +191,8 @@ struct JoinedLines
   /// Per point, the piece whose copy was kept.
   std::vector<int> PieceOfPoint;
 };
-JoinedLines JoinPieces(
-  const std::vector<RidgeLines>& pieces, const std::vector<std::vector<std::int64_t>>& keys);
+JoinedLines JoinPieces(const std::vector<RidgeLines>& pieces,
+  const std::vector<std::vector<std::int64_t>>& keys, double maxGap = 0.0);
 
 /// Strength T = integral of |k| ds of a polyline by the trapezoid rule (paper, formula (5)).
 double LineStrength(const RidgeLines& lines, const std::vector<std::int64_t>& polyline);

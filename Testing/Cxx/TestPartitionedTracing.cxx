@@ -4,6 +4,7 @@
 // (rv::JoinPieces) must give exactly the serial lines. Pieces run on threads, as ranks would.
 #include "rvTestUtilities.h"
 
+#include "rvMeshEdges.h"
 #include "rvRidgeTracing.h"
 #include "vtkImplicitCurvature.h"
 #include "vtkPolynomialImplicitFunction.h"
@@ -11,6 +12,7 @@
 
 #include "vtkDataArray.h"
 #include "vtkPointData.h"
+#include "vtkMath.h"
 #include "vtkPolyData.h"
 
 #include <algorithm>
@@ -128,6 +130,21 @@ TEST_F(PartitionedTracingTest, PiecesJoinToTheSerialLines)
   inputOf(points, triangles, wholeArrays, whole);
   const rv::RidgeParameters params;
   const rv::RidgeLines serial = rv::TraceRidges(whole, params, rv::ExecutionContext());
+  // Serial lines with their ends joined across gaps of up to 6 mean edges (more than the noise
+  // adaptation's 3, so that this clean mesh has gaps to join).
+  rv::RidgeParameters joining;
+  joining.JoinGaps = 6.0;
+  const rv::RidgeLines serialJoined = rv::TraceRidges(whole, joining, rv::ExecutionContext());
+  double meanEdge = 0.0;
+  {
+    const rv::MeshEdges e = rv::BuildEdges(triangles.data(), nt, n);
+    for (std::size_t i = 0; i < e.A.size(); ++i)
+      meanEdge += std::sqrt(vtkMath::Distance2BetweenPoints(&points[3 * e.A[i]], &points[3 * e.B[i]]));
+    meanEdge /= static_cast<double>(e.A.size());
+  }
+  std::cout << "serial: " << serial.Lines.size() << " polylines, " << serialJoined.Lines.size()
+            << " with gaps of up to 6 mean edges joined\n";
+  EXPECT_LT(serialJoined.Lines.size(), serial.Lines.size()) << "no gap to join";
   rv::RidgeParameters unbridged;
   unbridged.BridgeGaps = false;
   std::set<std::pair<std::int64_t, std::int64_t>> bridged; // crossings that only gap bridging adds
@@ -336,5 +353,14 @@ TEST_F(PartitionedTracingTest, PiecesJoinToTheSerialLines)
       crossing += pieceLines[r].NumberOfPoints();
     EXPECT_GT(multiPiece, 0u) << numPieces << " pieces";
     EXPECT_GT(crossing, joined.Lines.NumberOfPoints()) << "no crossing was shared by two pieces";
+
+    // Gap joining (JoinGaps): the pieces do not join; the joined lines are then joined across gaps
+    // with the whole mesh's mean edge, as the serial run joins them.
+    const rv::JoinedLines gaps = rv::JoinPieces(pieceLines, keys, joining.JoinGaps * meanEdge);
+    EXPECT_EQ(gaps.Lines.Lines.size(), serialJoined.Lines.size()) << numPieces << " pieces";
+    const std::vector<double> sa = SortedStrengths(serialJoined), sb = SortedStrengths(gaps.Lines);
+    ASSERT_EQ(sa.size(), sb.size());
+    for (std::size_t i = 0; i < sa.size(); ++i)
+      EXPECT_NEAR(sa[i], sb[i], 1e-9 * (1.0 + sa[i])) << "gap-joined polyline " << i;
   }
 }
