@@ -65,11 +65,12 @@ Options:
                         .csv (one row per line point: LineId, FeatureType, Strength, x, y, z, Curvature)
   --threshold T         drop lines whose strength (integral of |k| ds) is below T (default 0)
   --smoothing N         evaluate curvature on the fit without its N finest levels (default 0)
-  --noise-adaptation M  off (default): take the mesh as exact; auto: estimate the vertex noise
-                        after the fit and, if it is above 4 % of the mesh spacing, refit smoother
-                        and trace on a coarser level chosen from it with the analytic test; on:
-                        adapt whatever the estimate (see vtkRidgeValleyLines)
-  --noisy               the same as --noise-adaptation auto
+  --noise-adaptation M  auto (default): estimate the vertex noise after the fit and, if it is
+                        above 4 % of the mesh spacing, refit smoother and trace on a coarser
+                        level chosen from it with the analytic test (a clean mesh keeps the
+                        lines of off); off: take the mesh as exact; on: adapt whatever the
+                        estimate (see vtkRidgeValleyLines)
+  --noisy               the same as --noise-adaptation on
   --max-level N         cap the number of fitted levels (default 16)
   --ridges-only         only ridges
   --valleys-only        only valleys
@@ -134,7 +135,7 @@ struct Options
   int Smoothing = 0;
   int MaxLevel = 16;
   bool Ridges = true, Valleys = true, Demo = false, Quiet = false, Verbose = false, BridgeGaps = true;
-  int NoiseAdaptation = 0; // vtkRidgeValleyLines::NOISE_ADAPTATION_OFF
+  int NoiseAdaptation = 1; // vtkRidgeValleyLines::NOISE_ADAPTATION_AUTO
   int Threads = 0;
   int DerivativeTest = 2; // vtkRidgeValleyExtractor::EITHER
   double Azimuth = 30.0, Elevation = 20.0;
@@ -258,7 +259,7 @@ bool Parse(int argc, char** argv, Options& o, std::string& error)
     else if (a == "--no-bridge-gaps")
       o.BridgeGaps = false;
     else if (a == "--noisy")
-      o.NoiseAdaptation = 1;
+      o.NoiseAdaptation = 2;
     else if (a == "--noise-adaptation")
     {
       if (!choice({ { "auto", 1 }, { "on", 2 }, { "off", 0 } }, o.NoiseAdaptation))

@@ -13,7 +13,7 @@
  * Smoothing (the paper's Section 4): SmoothingLevels = s evaluates the fitted F_{n-s}, i.e. drops the s
  * finest levels of the n fitted ones without refitting; MaximumLevel caps the fit itself.
  *
- * Noise (NoiseAdaptation, default OFF): the finest level interpolates every vertex, so vertex noise of
+ * Noise (NoiseAdaptation, default AUTO): the finest level interpolates every vertex, so vertex noise of
  * even a few percent of the mesh spacing turns the third derivatives in e into noise. Unless
  * NoiseAdaptation is OFF, after the default fit the noise is estimated as
  * sigma = median |F_{n-1}(v)| / |grad F_{n-1}(v)| / 0.6745 over (up to 4,000) vertices v: their
@@ -93,19 +93,19 @@ public:
 
   enum NoiseAdaptationMode
   {
-    NOISE_ADAPTATION_OFF = 0,  ///< the mesh is taken as exact (default)
-    NOISE_ADAPTATION_AUTO = 1, ///< estimate the noise; adapt when sigma > 0.04 h
+    NOISE_ADAPTATION_OFF = 0,  ///< the mesh is taken as exact
+    NOISE_ADAPTATION_AUTO = 1, ///< estimate the noise; adapt when sigma > 0.04 h (default)
     NOISE_ADAPTATION_ON = 2    ///< estimate the noise; always adapt (level chosen from the estimate)
   };
 
   ///@{
   /**
-   * Noise adaptation (default OFF; see the class description): estimate the vertex noise after the
+   * Noise adaptation (default AUTO; see the class description): estimate the vertex noise after the
    * fit and, on a noisy mesh (AUTO) or always (ON), refit smoother and evaluate a coarser level chosen
    * from the estimate. A clean mesh under AUTO gets the lines of OFF (the estimate costs one
-   * evaluation of F at up to 4,000 vertices) and the NoiseEstimate field data. Not the default: the
-   * adapted lines depend on the mesh's orientation (the coarse level evaluated is built on an
-   * axis-aligned octree) and on round shapes lie beside the true ones (Documentation/accuracy.md).
+   * evaluation of F at up to 4,000 vertices) and the NoiseEstimate field data. On noisy round shapes
+   * (the blob, torus and bumpy sphere of Documentation/accuracy.md) the adapted lines are better than
+   * OFF's but still far from the true ones; OFF takes every mesh as exact.
    */
   vtkSetClampMacro(NoiseAdaptation, int, NOISE_ADAPTATION_OFF, NOISE_ADAPTATION_ON);
   vtkGetMacro(NoiseAdaptation, int);
@@ -201,7 +201,7 @@ protected:
   double UmbilicTolerance = 0.01;
   int BoundaryRings = 10;
   bool BridgeGaps = true;
-  int NoiseAdaptation = NOISE_ADAPTATION_OFF;
+  int NoiseAdaptation = NOISE_ADAPTATION_AUTO;
   double Threshold = 0.0;
   double ThicknessScale = 0.5;
 

@@ -308,12 +308,16 @@ TEST_F(RidgeAccuracyTest, NoiseAdaptationLeavesCleanMeshesAlone)
   vtkNew<vtkPolynomialImplicitFunction> f;
   f->SetToDodecahedronLike();
   vtkSmartPointer<vtkPolyData> mesh = rvtest::MeshImplicit(f, Bounds, 60);
+  // The default (AUTO) estimates the noise and, on a clean mesh, gives OFF's lines bit for bit.
   vtkNew<vtkRidgeValleyLines> plain, adaptive;
+  EXPECT_EQ(adaptive->GetNoiseAdaptation(), vtkRidgeValleyLines::NOISE_ADAPTATION_AUTO);
   plain->SetInputData(mesh);
+  plain->SetNoiseAdaptationToOff();
   adaptive->SetInputData(mesh);
-  adaptive->NoiseAdaptiveOn();
   plain->Update();
   adaptive->Update();
+  EXPECT_EQ(plain->GetOutput()->GetFieldData()->GetArray("NoiseEstimate"), nullptr);
+  rvtest::ExpectSameLines(adaptive->GetOutput(), plain->GetOutput());
   vtkDataArray* estimate = adaptive->GetOutput()->GetFieldData()->GetArray("NoiseEstimate");
   ASSERT_NE(estimate, nullptr);
   EXPECT_LT(estimate->GetComponent(0, 0), 0.01 * estimate->GetComponent(0, 1)); // sigma < 0.01 h
@@ -336,8 +340,7 @@ TEST_F(RidgeAccuracyTest, NoiseAdaptationLeavesCleanMeshesAlone)
   adaptive->SetNoiseAdaptationToAuto();
   adaptive->Update();
   EXPECT_EQ(adaptive->GetOutput()->GetFieldData()->GetArray("EvaluationLevel")->GetTuple1(0), 0.0);
-  EXPECT_EQ(adaptive->GetOutput()->GetNumberOfPoints(), plain->GetOutput()->GetNumberOfPoints());
-  EXPECT_EQ(adaptive->GetOutput()->GetNumberOfCells(), plain->GetOutput()->GetNumberOfCells());
+  rvtest::ExpectSameLines(adaptive->GetOutput(), plain->GetOutput());
 }
 
 TEST_F(RidgeAccuracyTest, NoiseAdaptationWarnsOncePerUpdate)
@@ -348,9 +351,8 @@ TEST_F(RidgeAccuracyTest, NoiseAdaptationWarnsOncePerUpdate)
   f->SetToDodecahedronLike();
   vtkSmartPointer<vtkPolyData> mesh = rvtest::MeshImplicit(f, Bounds, 60, 0.001);
   mesh->GetPoints()->InsertNextPoint(0.0, 0.0, 0.0);
-  vtkNew<vtkRidgeValleyLines> lines;
+  vtkNew<vtkRidgeValleyLines> lines; // the defaults: AUTO finds the mesh noisy and adapts
   lines->SetInputData(mesh);
-  lines->NoiseAdaptiveOn();
   int warnings = 0;
   {
     rvtest::ScopedExpectMessages expect;
