@@ -50,8 +50,8 @@ meshes, for all lines with T >= 0.2.
   --seeds LIST          noise seeds (default 1,2)
   --set NAME=VALUE      a vtkRidgeValleyLines setting (Threshold, NoiseAdaptation, SmoothingLevels,
                         DerivativeTest, Regularization, BoundaryRings, UmbilicTolerance,
-                        BridgeGaps) or a fitter setting (FinestSupportFactor,
-                        RepresentativeFitRadius, MinimumBlendCellSize); repeatable
+                        BridgeGaps) or the fitter's FinestSupportFactor (its other settings
+                        vtkRidgeValleyLines sets itself on every update); repeatable
   --fields              instead of lines: errors of k and e against the exact values
   --reference-cache DIR keep the reference lines in DIR and reuse them
   --pictures DIR        detected and reference lines with T >= 1 as PNGs (needs a display)
@@ -97,10 +97,6 @@ bool Configure(const Options& o, vtkRidgeValleyLines* lines, std::string& error)
       lines->SetBridgeGaps(v != 0);
     else if (n == "FinestSupportFactor")
       lines->GetFitter()->SetFinestSupportFactor(v);
-    else if (n == "RepresentativeFitRadius")
-      lines->GetFitter()->SetRepresentativeFitRadius(v);
-    else if (n == "MinimumBlendCellSize")
-      lines->GetFitter()->SetMinimumBlendCellSize(v);
     else
     {
       error = "unknown setting " + n;
