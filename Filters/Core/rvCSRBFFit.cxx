@@ -203,6 +203,8 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
   model.GradientScale = 20.0 / cube.Edge;
 
   const PointOctree tree(treePoints, n, cube);
+  framePoints = std::vector<double>(); // the octree keeps its own (sorted) copy
+  treePoints = nullptr;
   const int autoDepth = ChooseFinestDepth(tree, n, params.FinestLevelOccupancy);
   const int maxLevel = params.MaximumLevel < 1 ? 1 : params.MaximumLevel;
   const bool capped = autoDepth > maxLevel;
@@ -232,6 +234,8 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
         }
       }
     });
+  frameNormals = std::vector<double>(); // Cluster was their last reader
+  treeNormals = nullptr;
   // The centres onto local quadrics: a pass per level over its centres, each through ctx.
   ClusterOptions clusterOptions;
   clusterOptions.FitRadius = params.RepresentativeFitRadius;
