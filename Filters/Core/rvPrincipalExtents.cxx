@@ -31,17 +31,28 @@ PointMoments ComputePointMoments(const double* points, std::size_t numPoints, co
   return m;
 }
 
-std::array<double, 3> PrincipalExtents(const PointMoments& m)
+namespace
 {
-  std::array<double, 3> extents{ 0.0, 0.0, 0.0 };
+/// The mean (relative to the moments' origin) and the covariance of the points; m[0] >= 1.
+Eigen::Matrix3d Covariance(const PointMoments& m, Eigen::Vector3d& mean)
+{
   const double n = m[0];
-  if (n < 2.0)
-    return extents;
-  const Eigen::Vector3d mean(m[1] / n, m[2] / n, m[3] / n);
+  mean = Eigen::Vector3d(m[1] / n, m[2] / n, m[3] / n);
   Eigen::Matrix3d c;
   c << m[4] / n, m[5] / n, m[6] / n, m[5] / n, m[7] / n, m[8] / n, m[6] / n, m[8] / n, m[9] / n;
   c -= mean * mean.transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(c, Eigen::EigenvaluesOnly);
+  return c;
+}
+} // namespace
+
+std::array<double, 3> PrincipalExtents(const PointMoments& m)
+{
+  std::array<double, 3> extents{ 0.0, 0.0, 0.0 };
+  if (m[0] < 2.0)
+    return extents;
+  Eigen::Vector3d mean;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(
+    Covariance(m, mean), Eigen::EigenvaluesOnly);
   for (int k = 0; k < 3; ++k)
     extents[k] = std::sqrt(std::max(0.0, solver.eigenvalues()[2 - k]));
   return extents;
@@ -60,13 +71,10 @@ void PrincipalFrame::ToFrame(const double* p, std::size_t n, double* q) const
 
 void PrincipalFrame::FromFrame(const double* q, std::size_t n, double* p) const
 {
+  this->RotateFromFrame(q, n, p);
   for (std::size_t i = 0; i < n; ++i)
-  {
-    const double* w = q + 3 * i;
     for (int a = 0; a < 3; ++a)
-      p[3 * i + a] = this->Axes[0][a] * w[0] + this->Axes[1][a] * w[1] + this->Axes[2][a] * w[2] +
-        this->Center[a];
-  }
+      p[3 * i + a] += this->Center[a];
 }
 
 void PrincipalFrame::RotateToFrame(const double* v, std::size_t n, double* w) const
@@ -98,14 +106,10 @@ PrincipalFrame ComputePrincipalFrame(const double* points, std::size_t n)
   if (m[0] < 2.0)
     return frame;
   const double count = m[0];
-  const Eigen::Vector3d mean(m[1] / count, m[2] / count, m[3] / count);
+  Eigen::Vector3d mean;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(Covariance(m, mean));
   for (int a = 0; a < 3; ++a)
     frame.Center[a] = origin[a] + mean[a];
-  Eigen::Matrix3d c;
-  c << m[4] / count, m[5] / count, m[6] / count, m[5] / count, m[7] / count, m[8] / count,
-    m[6] / count, m[8] / count, m[9] / count;
-  c -= mean * mean.transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(c);
   if (solver.info() != Eigen::Success)
     return frame;
   double spread[3];
