@@ -16,7 +16,6 @@
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkMath.h"
 #include "vtkIntArray.h"
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
@@ -25,7 +24,6 @@
 #include "vtkPolyData.h"
 
 #include <algorithm>
-#include <cmath>
 #include <memory>
 #include <string>
 
@@ -437,13 +435,8 @@ int vtkRidgeValleyExtractor::RequestData(
   double maxGap = 0.0;
   if (params.JoinGaps > 0.0)
   {
-    double sum = 0.0;
-    for (std::size_t i = 0; i < edges.A.size(); ++i)
-    {
-      sum += std::sqrt(
-        vtkMath::Distance2BetweenPoints(&points[3 * edges.A[i]], &points[3 * edges.B[i]]));
-    }
-    sum = vtkRidgeValleyDistributed::AllSum(controller, sum);
+    const double sum =
+      vtkRidgeValleyDistributed::AllSum(controller, rv::EdgeLengthSum(edges, points.data()));
     const double count =
       vtkRidgeValleyDistributed::AllSum(controller, static_cast<double>(edges.A.size()));
     maxGap = count > 0.0 ? params.JoinGaps * sum / count : 0.0;

@@ -2,6 +2,7 @@
 #include "rvMeshEdges.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace rv
 {
@@ -76,6 +77,19 @@ MeshEdges BuildEdges(const std::int64_t* tris, std::size_t numTriangles, std::si
   t.B.resize(numEdges);
   t.TriangleCount.resize(numEdges);
   return t;
+}
+
+double EdgeLengthSum(const MeshEdges& edges, const double* points)
+{
+  double sum = 0.0;
+  for (std::size_t i = 0; i < edges.A.size(); ++i)
+  {
+    const double* a = points + 3 * edges.A[i];
+    const double* b = points + 3 * edges.B[i];
+    const double d[3] = { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
+    sum += std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  }
+  return sum;
 }
 
 } // namespace rv

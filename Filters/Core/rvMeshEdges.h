@@ -25,6 +25,9 @@ struct MeshEdges
 /// mesh's tables are ~400 MB, and their first touch in 4 KiB pages took most of the time).
 MeshEdges BuildEdges(const std::int64_t* triangles, std::size_t numTriangles, std::size_t numPoints);
 
+/// The summed length of the edges, over `points` (3 doubles per point), in edge order.
+double EdgeLengthSum(const MeshEdges& edges, const double* points);
+
 } // namespace rv
 
 #endif

@@ -308,18 +308,9 @@ RidgeLines TraceRidges(const RidgeInput& in, const RidgeParameters& params, cons
   }
   const MeshEdges& edges = in.Edges ? *in.Edges : built;
   const std::size_t numEdges = edges.A.size();
-  double meanEdge = 0.0; // the unit of JoinGaps
-  if (params.JoinGaps > 0.0)
-  {
-    for (std::size_t i = 0; i < numEdges; ++i)
-    {
-      const double* a = in.Points + 3 * edges.A[i];
-      const double* b = in.Points + 3 * edges.B[i];
-      const double d[3] = { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
-      meanEdge += std::sqrt(Dot3(d, d));
-    }
-    meanEdge /= static_cast<double>(std::max<std::size_t>(1, numEdges));
-  }
+  const double meanEdge = params.JoinGaps > 0.0 // the unit of JoinGaps
+    ? EdgeLengthSum(edges, in.Points) / static_cast<double>(std::max<std::size_t>(1, numEdges))
+    : 0.0;
 
   // Vertices usable for crossings: valid, away from umbilics and from boundaries.
   std::vector<unsigned char> computedNear;

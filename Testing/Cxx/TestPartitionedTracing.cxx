@@ -12,7 +12,6 @@
 
 #include "vtkDataArray.h"
 #include "vtkPointData.h"
-#include "vtkMath.h"
 #include "vtkPolyData.h"
 
 #include <algorithm>
@@ -135,13 +134,9 @@ TEST_F(PartitionedTracingTest, PiecesJoinToTheSerialLines)
   rv::RidgeParameters joining;
   joining.JoinGaps = 6.0;
   const rv::RidgeLines serialJoined = rv::TraceRidges(whole, joining, rv::ExecutionContext());
-  double meanEdge = 0.0;
-  {
-    const rv::MeshEdges e = rv::BuildEdges(triangles.data(), nt, n);
-    for (std::size_t i = 0; i < e.A.size(); ++i)
-      meanEdge += std::sqrt(vtkMath::Distance2BetweenPoints(&points[3 * e.A[i]], &points[3 * e.B[i]]));
-    meanEdge /= static_cast<double>(e.A.size());
-  }
+  const rv::MeshEdges wholeEdges = rv::BuildEdges(triangles.data(), nt, n);
+  const double meanEdge =
+    rv::EdgeLengthSum(wholeEdges, points.data()) / static_cast<double>(wholeEdges.A.size());
   std::cout << "serial: " << serial.Lines.size() << " polylines, " << serialJoined.Lines.size()
             << " with gaps of up to 6 mean edges joined\n";
   EXPECT_LT(serialJoined.Lines.size(), serial.Lines.size()) << "no gap to join";
