@@ -44,7 +44,8 @@ precision / recall of ridges and valleys at the filter's threshold, at T >= 1 an
 meshes, for all lines with T >= 0.2.
 
   --surfaces LIST       fig5,ellipsoid,blob,torus,bumpy-sphere,bumpy-ellipsoid (default all)
-  --meshes LIST         grid,decimated (default both)
+  --meshes LIST         grid,decimated,marching-cubes (default grid,decimated; marching-cubes:
+                        the grid mesh without projecting its vertices, see vtkAnalyticSurfaceMeshes)
   --sizes LIST          vertex counts (default 2e4,1e5)
   --noise LIST          noise as fractions of the diagonal (default 0,0.0005,0.001)
   --seeds LIST          noise seeds (default 1,2)
@@ -385,9 +386,13 @@ int main(int argc, char* argv[])
       good = ParseList(v, o.Meshes,
         [](const std::string& s)
         {
-          if (s != "grid" && s != "decimated")
-            throw std::invalid_argument(s);
-          return s == "grid" ? vtkAnalyticSurfaceMeshes::GRID : vtkAnalyticSurfaceMeshes::DECIMATED;
+          for (int t : { vtkAnalyticSurfaceMeshes::GRID, vtkAnalyticSurfaceMeshes::DECIMATED,
+                 vtkAnalyticSurfaceMeshes::MARCHING_CUBES })
+          {
+            if (s == vtkAnalyticSurfaceMeshes::GetTriangulationName(t))
+              return t;
+          }
+          throw std::invalid_argument(s);
         });
     else if (a == "--sizes")
       good = ParseList(v, o.Sizes, [](const std::string& s) { return std::stod(s); });

@@ -62,7 +62,9 @@ vtkSmartPointer<vtkPolyData> FlyingEdges(vtkAnalyticSurfaceFunction* f, int n)
 
 const char* vtkAnalyticSurfaceMeshes::GetTriangulationName(int triangulation)
 {
-  return triangulation == DECIMATED ? "decimated" : "grid";
+  return triangulation == DECIMATED ? "decimated"
+    : triangulation == MARCHING_CUBES ? "marching-cubes"
+                                      : "grid";
 }
 
 vtkSmartPointer<vtkPolyData> vtkAnalyticSurfaceMeshes::MakeMesh(
@@ -87,6 +89,9 @@ vtkSmartPointer<vtkPolyData> vtkAnalyticSurfaceMeshes::MakeMesh(
     mesh = vtkSmartPointer<vtkPolyData>::New();
     mesh->ShallowCopy(decimate->GetOutput());
   }
-  Project(f, mesh, 2.0 * edge / n);
+  if (triangulation != MARCHING_CUBES)
+  {
+    Project(f, mesh, 2.0 * edge / n);
+  }
   return mesh;
 }
