@@ -66,10 +66,11 @@ Options:
   --threshold T         drop lines whose strength (integral of |k| ds) is below T (default 0)
   --smoothing N         evaluate curvature on the fit without its N finest levels (default 0)
   --noise-adaptation M  auto (default): estimate the vertex noise after the fit and, if it is
-                        above 4 % of the mesh spacing, refit smoother and trace on a coarser
-                        level chosen from it with the analytic test (a clean mesh keeps the
-                        lines of off); off: take the mesh as exact; on: adapt whatever the
-                        estimate (see vtkRidgeValleyLines)
+                        above 4 % of the mesh spacing or does not shrink on a finer level
+                        (marching cubes without projection, a scanner's texture), refit
+                        smoother and trace on a coarser level chosen from it with the analytic
+                        test (a clean mesh keeps the lines of off); off: take the mesh as exact;
+                        on: adapt whatever the estimate (see vtkRidgeValleyLines)
   --noisy               the same as --noise-adaptation on
   --max-level N         cap the number of fitted levels (default 16)
   --ridges-only         only ridges
@@ -590,8 +591,10 @@ int main(int argc, char** argv)
     if (vtkDataArray* noise = out->GetArray(vtkRidgeValleyArrayNames::NoiseEstimate))
     {
       const double sigma = noise->GetComponent(0, 0), h = noise->GetComponent(1, 0);
+      const double coarse = noise->GetNumberOfTuples() > 2 ? noise->GetComponent(2, 0) : 0.0;
       std::cout << "  noise estimate " << sigma << " (" << (h > 0.0 ? sigma / h : 0.0)
-                << " of the mean edge length); traced on level "
+                << " of the mean edge length; " << (sigma > 0.0 ? coarse / sigma : 0.0)
+                << " times that on the next coarser level); traced on level "
                 << out->GetArray(vtkRidgeValleyArrayNames::EvaluationLevel)->GetComponent(0, 0) << " of "
                 << f->GetNumberOfLevels() << " (0: all)\n";
     }

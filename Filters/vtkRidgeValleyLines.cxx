@@ -40,6 +40,15 @@ namespace
 /// noisy mesh, the largest sigma / (octree cell edge) of the level traced, and the coarsest level
 /// that noise adaptation may choose (cells of 1/32 of the bounding cube).
 constexpr double NoisySigma = 0.04;
+/// Below NoisySigma a mesh still counts as noisy when its residual hardly shrinks from F_{n-2} to
+/// F_{n-1}: sigma_{n-2} < ResidualRatio sigma_{n-1}, slower than third order in the cell size. The
+/// fitting error of a resolved surface falls faster (exact meshes of the six analytic surfaces,
+/// 3e3-1e5 vertices, two triangulations: ratios 11-150, >= 24 from 6e3 vertices); vertices off the
+/// surface below the sampling scale (a mesher's interpolation error, a scanner's texture) leave it
+/// near 1 (flying edges without projection: 0.9-7.5 from 6e3 vertices; igea 3.2, nefertiti 1.7).
+/// Sigma must also be above the fit's own floor.
+constexpr double ResidualRatio = 8.0;
+constexpr double ResidualFloor = 1e-4;
 constexpr double NoisyRegularization = 2.0;
 constexpr double NoisySupportFactor = 8.0;
 constexpr double NoisyRepresentativeFitRadius = 4.0;
@@ -217,9 +226,12 @@ int vtkRidgeValleyLines::RequestData(
       noisy ? std::max(this->Regularization, NoisyRegularization) : this->Regularization);
     this->Fitter->SetRepresentativeFitRadius(noisy ? NoisyRepresentativeFitRadius
                                                    : vtkCSRBFImplicitFitter::DefaultRepresentativeFitRadius);
-    // Curvature of a noisy mesh comes from a coarse level, which needs its own tangent planes.
+    // Curvature of a noisy mesh comes from a coarse level, which needs its own tangent planes; on
+    // a mesh that is noisy only by its residual ratio (sigma <= NoisySigma h) that level is fine
+    // enough to keep the default rule (no blending on levels narrower than 4 point spacings).
+    const bool blendAll = noisy && this->Noise.Sigma > NoisySigma * this->Noise.Spacing;
     this->Fitter->SetMinimumBlendCellSize(
-      noisy ? 0.0 : vtkCSRBFImplicitFitter::DefaultMinimumBlendCellSize);
+      blendAll ? 0.0 : vtkCSRBFImplicitFitter::DefaultMinimumBlendCellSize);
   };
   configureFit(decided && this->Noise.Noisy);
   // A noise decision may fit twice; the fitter's warnings about the input (points without a usable
@@ -275,9 +287,11 @@ int vtkRidgeValleyLines::RequestData(
     this->Noise.InputTime = this->InputTime;
     this->Noise.Mode = this->NoiseAdaptation;
     std::copy(fitProperties, fitProperties + 3, this->Noise.FitProperties);
-    this->EstimateNoise(this->Noise.Sigma, this->Noise.Spacing);
-    this->Noise.Noisy = this->NoiseAdaptation == NOISE_ADAPTATION_ON ||
-      this->Noise.Sigma > NoisySigma * this->Noise.Spacing;
+    this->EstimateNoise(this->Noise.Sigma, this->Noise.CoarseSigma, this->Noise.Spacing);
+    const double sigma = this->Noise.Sigma, h = this->Noise.Spacing;
+    this->Noise.Noisy = this->NoiseAdaptation == NOISE_ADAPTATION_ON || sigma > NoisySigma * h ||
+      (sigma > ResidualFloor * h && this->Noise.CoarseSigma > 0.0 &&
+        this->Noise.CoarseSigma < ResidualRatio * sigma);
     if (this->Noise.Noisy)
     {
       const double first = seconds[0];
@@ -360,6 +374,7 @@ int vtkRidgeValleyLines::RequestData(
     noise->SetName(names::NoiseEstimate);
     noise->InsertNextValue(this->Noise.Sigma);
     noise->InsertNextValue(this->Noise.Spacing);
+    noise->InsertNextValue(this->Noise.CoarseSigma);
     fd->AddArray(noise);
   }
   vtkNew<vtkDoubleArray> received;
@@ -371,28 +386,32 @@ int vtkRidgeValleyLines::RequestData(
   return 1;
 }
 
-void vtkRidgeValleyLines::EstimateNoise(double& sigma, double& spacing)
+void vtkRidgeValleyLines::EstimateNoise(double& sigma, double& coarseSigma, double& spacing)
 {
-  // Distances of sampled vertices to F_{n-1}, and edge lengths of sampled cells, on this piece.
-  std::vector<double> distances;
+  // Distances of sampled vertices to F_{n-1} and F_{n-2}, and edge lengths of sampled cells, on
+  // this piece.
+  std::vector<double> distances[2];
   double edgeSum = 0.0, edgeCount = 0.0;
   vtkNew<vtkCSRBFImplicitFunction> f;
   const int levels = this->Fitter->GetNumberOfLevels();
   const vtkIdType n = this->Input->GetNumberOfPoints();
   if (levels >= 2 && n > 0 && f->SetFitData(this->Fitter->GetOutput()))
   {
-    f->SetEvaluationLevel(levels - 1);
     const vtkIdType stride = std::max<vtkIdType>(1, n / NoiseSamples);
-    for (vtkIdType i = 0; i < n; i += stride)
+    for (int c = 0; c < 2 && levels - 1 - c >= 1; ++c)
     {
-      double x[3], g[3];
-      this->Input->GetPoint(i, x);
-      const double value = f->EvaluateFunction(x);
-      f->EvaluateGradient(x, g);
-      const double norm = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
-      if (norm > 0.0 && std::isfinite(value) && std::isfinite(norm))
+      f->SetEvaluationLevel(levels - 1 - c);
+      for (vtkIdType i = 0; i < n; i += stride)
       {
-        distances.push_back(std::abs(value) / norm);
+        double x[3], g[3];
+        this->Input->GetPoint(i, x);
+        const double value = f->EvaluateFunction(x);
+        f->EvaluateGradient(x, g);
+        const double norm = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+        if (norm > 0.0 && std::isfinite(value) && std::isfinite(norm))
+        {
+          distances[c].push_back(std::abs(value) / norm);
+        }
       }
     }
     for (vtkCellArray* cells : { this->Input->GetPolys(), this->Input->GetStrips() })
@@ -419,25 +438,34 @@ void vtkRidgeValleyLines::EstimateNoise(double& sigma, double& spacing)
       }
     }
   }
-  // Median over this piece; distributed, the pieces' medians weighted by their sample counts.
-  double median = 0.0;
-  if (!distances.empty())
+  vtkMultiProcessController* controller = vtkRidgeValleyDistributed::Active(this->Controller);
+  // Median over this piece; distributed, the pieces' medians weighted by their sample counts. For
+  // Gaussian noise the median of |distance| is 0.6745 sigma.
+  double* estimates[2] = { &sigma, &coarseSigma };
+  for (int c = 0; c < 2; ++c)
   {
-    auto mid = distances.begin() + distances.size() / 2;
-    std::nth_element(distances.begin(), mid, distances.end());
-    median = *mid;
+    std::vector<double>& d = distances[c];
+    double median = 0.0;
+    if (!d.empty())
+    {
+      auto mid = d.begin() + d.size() / 2;
+      std::nth_element(d.begin(), mid, d.end());
+      median = *mid;
+    }
+    double weighted = median * static_cast<double>(d.size());
+    double count = static_cast<double>(d.size());
+    if (controller)
+    {
+      weighted = vtkRidgeValleyDistributed::AllSum(controller, weighted);
+      count = vtkRidgeValleyDistributed::AllSum(controller, count);
+    }
+    *estimates[c] = count > 0.0 ? weighted / count / 0.6745 : 0.0;
   }
-  double weighted = median * static_cast<double>(distances.size());
-  double count = static_cast<double>(distances.size());
-  if (vtkMultiProcessController* controller = vtkRidgeValleyDistributed::Active(this->Controller))
+  if (controller)
   {
-    weighted = vtkRidgeValleyDistributed::AllSum(controller, weighted);
-    count = vtkRidgeValleyDistributed::AllSum(controller, count);
     edgeSum = vtkRidgeValleyDistributed::AllSum(controller, edgeSum);
     edgeCount = vtkRidgeValleyDistributed::AllSum(controller, edgeCount);
   }
-  // For Gaussian noise the median of |distance| is 0.6745 sigma.
-  sigma = count > 0.0 ? weighted / count / 0.6745 : 0.0;
   spacing = edgeCount > 0.0 ? edgeSum / edgeCount : 0.0;
 }
 

@@ -17,13 +17,18 @@
  * even a few percent of the mesh spacing turns the third derivatives in e into noise. Unless
  * NoiseAdaptation is OFF, after the default fit the noise is estimated as
  * sigma = median |F_{n-1}(v)| / |grad F_{n-1}(v)| / 0.6745 over (up to 4,000) vertices v: their
- * distances to the fit without its finest level, which follows the shape but not the noise. When
- * sigma > 0.04 h (h: mean edge length), or always with ON, the mesh counts as noisy: the fit is redone
- * with Regularization and SupportFactor raised to at least 2 and 8 (each level averages over more
- * centres and fits them loosely), every level blending its tangent planes (MinimumBlendCellSize 0:
- * the coarse level evaluated needs them) and the clustered centres placed on quadrics fitted over 4
- * cell edges instead of the nearest point (vtkCSRBFImplicitFitter::RepresentativeFitRadius: they
- * average the noise of many points); curvature is evaluated on F_k, k the finest level below n whose
+ * distances to the fit without its finest level, which follows the shape but not the noise; and
+ * sigma_{n-2} in the same way against F_{n-2}. The mesh counts as noisy when sigma > 0.04 h (h: mean
+ * edge length), or when sigma > 1e-4 h and sigma_{n-2} < 8 sigma: a residual that hardly shrinks
+ * from one level to the next is not the fitting error of a resolved surface (which falls faster than
+ * the third power of the cell size) but an offset of the vertices below the sampling scale, such as
+ * the interpolation error of marching cubes without projection (a CT iso-surface) or a scanner's
+ * texture; or always with ON. A noisy mesh is refitted with Regularization and SupportFactor raised
+ * to at least 2 and 8 (each level averages over more centres and fits them loosely), with
+ * sigma > 0.04 h every level blending its tangent planes (MinimumBlendCellSize 0: the coarse level
+ * evaluated needs them; below that, the default blend rule) and the clustered centres placed on
+ * quadrics fitted over 4 cell edges instead of the nearest point
+ * (vtkCSRBFImplicitFitter::RepresentativeFitRadius: they average the noise of many points); curvature is evaluated on F_k, k the finest level below n whose
  * octree cells are at least 20 sigma wide, but none coarser than level 5 (cells of 1/32 of the
  * bounding cube, so that features of a few percent of the object's size survive); the lines use the
  * analytic derivative test (DerivativeTest 1, whatever it is set to: on the smoothed F_k the
@@ -38,7 +43,7 @@
  * Curvature, MeshEdge, EdgeParameter, Thickness; MeshEdgePiece in distributed runs) and field data
  * StageSeconds (4 values: wall seconds of the fit, curvature, tracing and strength stages in the last
  * update, 0 for a stage that did not re-run), EvaluationLevel (the F_k traced, 0: all levels),
- * NoiseEstimate (unless NoiseAdaptation is OFF: sigma and h, input units) and ReceivedBytes (bytes this process received from the
+ * NoiseEstimate (unless NoiseAdaptation is OFF: sigma, h and sigma_{n-2}, input units) and ReceivedBytes (bytes this process received from the
  * others during the update; 0 serially). The intermediate results are available through
  * GetFitter(), GetCurvature(), GetExtractor() and GetStrengthFilter() after an update.
  *
@@ -94,7 +99,7 @@ public:
   enum NoiseAdaptationMode
   {
     NOISE_ADAPTATION_OFF = 0,  ///< the mesh is taken as exact
-    NOISE_ADAPTATION_AUTO = 1, ///< estimate the noise; adapt when sigma > 0.04 h (default)
+    NOISE_ADAPTATION_AUTO = 1, ///< estimate the noise; adapt when the mesh is noisy (default)
     NOISE_ADAPTATION_ON = 2    ///< estimate the noise; always adapt (level chosen from the estimate)
   };
 
@@ -223,12 +228,13 @@ private:
     vtkMTimeType InputTime = 0;
     double FitProperties[3] = { -1, -1, -1 }; ///< MaximumLevel, SupportFactor, Regularization
     int Mode = -1; ///< the NoiseAdaptation it was made under
-    double Sigma = 0.0, Spacing = 0.0;
+    double Sigma = 0.0, CoarseSigma = 0.0, Spacing = 0.0;
     bool Noisy = false;
   };
   NoiseDecision Noise;
-  /// Estimates the vertex noise (sigma, h) of the input against the current fit (collective).
-  void EstimateNoise(double& sigma, double& spacing);
+  /// Estimates the vertex noise of the input against the current fit: sigma against F_{n-1},
+  /// coarseSigma the same against F_{n-2} (0 with fewer than 3 levels), h (collective).
+  void EstimateNoise(double& sigma, double& coarseSigma, double& spacing);
   vtkSmartPointer<vtkCSRBFImplicitFitter> Fitter;
   vtkSmartPointer<vtkImplicitCurvature> CurvatureStage;
   vtkSmartPointer<vtkRidgeValleyExtractor> Extractor;

@@ -415,7 +415,7 @@
           <Entry value="1" text="Auto"/>
           <Entry value="2" text="On"/>
         </EnumerationDomain>
-        <Documentation>Estimate the vertex noise after the fit; when it exceeds 4 % of the mesh spacing (Auto) or always (On), refit smoother (regularisation 2, support factor 8) and trace on a coarser level chosen from the estimate (SmoothingLevels overrides the level); Auto is the default, a clean mesh keeps the lines of Off. Off takes the mesh as exact.</Documentation>
+        <Documentation>Estimate the vertex noise after the fit; when it exceeds 4 % of the mesh spacing or hardly shrinks on a finer level, as on marching cubes without projection or a scanner's texture (Auto), or always (On), refit smoother (regularisation 2, support factor 8) and trace on a coarser level chosen from the estimate (SmoothingLevels overrides the level); Auto is the default, a clean mesh keeps the lines of Off. Off takes the mesh as exact.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ExtractRidges" command="SetExtractRidges"
                          number_of_elements="1" default_values="1">

@@ -10,6 +10,8 @@
 #include "vtkRidgeValleyAccuracy.h"
 #include "vtkRidgeValleyLines.h"
 
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
 #include "vtkPolyData.h"
 
 #include <gtest/gtest.h>
@@ -94,6 +96,49 @@ TEST_F(DefaultsAccuracyTest, LinesOfTheBlobAndTheTorusOnTwoTriangulations)
         EXPECT_GE(r[0], 0.95) << what;
         EXPECT_GE(r[1], 0.95) << what;
       }
+    }
+  }
+}
+
+TEST_F(DefaultsAccuracyTest, LinesOfMarchingCubesMeshesWithoutProjection)
+{
+  // Flying edges with the vertices left where the grid interpolation put them (an iso-surface of a
+  // CT volume): O(h^2) offsets that repeat with the grid. Taken as exact, the fit follows them into
+  // e (2e4 vertices, T >= 1: ellipsoid ridges precision 0.08, recall 0.64; torus valleys 0.08 /
+  // 0.41); the default noise adaptation tells them from a fitting error by the residual ratio of
+  // F_{n-2} and F_{n-1} and traces on a smoother fit. Measured: 1.00 / 1.00 in all four cases
+  // (the ellipsoid has no valleys; the torus's ridges reach 1.00 / 0.87).
+  struct Case
+  {
+    const char* Surface;
+    int Type;
+  };
+  for (const Case c : { Case{ "ellipsoid", 1 }, Case{ "torus", 2 } })
+  {
+    vtkSmartPointer<vtkAnalyticSurfaceFunction> f = Surface(c.Surface);
+    vtkSmartPointer<vtkPolyData> reference = vtkRidgeValleyAccuracy::ComputeReferenceLines(
+      f, vtkAnalyticSurfaceMeshes::MakeMesh(f, 4e5, vtkAnalyticSurfaceMeshes::GRID));
+    vtkSmartPointer<vtkPolyData> mesh =
+      vtkAnalyticSurfaceMeshes::MakeMesh(f, 2e4, vtkAnalyticSurfaceMeshes::MARCHING_CUBES);
+    vtkNew<vtkRidgeValleyLines> lines;
+    lines->SetInputData(mesh);
+    lines->Update();
+    vtkDataArray* level = lines->GetOutput()->GetFieldData()->GetArray("EvaluationLevel");
+    ASSERT_NE(level, nullptr);
+    EXPECT_GT(level->GetComponent(0, 0), 0.0) << c.Surface << ": the mesh was taken as exact";
+    const double tolerance = 0.005 * vtkRidgeValleyAccuracy::Diagonal(mesh);
+    for (double threshold : { 1.0, 0.2 })
+    {
+      double r[5];
+      vtkRidgeValleyAccuracy::Compare(
+        lines->GetOutput(), reference, c.Type, tolerance, threshold, threshold, r);
+      const std::string what = std::string(c.Surface) + " T >= " + std::to_string(threshold) +
+        (c.Type == 1 ? " ridges" : " valleys");
+      std::cout << what << ": precision " << r[0] << " recall " << r[1] << " (reference length "
+                << r[4] << ")\n";
+      ASSERT_GT(r[4], 0.0) << what;
+      EXPECT_GE(r[0], 0.95) << what;
+      EXPECT_GE(r[1], 0.95) << what;
     }
   }
 }

@@ -320,7 +320,11 @@ TEST_F(RidgeAccuracyTest, NoiseAdaptationLeavesCleanMeshesAlone)
   rvtest::ExpectSameLines(adaptive->GetOutput(), plain->GetOutput());
   vtkDataArray* estimate = adaptive->GetOutput()->GetFieldData()->GetArray("NoiseEstimate");
   ASSERT_NE(estimate, nullptr);
-  EXPECT_LT(estimate->GetComponent(0, 0), 0.01 * estimate->GetComponent(0, 1)); // sigma < 0.01 h
+  ASSERT_EQ(estimate->GetNumberOfTuples(), 3); // sigma, h, sigma_{n-2}
+  EXPECT_LT(estimate->GetComponent(0, 0), 0.01 * estimate->GetComponent(1, 0)); // sigma < 0.01 h
+  // The fitting error of a resolved surface falls fast from F_{n-2} to F_{n-1} (Fig. 5 on a 60^3
+  // grid, projected: about 40x).
+  EXPECT_GT(estimate->GetComponent(2, 0), 8.0 * estimate->GetComponent(0, 0));
   EXPECT_EQ(adaptive->GetOutput()->GetFieldData()->GetArray("EvaluationLevel")->GetTuple1(0), 0.0);
   EXPECT_EQ(adaptive->GetOutput()->GetNumberOfPoints(), plain->GetOutput()->GetNumberOfPoints());
   EXPECT_EQ(adaptive->GetOutput()->GetNumberOfCells(), plain->GetOutput()->GetNumberOfCells());
