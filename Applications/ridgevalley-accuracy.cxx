@@ -14,6 +14,8 @@
 #include "vtkRidgeValleyArrayNames.h"
 #include "vtkRidgeValleyLines.h"
 
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
 #include "vtkGeometryFilter.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
@@ -40,7 +42,8 @@ const char* const Usage = R"(usage: ridgevalley-accuracy [options]
 Runs vtkRidgeValleyLines with its defaults (or --set values) on every combination of
 surface x mesh x size x noise x seed and compares its lines with reference lines traced with
 the surface's exact derivatives on a 4e5-vertex mesh (tolerance 0.5 % of the diagonal):
-precision / recall of ridges and valleys at the filter's threshold, at T >= 1 and, on clean
+precision / recall of ridges and valleys at the threshold the filter applied (its automatic
+default: 0 on a mesh taken as exact, 1 on a noise-adapted one), at T >= 1 and, on clean
 meshes, for all lines with T >= 0.2.
 
   --surfaces LIST       fig5,ellipsoid,blob,torus,bumpy-sphere,bumpy-ellipsoid (default all)
@@ -229,7 +232,6 @@ bool ForEachMesh(const Options& o, Visit visit)
 
 int RunLines(const Options& o, std::ostream& out)
 {
-  double threshold = 0.0;
   {
     vtkNew<vtkRidgeValleyLines> probe;
     std::string error;
@@ -238,13 +240,10 @@ int RunLines(const Options& o, std::ostream& out)
       std::cerr << "ridgevalley-accuracy: " << error << "\n";
       return 1;
     }
-    threshold = probe->GetThreshold();
   }
-  std::ostringstream thresholdName;
-  thresholdName << "T >= " << std::max(threshold, 0.0);
-  out << "| surface | mesh | vertices | noise | seed | " << thresholdName.str()
-      << " (filter's threshold) | T >= 1 | T >= 0.2 (clean) | seconds |\n"
-      << "|---|---|---|---|---|---|---|---|---|\n";
+  out << "| surface | mesh | vertices | noise | seed | filter's threshold T | at that T | T >= 1 | "
+         "T >= 0.2 (clean) | seconds |\n"
+      << "|---|---|---|---|---|---|---|---|---|---|\n";
   double worstClean = 1.0, worstNoisy = 1.0;
   std::string worstCleanRow, worstNoisyRow;
   const bool ok = ForEachMesh(o,
@@ -261,13 +260,23 @@ int RunLines(const Options& o, std::ostream& out)
       lines->Update();
       const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      // The threshold the filter applied (automatic by default: it depends on the noise decision),
+      // then every line (only the strength stage re-runs) for the fixed thresholds.
+      const double threshold =
+        lines->GetOutput()
+          ->GetFieldData()
+          ->GetArray(vtkRidgeValleyArrayNames::StrengthThreshold)
+          ->GetComponent(0, 0);
+      const Score atDefault = Compare(lines->GetOutput(), reference, tolerance, threshold);
+      lines->SetThreshold(0.0);
+      lines->Update();
       vtkPolyData* detected = lines->GetOutput();
-      const Score atDefault = Compare(detected, reference, tolerance, threshold);
       const Score salient = Compare(detected, reference, tolerance, 1.0);
       std::ostringstream row;
       row << "| " << name << " | " << vtkAnalyticSurfaceMeshes::GetTriangulationName(t) << " | "
           << mesh->GetNumberOfPoints() << " | " << Percent(noise) << " | "
-          << (noise > 0 ? std::to_string(seed) : "-") << " | " << Cell(atDefault) << " | "
+          << (noise > 0 ? std::to_string(seed) : "-") << " | " << threshold << " | "
+          << Cell(atDefault) << " | "
           << Cell(salient) << " | ";
       double worst = std::min(atDefault.Worst(), salient.Worst());
       if (noise == 0.0)

@@ -63,7 +63,8 @@ Options:
   -o, --output FILE     write the lines: .vtp (all arrays), .vtk (legacy), .obj (l polylines),
                         .ply (vertices with curvature, edges with type, line id and strength) or
                         .csv (one row per line point: LineId, FeatureType, Strength, x, y, z, Curvature)
-  --threshold T         drop lines whose strength (integral of |k| ds) is below T (default 0)
+  --threshold T         drop lines whose strength (integral of |k| ds) is below T (default: 0 on
+                        a mesh taken as exact, 1 on a noise-adapted one; 0 keeps every line)
   --smoothing N         evaluate curvature on the fit without its N finest levels (default 0)
   --noise-adaptation M  auto (default): estimate the vertex noise after the fit and, if it is
                         above 4 % of the mesh spacing or does not shrink on a finer level
@@ -132,7 +133,7 @@ vtkStandardNewMacro(CommandLineOutputWindow);
 struct Options
 {
   std::string Input, Output, Png, Fit, Curvature, DemoMesh, Stats;
-  double Threshold = 0.0;
+  double Threshold = -1.0; ///< < 0: vtkRidgeValleyLines' automatic threshold
   int Smoothing = 0;
   int MaxLevel = 16;
   bool Ridges = true, Valleys = true, Demo = false, Quiet = false, Verbose = false, BridgeGaps = true;
@@ -567,6 +568,9 @@ int main(int argc, char** argv)
     std::cerr << "ridgevalley: error: " << error << "\n";
     return 3;
   }
+  // The threshold applied (the automatic one depends on the noise decision).
+  vtkDataArray* applied = result->GetFieldData()->GetArray(vtkRidgeValleyArrayNames::StrengthThreshold);
+  const double threshold = applied ? applied->GetComponent(0, 0) : o.Threshold;
   if (!o.Quiet)
   {
     double ridgeLength, valleyLength;
@@ -584,7 +588,8 @@ int main(int argc, char** argv)
               << " invalid vertices\n"
               << "  " << ridges << " ridge lines (" << ridgePolylines << " polylines, length "
               << ridgeLength << "), " << valleys << " valley lines (" << valleyPolylines
-              << " polylines, length " << valleyLength << ") with strength >= " << o.Threshold << "\n"
+              << " polylines, length " << valleyLength << ") with strength >= " << threshold
+              << (o.Threshold < 0.0 ? " (the default for this mesh)" : "") << "\n"
               << "  " << totalSeconds << " s: input " << readSeconds << " s, fit " << stage(0)
               << " s, curvature " << stage(1) << " s, lines " << stage(2) + stage(3) << " s\n";
     vtkFieldData* out = result->GetFieldData();
@@ -634,7 +639,7 @@ int main(int argc, char** argv)
       if ((type == 1 && !o.Ridges) || (type == 2 && !o.Valleys))
         continue;
       double c[5];
-      vtkRidgeValleyAccuracy::Compare(result, reference, type, tol, o.Threshold, o.Threshold, c);
+      vtkRidgeValleyAccuracy::Compare(result, reference, type, tol, threshold, threshold, c);
       std::cout << "  accuracy of " << (type == 1 ? "ridges" : "valleys")
                 << " against exact-derivative lines (tolerance 0.5 % of the diagonal): precision "
                 << c[0] << ", recall " << c[1] << ", mean distance " << c[2] / tol * 0.5

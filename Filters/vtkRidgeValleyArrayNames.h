@@ -52,6 +52,7 @@ constexpr const char* MeshEdge = "MeshEdge";       ///< point array: the crossed
 /// update (0 for a stage that did not re-run), and the bytes received from other ranks (0 serially)
 constexpr const char* StageSeconds = "StageSeconds";
 constexpr const char* EvaluationLevel = "EvaluationLevel"; ///< field data: the F_k traced (0: all levels)
+constexpr const char* StrengthThreshold = "StrengthThreshold"; ///< field data: the threshold applied
 constexpr const char* NoiseEstimate = "NoiseEstimate";     ///< field data: sigma, mean edge length, sigma_{n-2}
 constexpr const char* ReceivedBytes = "ReceivedBytes";
 /// point array of distributed runs only: the rank whose piece MeshEdge's vertex ids refer to

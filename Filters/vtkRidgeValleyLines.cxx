@@ -58,6 +58,8 @@ constexpr double NoisyRepresentativeFitRadius = 4.0;
 constexpr double NoisyJoinGaps = 3.0;
 constexpr double SigmaPerCell = 0.05;
 constexpr int CoarsestAdaptiveLevel = 5;
+/// The strength threshold of the automatic setting (Threshold < 0) on a noise-adapted mesh.
+constexpr double AdaptedThreshold = 1.0;
 constexpr vtkIdType NoiseSamples = 4000;
 
 /// Progress range of each stage within the one-step filter.
@@ -347,7 +349,9 @@ int vtkRidgeValleyLines::RequestData(
   {
     return 1;
   }
-  this->Strength->SetThreshold(this->Threshold);
+  const double threshold =
+    this->Threshold >= 0.0 ? this->Threshold : (adapted ? AdaptedThreshold : 0.0);
+  this->Strength->SetThreshold(threshold);
   this->Strength->SetThicknessScale(this->ThicknessScale);
   timed(3, this->Strength);
   if (aborted(this->Strength))
@@ -368,6 +372,10 @@ int vtkRidgeValleyLines::RequestData(
   level->SetName(names::EvaluationLevel);
   level->InsertNextValue(evaluationLevel);
   fd->AddArray(level);
+  vtkNew<vtkDoubleArray> thresholdUsed;
+  thresholdUsed->SetName(names::StrengthThreshold);
+  thresholdUsed->InsertNextValue(threshold);
+  fd->AddArray(thresholdUsed);
   if (estimate)
   {
     vtkNew<vtkDoubleArray> noise;

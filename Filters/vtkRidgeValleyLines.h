@@ -28,13 +28,14 @@
  * sigma > 0.04 h every level blending its tangent planes (MinimumBlendCellSize 0: the coarse level
  * evaluated needs them; below that, the default blend rule) and the clustered centres placed on
  * quadrics fitted over 4 cell edges instead of the nearest point
- * (vtkCSRBFImplicitFitter::RepresentativeFitRadius: they average the noise of many points); curvature is evaluated on F_k, k the finest level below n whose
- * octree cells are at least 20 sigma wide, but none coarser than level 5 (cells of 1/32 of the
- * bounding cube, so that features of a few percent of the object's size survive); the lines use the
- * analytic derivative test (DerivativeTest 1, whatever it is set to: on the smoothed F_k the
- * finite-difference test (4) breaks the crests into pieces that a strength threshold drops one by
- * one), and line ends facing each other across up to 3 mean edge lengths are joined
- * (vtkRidgeValleyExtractor::JoinGaps). SmoothingLevels > 0 overrides the level choice. The analytic
+ * (vtkCSRBFImplicitFitter::RepresentativeFitRadius: they average the noise of many points);
+ * curvature is evaluated on F_k, k the finest level below n whose octree cells are at least 20 sigma
+ * wide, but none coarser than level 5 (cells of 1/32 of the bounding cube, so that features of a few
+ * percent of the object's size survive); the lines use the analytic derivative test (DerivativeTest
+ * 1, whatever it is set to: on the smoothed F_k the finite-difference test (4) breaks the crests into
+ * pieces that a strength threshold drops one by one), line ends facing each other across up to 3
+ * mean edge lengths are joined (vtkRidgeValleyExtractor::JoinGaps), and the default (automatic)
+ * Threshold drops lines with T < 1. SmoothingLevels > 0 overrides the level choice. The analytic
  * test's de/dt is computed only where the extractor reads it
  * (vtkImplicitCurvature::SecondDerivativesAtCrossingsOnly). What this gives on the noisy test
  * surfaces, and where it falls short, is in Documentation/accuracy.md.
@@ -43,6 +44,7 @@
  * Curvature, MeshEdge, EdgeParameter, Thickness; MeshEdgePiece in distributed runs) and field data
  * StageSeconds (4 values: wall seconds of the fit, curvature, tracing and strength stages in the last
  * update, 0 for a stage that did not re-run), EvaluationLevel (the F_k traced, 0: all levels),
+ * StrengthThreshold (the T applied, see SetThreshold),
  * NoiseEstimate (unless NoiseAdaptation is OFF: sigma, h and sigma_{n-2}, input units) and ReceivedBytes (bytes this process received from the
  * others during the update; 0 serially). The intermediate results are available through
  * GetFitter(), GetCurvature(), GetExtractor() and GetStrengthFilter() after an update.
@@ -162,8 +164,14 @@ public:
   ///@}
 
   ///@{
-  /// Strength threshold T (default 0) and thickness scale (0.5); see vtkRidgeStrengthFilter.
-  vtkSetClampMacro(Threshold, double, 0.0, VTK_DOUBLE_MAX);
+  /**
+   * Strength threshold T and thickness scale (0.5); see vtkRidgeStrengthFilter. Any T >= 0 is applied
+   * as is. The default, -1 (any negative value: automatic), keeps every line on a mesh taken as exact
+   * (T >= 0) and drops those with T < 1 on a noise-adapted one, whose weak lines are mostly the
+   * residual noise (the measurements that decided: Documentation/method.md, Noise). The threshold
+   * applied is field data StrengthThreshold.
+   */
+  vtkSetClampMacro(Threshold, double, -1.0, VTK_DOUBLE_MAX);
   vtkGetMacro(Threshold, double);
   vtkSetClampMacro(ThicknessScale, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(ThicknessScale, double);
@@ -207,7 +215,7 @@ protected:
   int BoundaryRings = 10;
   bool BridgeGaps = true;
   int NoiseAdaptation = NOISE_ADAPTATION_AUTO;
-  double Threshold = 0.0;
+  double Threshold = -1.0;
   double ThicknessScale = 0.5;
 
   vtkMultiProcessController* Controller = nullptr;

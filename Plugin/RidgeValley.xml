@@ -399,9 +399,9 @@
         <Documentation>A triangle mesh with consistently outward-oriented faces.</Documentation>
       </InputProperty>
       <DoubleVectorProperty name="Threshold" command="SetThreshold"
-                            number_of_elements="1" default_values="0">
-        <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>Drop lines whose strength T (integral of |k| ds, scale independent) is below this (default 0; the paper's figures use 0.5 to 2).</Documentation>
+                            number_of_elements="1" default_values="-1">
+        <DoubleRangeDomain name="range" min="-1"/>
+        <Documentation>Drop lines whose strength T (integral of |k| ds, scale independent) is below this. -1 (default): automatic, 0 on a mesh taken as exact and 1 on a noise-adapted one, whose weak lines are mostly noise; 0 keeps every line (the paper's figures use 0.5 to 2).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="SmoothingLevels" command="SetSmoothingLevels"
                          number_of_elements="1" default_values="0">

@@ -19,6 +19,7 @@
 #include "vtkRidgeValleyArrayNames.h"
 #include "vtkFieldData.h"
 #include "vtkPoints.h"
+#include "vtkCellData.h"
 #include "vtkPolyData.h"
 
 using RidgeAccuracyTest = rvtest::Test;
@@ -253,6 +254,11 @@ NoisyRun RunNoisy(int resolution, double noise, bool adaptive, int seed = 1)
   {
     run.SigmaOverTrue = estimate->GetComponent(0, 0) / (noise * diagonal);
   }
+  // The automatic threshold: T >= 1 on a noise-adapted mesh, every line on one taken as exact.
+  EXPECT_EQ(fd->GetArray("StrengthThreshold")->GetTuple1(0), adaptive ? 1.0 : 0.0);
+  vtkDataArray* strength = lines->GetOutput()->GetCellData()->GetArray("Strength");
+  EXPECT_NE(strength, nullptr);
+  EXPECT_GE(strength ? strength->GetRange()[0] : -1.0, adaptive ? 1.0 : 0.0);
   if (adaptive)
   {
     // Re-running a later stage keeps the noise decision and the (refitted) fit.
@@ -261,6 +267,8 @@ NoisyRun RunNoisy(int resolution, double noise, bool adaptive, int seed = 1)
     lines->Update();
     EXPECT_EQ(lines->GetFitter()->GetOutput()->GetMTime(), fitTime);
     EXPECT_EQ(lines->GetFitter()->GetRegularization(), 2.0);
+    EXPECT_EQ(lines->GetOutput()->GetFieldData()->GetArray("StrengthThreshold")->GetTuple1(0), 0.01);
+    EXPECT_LT(lines->GetOutput()->GetCellData()->GetArray("Strength")->GetRange()[0], 1.0);
   }
   std::cout << resolution << "^3 grid, " << mesh->GetNumberOfPoints() << " vertices, noise " << noise
             << (adaptive ? ", adaptive" : ", defaults") << ": level " << run.Level << " of "
@@ -321,6 +329,7 @@ TEST_F(RidgeAccuracyTest, NoiseAdaptationLeavesCleanMeshesAlone)
   vtkDataArray* estimate = adaptive->GetOutput()->GetFieldData()->GetArray("NoiseEstimate");
   ASSERT_NE(estimate, nullptr);
   ASSERT_EQ(estimate->GetNumberOfTuples(), 3); // sigma, h, sigma_{n-2}
+  EXPECT_EQ(adaptive->GetOutput()->GetFieldData()->GetArray("StrengthThreshold")->GetTuple1(0), 0.0);
   EXPECT_LT(estimate->GetComponent(0, 0), 0.01 * estimate->GetComponent(1, 0)); // sigma < 0.01 h
   // The fitting error of a resolved surface falls fast from F_{n-2} to F_{n-1} (Fig. 5 on a 60^3
   // grid, projected: about 40x).
