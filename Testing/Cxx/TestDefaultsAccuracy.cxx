@@ -29,6 +29,44 @@ vtkSmartPointer<vtkAnalyticSurfaceFunction> Surface(const char* name)
   EXPECT_TRUE(f->SetSurfaceByName(name)) << name;
   return f;
 }
+
+/// The defaults' lines of a 2e4-vertex mesh of `surface` against the exact-derivative lines of a
+/// 4e5-vertex grid mesh (tolerance 0.5 % of the diagonal): precision and recall >= 0.95 for each of
+/// `types` (1 ridges, 2 valleys) at T >= 1 and for all lines with T >= 0.2 (the filter keeps every
+/// line, Threshold 0; the comparison thresholds both sides). Returns the EvaluationLevel traced.
+double ExpectDefaultLinesMatchTheReference(
+  const char* surface, int triangulation, std::initializer_list<int> types)
+{
+  vtkSmartPointer<vtkAnalyticSurfaceFunction> f = Surface(surface);
+  vtkSmartPointer<vtkPolyData> reference = vtkRidgeValleyAccuracy::ComputeReferenceLines(
+    f, vtkAnalyticSurfaceMeshes::MakeMesh(f, 4e5, vtkAnalyticSurfaceMeshes::GRID));
+  vtkSmartPointer<vtkPolyData> mesh = vtkAnalyticSurfaceMeshes::MakeMesh(f, 2e4, triangulation);
+  vtkNew<vtkRidgeValleyLines> lines;
+  lines->SetInputData(mesh);
+  lines->SetThreshold(0.0);
+  lines->Update();
+  const double tolerance = 0.005 * vtkRidgeValleyAccuracy::Diagonal(mesh);
+  for (double threshold : { 1.0, 0.2 })
+  {
+    for (int type : types)
+    {
+      double r[5];
+      vtkRidgeValleyAccuracy::Compare(
+        lines->GetOutput(), reference, type, tolerance, threshold, threshold, r);
+      const std::string what = std::string(surface) + " " +
+        vtkAnalyticSurfaceMeshes::GetTriangulationName(triangulation) + " T >= " +
+        std::to_string(threshold) + (type == 1 ? " ridges" : " valleys");
+      std::cout << what << ": precision " << r[0] << " recall " << r[1] << " (reference length "
+                << r[4] << ")\n";
+      EXPECT_GT(r[4], 0.0) << what;
+      EXPECT_GE(r[0], 0.95) << what;
+      EXPECT_GE(r[1], 0.95) << what;
+    }
+  }
+  vtkDataArray* level = lines->GetOutput()->GetFieldData()->GetArray("EvaluationLevel");
+  EXPECT_NE(level, nullptr);
+  return level ? level->GetComponent(0, 0) : -1.0;
+}
 } // namespace
 
 TEST_F(DefaultsAccuracyTest, CurvatureDerivativesOfRoundShapesAt4e4Vertices)
@@ -64,40 +102,9 @@ TEST_F(DefaultsAccuracyTest, LinesOfTheBlobAndTheTorusOnTwoTriangulations)
   // Precision and recall of ridges and valleys (tolerance 0.5 % of the diagonal) at T >= 1 and for
   // all lines with T >= 0.2, on the blob meshed by flying edges and the oval torus meshed by
   // decimation, 2e4 vertices each, against the exact-derivative lines of a 4e5-vertex mesh.
-  struct Case
-  {
-    const char* Surface;
-    int Triangulation;
-  };
-  for (const Case c : { Case{ "blob", vtkAnalyticSurfaceMeshes::GRID },
-         Case{ "torus", vtkAnalyticSurfaceMeshes::DECIMATED } })
-  {
-    vtkSmartPointer<vtkAnalyticSurfaceFunction> f = Surface(c.Surface);
-    vtkSmartPointer<vtkPolyData> reference = vtkRidgeValleyAccuracy::ComputeReferenceLines(
-      f, vtkAnalyticSurfaceMeshes::MakeMesh(f, 4e5, vtkAnalyticSurfaceMeshes::GRID));
-    vtkSmartPointer<vtkPolyData> mesh = vtkAnalyticSurfaceMeshes::MakeMesh(f, 2e4, c.Triangulation);
-    vtkNew<vtkRidgeValleyLines> lines;
-    lines->SetInputData(mesh);
-    lines->Update();
-    const double tolerance = 0.005 * vtkRidgeValleyAccuracy::Diagonal(mesh);
-    for (double threshold : { 1.0, 0.2 })
-    {
-      for (int type = 1; type <= 2; ++type)
-      {
-        double r[5];
-        vtkRidgeValleyAccuracy::Compare(
-          lines->GetOutput(), reference, type, tolerance, threshold, threshold, r);
-        const std::string what = std::string(c.Surface) + " " +
-          vtkAnalyticSurfaceMeshes::GetTriangulationName(c.Triangulation) + " T >= " +
-          std::to_string(threshold) + (type == 1 ? " ridges" : " valleys");
-        std::cout << what << ": precision " << r[0] << " recall " << r[1] << " (reference length "
-                  << r[4] << ")\n";
-        ASSERT_GT(r[4], 0.0) << what;
-        EXPECT_GE(r[0], 0.95) << what;
-        EXPECT_GE(r[1], 0.95) << what;
-      }
-    }
-  }
+  EXPECT_EQ(ExpectDefaultLinesMatchTheReference("blob", vtkAnalyticSurfaceMeshes::GRID, { 1, 2 }), 0.0);
+  EXPECT_EQ(
+    ExpectDefaultLinesMatchTheReference("torus", vtkAnalyticSurfaceMeshes::DECIMATED, { 1, 2 }), 0.0);
 }
 
 TEST_F(DefaultsAccuracyTest, LinesOfMarchingCubesMeshesWithoutProjection)
@@ -108,37 +115,9 @@ TEST_F(DefaultsAccuracyTest, LinesOfMarchingCubesMeshesWithoutProjection)
   // 0.41); the default noise adaptation tells them from a fitting error by the residual ratio of
   // F_{n-2} and F_{n-1} and traces on a smoother fit. Measured: 1.00 / 1.00 in all four cases
   // (the ellipsoid has no valleys; the torus's ridges reach 1.00 / 0.87).
-  struct Case
-  {
-    const char* Surface;
-    int Type;
-  };
-  for (const Case c : { Case{ "ellipsoid", 1 }, Case{ "torus", 2 } })
-  {
-    vtkSmartPointer<vtkAnalyticSurfaceFunction> f = Surface(c.Surface);
-    vtkSmartPointer<vtkPolyData> reference = vtkRidgeValleyAccuracy::ComputeReferenceLines(
-      f, vtkAnalyticSurfaceMeshes::MakeMesh(f, 4e5, vtkAnalyticSurfaceMeshes::GRID));
-    vtkSmartPointer<vtkPolyData> mesh =
-      vtkAnalyticSurfaceMeshes::MakeMesh(f, 2e4, vtkAnalyticSurfaceMeshes::MARCHING_CUBES);
-    vtkNew<vtkRidgeValleyLines> lines;
-    lines->SetInputData(mesh);
-    lines->Update();
-    vtkDataArray* level = lines->GetOutput()->GetFieldData()->GetArray("EvaluationLevel");
-    ASSERT_NE(level, nullptr);
-    EXPECT_GT(level->GetComponent(0, 0), 0.0) << c.Surface << ": the mesh was taken as exact";
-    const double tolerance = 0.005 * vtkRidgeValleyAccuracy::Diagonal(mesh);
-    for (double threshold : { 1.0, 0.2 })
-    {
-      double r[5];
-      vtkRidgeValleyAccuracy::Compare(
-        lines->GetOutput(), reference, c.Type, tolerance, threshold, threshold, r);
-      const std::string what = std::string(c.Surface) + " T >= " + std::to_string(threshold) +
-        (c.Type == 1 ? " ridges" : " valleys");
-      std::cout << what << ": precision " << r[0] << " recall " << r[1] << " (reference length "
-                << r[4] << ")\n";
-      ASSERT_GT(r[4], 0.0) << what;
-      EXPECT_GE(r[0], 0.95) << what;
-      EXPECT_GE(r[1], 0.95) << what;
-    }
-  }
+  const int mc = vtkAnalyticSurfaceMeshes::MARCHING_CUBES;
+  EXPECT_GT(ExpectDefaultLinesMatchTheReference("ellipsoid", mc, { 1 }), 0.0)
+    << "the ellipsoid's mesh was taken as exact";
+  EXPECT_GT(ExpectDefaultLinesMatchTheReference("torus", mc, { 2 }), 0.0)
+    << "the torus's mesh was taken as exact";
 }
