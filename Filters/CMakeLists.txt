@@ -29,6 +29,7 @@ set(core_sources
   Core/rvMeshFile.cxx
   Core/rvMeshNormals.cxx
   Core/rvPointHierarchy.cxx
+  Core/rvPlatform.cxx
   Core/rvPolynomial.cxx
   Core/rvPrincipalExtents.cxx
   Core/rvProjection.cxx
@@ -52,6 +53,7 @@ set(core_headers
   Core/rvMeshFile.h
   Core/rvMeshNormals.h
   Core/rvPointHierarchy.h
+  Core/rvPlatform.h
   Core/rvPolynomial.h
   Core/rvPrincipalExtents.h
   Core/rvProjection.h
@@ -72,12 +74,12 @@ vtk_module_add_module(RidgeValley::Filters
 vtk_module_include(RidgeValley::Filters PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Core>")
 vtk_module_link(RidgeValley::Filters PRIVATE Eigen3::Eigen)
-# The kernel sums are compiled for several instruction sets (target_clones); no contraction into FMA,
-# so every clone and every derivative order rounds alike. -fno-math-errno lets sqrt vectorise (its
-# arguments are sums of squares; errno is never read).
-set_source_files_properties(Core/rvLevelSums.cxx PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno")
-# The fit's own arithmetic (right-hand sides, piece selection) without contraction too, so that it
-# rounds alike under any -march flags.
-set_source_files_properties(Core/rvCSRBFFit.cxx PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
-# The matrix product's row kernel is cloned for several instruction sets too and must round alike.
-set_source_files_properties(Core/rvSparseSolver.cxx PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+# The kernel sums are compiled for several instruction sets (RV_CLONES, rvPlatform.h); no contraction
+# into FMA, so every clone and every derivative order rounds alike. -fno-math-errno lets sqrt
+# vectorise (its arguments are sums of squares; errno is never read). The fit's own arithmetic
+# (right-hand sides, piece selection) and the matrix product's row kernel are compiled without
+# contraction too, so that they round alike under any -march flags (the flags of GCC and clang).
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(Core/rvLevelSums.cxx PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno")
+  set_source_files_properties(Core/rvCSRBFFit.cxx Core/rvSparseSolver.cxx PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+endif()

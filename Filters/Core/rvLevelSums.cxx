@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "rvLevelSums.h"
 
+#include "rvPlatform.h"
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 
-#if defined(__x86_64__) && defined(__GNUC__)
+#ifdef RV_HAVE_WIDE_KERNELS
 #include <immintrin.h>
-#define RV_HAVE_WIDE_GATHER 1
 #endif
 
 namespace rv
@@ -34,7 +35,7 @@ struct LaneSums
 };
 
 template <int Order>
-inline __attribute__((always_inline)) void Clear(LaneSums& s)
+RV_ALWAYS_INLINE void Clear(LaneSums& s)
 {
   std::fill(&s.V[0][0], &s.V[0][0] + 3 * L, 0.0);
   if (Order >= 1)
@@ -48,7 +49,7 @@ inline __attribute__((always_inline)) void Clear(LaneSums& s)
 /// The kernel terms of one block, added lane by lane. Padding lanes sit on the support's rim
 /// (t = 0 after clamping), where every term vanishes.
 template <int Order>
-inline __attribute__((always_inline)) void AddBlock(const Block& b, double invSigma, double invSigma2,
+RV_ALWAYS_INLINE void AddBlock(const Block& b, double invSigma, double invSigma2,
   double invSigma4, double invSigma5, LaneSums& s, double* phiOut = nullptr)
 {
   double phi[L], g[L], A[L], B[L], C[L];
@@ -214,7 +215,7 @@ struct LevelQuery
   }
 
   template <int Order>
-  inline __attribute__((always_inline)) void Add(
+  RV_ALWAYS_INLINE void Add(
     const Block& b, LaneSums& lanes, double* phiOut = nullptr) const
   {
     AddBlock<Order>(
@@ -235,7 +236,7 @@ struct LevelQuery
 
 /// The last, partial block (padded on the support's rim) and the lanes added in order into `out`.
 template <int Order>
-inline __attribute__((always_inline)) void Finish(
+RV_ALWAYS_INLINE void Finish(
   const LevelQuery& q, Block& block, int count, LaneSums& lanes, LevelSums& out)
 {
   if (count > 0)
@@ -271,7 +272,7 @@ inline __attribute__((always_inline)) void Finish(
 
 /// The portable gather: candidates one at a time, the distance test in scalar code.
 template <int Order>
-inline __attribute__((always_inline)) void Accumulate(
+RV_ALWAYS_INLINE void Accumulate(
   const CSRBFLevel& level, double gs, const double x[3], LevelSums& out)
 {
   const LevelQuery q(level, x);
@@ -313,7 +314,7 @@ inline __attribute__((always_inline)) void Accumulate(
 }
 
 /// A lane of AccumulateLevelValues' blocks past the range's end: on the support's rim, as Finish pads.
-inline __attribute__((always_inline)) void PadLane(const LevelQuery& q, Block& block, int l)
+RV_ALWAYS_INLINE void PadLane(const LevelQuery& q, Block& block, int l)
 {
   block.ux[l] = q.Sigma;
   block.uy[l] = block.uz[l] = 0.0;
@@ -336,7 +337,7 @@ struct RowRequest
  * 0), blocks with no candidate inside skipped (they would add only zeros). With a row request, the
  * kept candidates' kernel values are appended in candidate order.
  */
-inline __attribute__((always_inline)) void AccumulateValues(
+RV_ALWAYS_INLINE void AccumulateValues(
   const LevelQuery& q, double gs, const double x[3], LevelSums& out, RowRequest* row = nullptr)
 {
   Block block;
@@ -387,11 +388,10 @@ inline __attribute__((always_inline)) void AccumulateValues(
   Finish<0>(q, block, 0, lanes, out);
 }
 
-#ifdef RV_HAVE_WIDE_GATHER
-#define RV_WIDE_TARGET __attribute__((target("avx512f,popcnt")))
+#ifdef RV_HAVE_WIDE_KERNELS
 
 /// Three vectors holding eight xyz triples (24 doubles, a = 0..7, b = 8..15, c = 16..23) to x, y, z.
-RV_WIDE_TARGET inline __attribute__((always_inline)) void Deinterleave(
+RV_WIDE_TARGET("avx512f,popcnt") RV_ALWAYS_INLINE void Deinterleave(
   __m512d a, __m512d b, __m512d c, __m512d& x, __m512d& y, __m512d& z)
 {
   // First the elements found in a and b (indices 0..15), then those in c (second operand, 8 + j).
@@ -407,7 +407,7 @@ RV_WIDE_TARGET inline __attribute__((always_inline)) void Deinterleave(
 }
 
 /// Loads the xyz triples of n <= 8 consecutive points (masked: nothing past the n-th is read).
-RV_WIDE_TARGET inline __attribute__((always_inline)) void LoadTriples(
+RV_WIDE_TARGET("avx512f,popcnt") RV_ALWAYS_INLINE void LoadTriples(
   const double* p, int n, __m512d& x, __m512d& y, __m512d& z)
 {
   auto mask = [](int k) -> __mmask8
@@ -432,7 +432,7 @@ struct CandidateVector
  * past the range on the support's rim (u = (rim, 0, 0), rim = sigma, as the portable code pads them),
  * and |u|^2 = (ux ux + uy uy) + uz uz without FMA, as the portable code computes it.
  */
-RV_WIDE_TARGET inline __attribute__((always_inline)) CandidateVector LoadCandidates(const LevelQuery& q,
+RV_WIDE_TARGET("avx512f,popcnt") RV_ALWAYS_INLINE CandidateVector LoadCandidates(const LevelQuery& q,
   __m512d x0, __m512d y0, __m512d z0, __m512d rim, std::size_t i, std::size_t end)
 {
   CandidateVector v;
@@ -454,7 +454,7 @@ RV_WIDE_TARGET inline __attribute__((always_inline)) CandidateVector LoadCandida
  * the order of the portable gather, so the sums are bitwise the same (tested).
  */
 template <int Order>
-RV_WIDE_TARGET void AccumulateWide(
+RV_WIDE_TARGET("avx512f,popcnt") void AccumulateWide(
   const CSRBFLevel& level, double gs, const double x[3], LevelSums& out)
 {
   const LevelQuery q(level, x);
@@ -510,7 +510,7 @@ RV_WIDE_TARGET void AccumulateWide(
  * AddBlock<0>: for values alone that is cheaper than compressing the centres in support. The blocks
  * are the portable version's, so the sums are the same bits.
  */
-RV_WIDE_TARGET inline __attribute__((always_inline)) void AccumulateValuesWide(
+RV_WIDE_TARGET("avx512f,popcnt") RV_ALWAYS_INLINE void AccumulateValuesWide(
   const LevelQuery& q, double gs, const double x[3], LevelSums& out, RowRequest* row = nullptr)
 {
   Block block;
@@ -560,19 +560,19 @@ RV_WIDE_TARGET inline __attribute__((always_inline)) void AccumulateValuesWide(
   Finish<0>(q, block, 0, lanes, out);
 }
 
-RV_WIDE_TARGET void AccumulateValuesWideOnly(
+RV_WIDE_TARGET("avx512f,popcnt") void AccumulateValuesWideOnly(
   const CSRBFLevel& level, double gs, const double x[3], LevelSums& out)
 {
   AccumulateValuesWide(LevelQuery(level, x), gs, x, out);
 }
 
-RV_WIDE_TARGET void AccumulateRowWide(
+RV_WIDE_TARGET("avx512f,popcnt") void AccumulateRowWide(
   const LevelQuery& q, double gs, const double x[3], LevelSums& out, RowRequest& row)
 {
   AccumulateValuesWide(q, gs, x, out, &row);
 }
 
-RV_WIDE_TARGET void AccumulateLevelSumsWide(
+RV_WIDE_TARGET("avx512f,popcnt") void AccumulateLevelSumsWide(
   const CSRBFLevel& level, double gradientScale, const double x[3], int order, LevelSums& sums)
 {
   switch (order)
@@ -599,9 +599,9 @@ bool CPUHasWideGather()
 }
 #endif
 
-std::atomic<bool> WideGatherAllowed{ true };
+std::atomic<bool> WideGatherAllowed{ WideKernelsEnabled() };
 
-__attribute__((target_clones("avx512f", "arch=haswell", "default"))) void AccumulateLevelSumsPortable(
+RV_CLONES void AccumulateLevelSumsPortable(
   const CSRBFLevel& level, double gradientScale, const double x[3], int order, LevelSums& sums)
 {
   switch (order)
@@ -621,13 +621,13 @@ __attribute__((target_clones("avx512f", "arch=haswell", "default"))) void Accumu
   }
 }
 
-__attribute__((target_clones("avx512f", "arch=haswell", "default"))) void AccumulateLevelValuesPortable(
+RV_CLONES void AccumulateLevelValuesPortable(
   const CSRBFLevel& level, double gradientScale, const double x[3], LevelSums& sums)
 {
   AccumulateValues(LevelQuery(level, x), gradientScale, x, sums);
 }
 
-__attribute__((target_clones("avx512f", "arch=haswell", "default"))) void AccumulateRowPortable(
+RV_CLONES void AccumulateRowPortable(
   const LevelQuery& q, double gradientScale, const double x[3], LevelSums& sums, RowRequest& row)
 {
   AccumulateValues(q, gradientScale, x, sums, &row);
@@ -636,7 +636,7 @@ __attribute__((target_clones("avx512f", "arch=haswell", "default"))) void Accumu
 
 bool HasWideLevelSums()
 {
-#ifdef RV_HAVE_WIDE_GATHER
+#ifdef RV_HAVE_WIDE_KERNELS
   static const bool cpu = CPUHasWideGather();
   return cpu;
 #else
@@ -652,7 +652,7 @@ void AllowWideLevelSums(bool allow)
 void AccumulateLevelSums(
   const CSRBFLevel& level, double gradientScale, const double x[3], int order, LevelSums& sums)
 {
-#ifdef RV_HAVE_WIDE_GATHER
+#ifdef RV_HAVE_WIDE_KERNELS
   if (HasWideLevelSums() && WideGatherAllowed.load(std::memory_order_relaxed))
   {
     AccumulateLevelSumsWide(level, gradientScale, x, order, sums);
@@ -665,7 +665,7 @@ void AccumulateLevelSums(
 void AccumulateLevelValues(
   const CSRBFLevel& level, double gradientScale, const double x[3], LevelSums& sums)
 {
-#ifdef RV_HAVE_WIDE_GATHER
+#ifdef RV_HAVE_WIDE_KERNELS
   if (HasWideLevelSums() && WideGatherAllowed.load(std::memory_order_relaxed))
   {
     AccumulateValuesWideOnly(level, gradientScale, x, sums);
@@ -691,7 +691,7 @@ std::size_t AccumulateLevelRow(const CSRBFLevel& level, double gradientScale, co
   row.Radius2 = std::min(radius2, level.SupportRadius * level.SupportRadius);
   row.Index = index.data();
   row.Phi = phi.data();
-#ifdef RV_HAVE_WIDE_GATHER
+#ifdef RV_HAVE_WIDE_KERNELS
   if (HasWideLevelSums() && WideGatherAllowed.load(std::memory_order_relaxed))
   {
     AccumulateRowWide(q, gradientScale, x, sums, row);

@@ -32,7 +32,7 @@ struct LevelSums
  * order and dealt to SumLanes lanes (centre j to lane j mod SumLanes), each lane summed on its own and
  * the lanes added in order at the end: the loops over lanes are straight-line code the compiler
  * vectorises (the portable version is compiled for AVX-512, Haswell and baseline x86-64, chosen at
- * run time; see HasWideLevelSums for the AVX-512 gather). The summation order is the same for every
+ * run time where the platform allows, RV_CLONES in rvPlatform.h; see HasWideLevelSums for the AVX-512 gather). The summation order is the same for every
  * `order`, and the values are computed without fused multiply-adds (the derivative terms use
  * explicit, exactly rounded std::fma), so values agree bitwise between orders, instruction sets and
  * thread counts.
@@ -70,7 +70,8 @@ std::size_t AccumulateLevelRow(const CSRBFLevel& level, double gradientScale, co
  */
 bool HasWideLevelSums();
 
-/// Tests and benchmarks: allow (default) or forbid the AVX-512 gather, process-wide.
+/// Tests and benchmarks: allow or forbid the AVX-512 gather, process-wide. Allowed by default unless
+/// RIDGEVALLEY_PORTABLE is set (rv::WideKernelsEnabled, rvPlatform.h).
 void AllowWideLevelSums(bool allow);
 
 constexpr int SumLanes = 8;

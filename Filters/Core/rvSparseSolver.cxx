@@ -1,14 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "rvSparseSolver.h"
 
+#include "rvPlatform.h"
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <stdexcept>
 
-#if defined(__x86_64__) && defined(__GNUC__)
+#ifdef RV_HAVE_WIDE_KERNELS
 #include <immintrin.h>
-#define RV_HAVE_WIDE_PRODUCT 1
 #endif
 
 namespace rv
@@ -42,7 +43,7 @@ inline double SumLanes(const double* s)
  * the last row (column r0 + limit) takes only its columns before it. Portable version (cloned per
  * instruction set; the same bits in all of them: no contraction).
  */
-__attribute__((target_clones("avx512f", "arch=haswell", "default"))) void MultiplyRowsPortable(
+RV_CLONES void MultiplyRowsPortable(
   const RowsView& m, std::size_t r0, std::size_t r1, std::size_t limit, const double* x, double* w,
   double* y)
 {
@@ -72,10 +73,10 @@ __attribute__((target_clones("avx512f", "arch=haswell", "default"))) void Multip
   }
 }
 
-#ifdef RV_HAVE_WIDE_PRODUCT
+#ifdef RV_HAVE_WIDE_KERNELS
 /// The same rows with AVX-512, a chunk per step (masked only where it reaches past the last row):
 /// the portable version's bits.
-__attribute__((target("avx512f"))) void MultiplyRowsWide(const RowsView& m, std::size_t r0,
+RV_WIDE_TARGET("avx512f") void MultiplyRowsWide(const RowsView& m, std::size_t r0,
   std::size_t r1, std::size_t limit, const double* x, double* w, double* y)
 {
   const double* xb = x + r0;
@@ -117,12 +118,12 @@ bool CPUHasWideProduct()
 }
 #endif
 
-std::atomic<bool> WideProductAllowed{ true };
+std::atomic<bool> WideProductAllowed{ WideKernelsEnabled() };
 
 void MultiplyRows(const RowsView& m, std::size_t r0, std::size_t r1, std::size_t limit,
   const double* x, double* w, double* y)
 {
-#ifdef RV_HAVE_WIDE_PRODUCT
+#ifdef RV_HAVE_WIDE_KERNELS
   static const bool wide = CPUHasWideProduct();
   if (wide && WideProductAllowed.load(std::memory_order_relaxed))
   {

@@ -202,8 +202,8 @@ private:
   mutable BigVector<double> Scratch;
 };
 
-/// Tests and benchmarks: allow (default) or forbid the AVX-512 product rows, process-wide (the
-/// portable rows give the same bits).
+/// Tests and benchmarks: allow or forbid the AVX-512 product rows, process-wide (the portable rows
+/// give the same bits). Allowed by default unless RIDGEVALLEY_PORTABLE is set (rvPlatform.h).
 void AllowWideMatrixProduct(bool allow);
 
 struct ConjugateGradientReport

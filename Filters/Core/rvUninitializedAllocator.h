@@ -13,7 +13,10 @@
 #include <utility>
 #include <vector>
 
+#include "rvPlatform.h"
+#ifdef RV_HAVE_HUGE_PAGES
 #include <sys/mman.h>
+#endif
 
 namespace rv
 {
@@ -23,9 +26,9 @@ namespace rv
  * hundreds of millions of matrix entries that are written right after costs no memset (and no second
  * round of page faults from touching the memory twice).
  *
- * Blocks of 16 MiB and more are 2 MiB aligned and advised as transparent huge pages (where the kernel
- * offers them on request, as Debian's default "madvise" mode does): one page fault per 2 MiB instead
- * of per 4 KiB, and fewer TLB misses (page faults are expensive on virtual machines).
+ * Blocks of 16 MiB and more are 2 MiB aligned; on Linux (RV_HAVE_HUGE_PAGES) they are also advised as
+ * transparent huge pages (where the kernel offers them on request, as Debian's default "madvise" mode
+ * does): one page fault per 2 MiB instead of per 4 KiB, and fewer TLB misses.
  */
 template <typename T>
 struct UninitializedAllocator : std::allocator<T>
@@ -55,6 +58,7 @@ struct UninitializedAllocator : std::allocator<T>
       return std::allocator<T>::allocate(n);
     }
     const std::size_t bytes = (n * sizeof(T) + HugePage - 1) / HugePage * HugePage;
+#ifdef RV_HAVE_HUGE_PAGES
     void* p = nullptr;
     if (posix_memalign(&p, HugePage, bytes) != 0)
     {
@@ -62,6 +66,9 @@ struct UninitializedAllocator : std::allocator<T>
     }
     madvise(p, bytes, MADV_HUGEPAGE); // advice only: without huge pages the block still works
     return static_cast<T*>(p);
+#else
+    return static_cast<T*>(::operator new(bytes, std::align_val_t(HugePage)));
+#endif
   }
   void deallocate(T* p, std::size_t n)
   {
@@ -71,7 +78,11 @@ struct UninitializedAllocator : std::allocator<T>
     }
     else
     {
+#ifdef RV_HAVE_HUGE_PAGES
       std::free(p);
+#else
+      ::operator delete(p, std::align_val_t(HugePage));
+#endif
     }
   }
   template <typename U, typename... Args>

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The filters' threads: with VTK's default Sequential backend and no choice made, the core's loops
 // run on STDThread with the hardware's threads; an explicit backend is kept.
+#include "rvPlatform.h"
 #include "rvTestUtilities.h"
 
 #include "vtkRidgeValleyExecution.h"
@@ -57,4 +58,13 @@ TEST_F(ExecutionTest, TheDefaultBackendUsesEveryCore)
   EXPECT_EQ(ThreadsOfALoop(), 1);
   vtkSMPTools::SetBackend(before.c_str());
   vtkSMPTools::Initialize(cores);
+}
+
+// RIDGEVALLEY_PORTABLE (rvPlatform.h) decides whether the hand-written wide kernels may run: CI runs
+// the suite once with it set, so that the portable kernels are tested on a CPU that has the wide ones.
+TEST(Platform, PortableEnvironmentVariableTurnsTheWideKernelsOff)
+{
+  const char* value = std::getenv("RIDGEVALLEY_PORTABLE");
+  const bool portable = value && value[0] != '\0' && std::string(value) != "0";
+  EXPECT_EQ(rv::WideKernelsEnabled(), !portable);
 }
