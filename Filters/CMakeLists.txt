@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: BSD-3-Clause
-# RidgeValley::Filters: the numerical core (Core/, no VTK) and the VTK classes over it.
+# RidgeValley::Core (Core/, no VTK) and RidgeValley::Filters, the VTK classes over it.
 set(classes
   vtkAnalyticSurfaceFunction
   vtkAnalyticSurfaceMeshes
@@ -65,15 +65,41 @@ set(core_headers
   Core/rvUninitializedAllocator.h
   Core/rvWendland.h)
 
+# RidgeValley::Core: the numerical core as its own shared library, built without VTK's include paths
+# or libraries (Eigen and the standard library only), so that a VTK include or symbol in it fails the
+# build; the test Build.CoreLinksNoVTK checks the library's dependencies too.
+add_library(RidgeValleyCore SHARED ${core_sources} ${core_headers})
+add_library(RidgeValley::Core ALIAS RidgeValleyCore)
+set_target_properties(RidgeValleyCore PROPERTIES
+  EXPORT_NAME Core
+  OUTPUT_NAME RidgeValleyCore
+  VERSION "${PROJECT_VERSION}"
+  SOVERSION 1)
+target_include_directories(RidgeValleyCore PUBLIC
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Core>"
+  "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/RidgeValley>")
+target_link_libraries(RidgeValleyCore PRIVATE Eigen3::Eigen)
+find_package(Threads REQUIRED)
+target_link_libraries(RidgeValleyCore PUBLIC Threads::Threads)
+get_target_property(_ridgevalley_core_links RidgeValleyCore LINK_LIBRARIES)
+if(_ridgevalley_core_links MATCHES "VTK::|ParaView::")
+  message(FATAL_ERROR "RidgeValley::Core must not link VTK: ${_ridgevalley_core_links}")
+endif()
+install(TARGETS RidgeValleyCore EXPORT RidgeValley
+  LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+
+# The core headers that the module's public headers include (rv::Jet, rv::AnalyticSurface,
+# rv::Polynomial) are installed with them; the others are the core's own.
+set(core_public_headers Core/rvAnalyticSurface.h Core/rvJet.h Core/rvPolynomial.h)
+
 vtk_module_add_module(RidgeValley::Filters
   CLASSES ${classes}
-  HEADERS vtkRidgeValleyArrayNames.h vtkRidgeValleyMessages.h ${core_headers}
-  SOURCES ${core_sources} vtkRidgeValleyMesh.cxx vtkRidgeValleyDistributed.cxx
+  HEADERS vtkRidgeValleyArrayNames.h vtkRidgeValleyMessages.h ${core_public_headers}
+  SOURCES vtkRidgeValleyMesh.cxx vtkRidgeValleyDistributed.cxx
   PRIVATE_HEADERS vtkRidgeValleyDistributed.h vtkRidgeValleyExecution.h vtkRidgeValleyMesh.h)
-# Core headers are included without a prefix, so installed headers stay flat under include/RidgeValley.
-vtk_module_include(RidgeValley::Filters PUBLIC
-  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Core>")
-vtk_module_link(RidgeValley::Filters PRIVATE Eigen3::Eigen)
+vtk_module_link(RidgeValley::Filters PUBLIC RidgeValley::Core)
 # The kernel sums are compiled for several instruction sets (RV_CLONES, rvPlatform.h); no contraction
 # into FMA, so every clone and every derivative order rounds alike. -fno-math-errno lets sqrt
 # vectorise (its arguments are sums of squares; errno is never read). The fit's own arithmetic

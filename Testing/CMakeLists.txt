@@ -2,6 +2,12 @@
 add_subdirectory(Cxx)
 add_subdirectory(Fuzz)
 
+# The numerical core links no VTK (its library's dynamic dependencies).
+add_test(NAME Build.CoreLinksNoVTK
+  COMMAND "${CMAKE_COMMAND}" -DLIBRARY=$<TARGET_FILE:RidgeValley::Core>
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckCoreLinksNoVTK.cmake")
+set_tests_properties(Build.CoreLinksNoVTK PROPERTIES PASS_REGULAR_EXPRESSION "core dependencies: .*libstdc")
+
 # pvpython: the plugin's proxies by their XML names.
 find_program(RIDGEVALLEY_PVPYTHON pvpython)
 if(RIDGEVALLEY_PVPYTHON)
