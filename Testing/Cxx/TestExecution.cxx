@@ -62,7 +62,7 @@ TEST_F(ExecutionTest, TheDefaultBackendUsesEveryCore)
 
 // RIDGEVALLEY_PORTABLE (rvPlatform.h) decides whether the hand-written wide kernels may run: CI runs
 // the suite once with it set, so that the portable kernels are tested on a CPU that has the wide ones.
-TEST(Platform, PortableEnvironmentVariableTurnsTheWideKernelsOff)
+TEST(PlatformTest, PortableEnvironmentVariableTurnsTheWideKernelsOff)
 {
   const char* value = std::getenv("RIDGEVALLEY_PORTABLE");
   const bool portable = value && value[0] != '\0' && std::string(value) != "0";
