@@ -25,6 +25,7 @@ set(core_sources
   Core/rvJet.cxx
   Core/rvLevelSums.cxx
   Core/rvLineComparison.cxx
+  Core/rvLineSelection.cxx
   Core/rvMeshEdges.cxx
   Core/rvMeshFile.cxx
   Core/rvMeshNormals.cxx
@@ -49,6 +50,7 @@ set(core_headers
   Core/rvJet.h
   Core/rvLevelSums.h
   Core/rvLineComparison.h
+  Core/rvLineSelection.h
   Core/rvMeshEdges.h
   Core/rvMeshFile.h
   Core/rvMeshNormals.h

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkRidgeStrengthFilter.h"
 
-#include "rvRidgeTracing.h"
+#include "rvLineSelection.h"
 #include "vtkRidgeValleyArrayNames.h"
 #include "vtkRidgeValleyDistributed.h"
 
@@ -39,6 +39,104 @@ vtkRidgeStrengthFilter::~vtkRidgeStrengthFilter()
 }
 
 namespace names = vtkRidgeValleyArrayNames;
+
+namespace
+{
+/// The input polylines as the core's RidgeLines (points, Curvature, FeatureType per polyline).
+rv::RidgeLines ReadLines(vtkPolyData* input, vtkDataArray* curvature, vtkDataArray* type)
+{
+  rv::RidgeLines lines;
+  const vtkIdType np = input->GetNumberOfPoints();
+  lines.Points.resize(3 * np);
+  lines.Curvature.resize(np);
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    input->GetPoint(i, &lines.Points[3 * i]);
+    lines.Curvature[i] = curvature ? curvature->GetComponent(i, 0) : 0.0;
+  }
+  // Cell ids of the lines: the input may hold only lines, but count verts first to be safe.
+  const vtkIdType firstLineCell = input->GetNumberOfVerts();
+  vtkNew<vtkCellArray> noLines;
+  auto it = vtk::TakeSmartPointer(
+    (input->GetLines() ? input->GetLines() : noLines.Get())->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType npts;
+    const vtkIdType* pts;
+    it->GetCurrentCell(npts, pts);
+    lines.Lines.emplace_back(pts, pts + npts);
+    const vtkIdType cellId = firstLineCell + it->GetCurrentCellId();
+    lines.LineType.push_back(type ? static_cast<int>(type->GetComponent(cellId, 0)) : 0);
+  }
+  return lines;
+}
+
+/// The kept polylines and points, with the input's point and cell data, plus Strength and LineId
+/// (numbered from lineIdOffset).
+void WriteKeptLines(vtkPolyData* input, const rv::RidgeLines& lines, const rv::LineSelection& kept,
+  vtkIdType lineIdOffset, vtkPolyData* output)
+{
+  const vtkIdType numNew = static_cast<vtkIdType>(kept.OldPoint.size());
+  const vtkIdType firstLineCell = input->GetNumberOfVerts();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(numNew);
+  for (vtkIdType p = 0; p < numNew; ++p)
+  {
+    points->SetPoint(p, &lines.Points[3 * kept.OldPoint[p]]);
+  }
+  vtkNew<vtkCellArray> cells;
+  vtkNew<vtkDoubleArray> strength;
+  strength->SetName(names::Strength);
+  vtkNew<vtkIdTypeArray> lineId;
+  lineId->SetName(names::LineId);
+  for (std::size_t c = 0; c < kept.Polylines.size(); ++c)
+  {
+    const std::vector<std::int64_t>& line = lines.Lines[kept.Polylines[c]];
+    cells->InsertNextCell(static_cast<vtkIdType>(line.size()));
+    for (const std::int64_t p : line)
+    {
+      cells->InsertCellPoint(kept.NewPoint[p]);
+    }
+    strength->InsertNextValue(kept.Strength[c]);
+    lineId->InsertNextValue(kept.LineId[c] + lineIdOffset);
+  }
+  output->SetPoints(points);
+  output->SetLines(cells);
+  output->GetPointData()->CopyAllocate(input->GetPointData(), numNew);
+  for (vtkIdType p = 0; p < numNew; ++p)
+  {
+    output->GetPointData()->CopyData(input->GetPointData(), kept.OldPoint[p], p);
+  }
+  const vtkIdType numCells = static_cast<vtkIdType>(kept.Polylines.size());
+  output->GetCellData()->CopyAllocate(input->GetCellData(), numCells);
+  for (vtkIdType c = 0; c < numCells; ++c)
+  {
+    output->GetCellData()->CopyData(input->GetCellData(), firstLineCell + kept.Polylines[c], c);
+  }
+  output->GetCellData()->AddArray(strength);
+  output->GetCellData()->AddArray(lineId);
+  output->GetCellData()->SetActiveScalars(names::FeatureType); // what ParaView colours by on Apply
+}
+
+/// Distributed: the kept lines of the ranks before this one (LineId is numbered across ranks).
+vtkIdType LineIdOffset(vtkMultiProcessController* controller, vtkIdType keptLines)
+{
+  if (!controller)
+  {
+    return 0;
+  }
+  std::vector<vtkIdType> counts;
+  vtkRidgeValleyDistributed::AllGather(
+    controller, std::vector<double>(static_cast<std::size_t>(keptLines)), &counts);
+  vtkIdType offset = 0;
+  for (int r = 0; r < controller->GetLocalProcessId(); ++r)
+  {
+    offset += counts[r];
+  }
+  return offset;
+}
+} // namespace
 
 int vtkRidgeStrengthFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -81,133 +179,16 @@ int vtkRidgeStrengthFilter::RequestData(
     return 1;
   }
 
-  // The polylines as the core's RidgeLines.
-  rv::RidgeLines lines;
-  const vtkIdType np = input->GetNumberOfPoints();
-  lines.Points.resize(3 * np);
-  lines.Curvature.resize(np);
-  for (vtkIdType i = 0; i < np; ++i)
-  {
-    input->GetPoint(i, &lines.Points[3 * i]);
-    lines.Curvature[i] = curvature ? curvature->GetComponent(i, 0) : 0.0;
-  }
-  // Cell ids of the lines: the input may hold only lines, but count verts first to be safe.
-  const vtkIdType firstLineCell = input->GetNumberOfVerts();
-  vtkNew<vtkCellArray> noLines;
-  auto it = vtk::TakeSmartPointer(
-    (input->GetLines() ? input->GetLines() : noLines.Get())->NewIterator());
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-  {
-    vtkIdType npts;
-    const vtkIdType* pts;
-    it->GetCurrentCell(npts, pts);
-    lines.Lines.emplace_back(pts, pts + npts);
-    const vtkIdType cellId = firstLineCell + it->GetCurrentCellId();
-    lines.LineType.push_back(type ? static_cast<int>(type->GetComponent(cellId, 0)) : 0);
-  }
-  const rv::LineComponents comps = rv::ConnectLines(lines);
-  this->NumberOfLines = static_cast<vtkIdType>(comps.Strength.size());
+  const rv::RidgeLines lines = ReadLines(input, curvature, type);
+  const rv::LineSelection kept = rv::SelectLines(lines, rv::ConnectLines(lines), this->Threshold);
+  this->NumberOfLines = static_cast<vtkIdType>(kept.NumberOfLines);
+  this->NumberOfKeptLines = static_cast<vtkIdType>(kept.NumberOfKeptLines);
+  WriteKeptLines(input, lines, kept, LineIdOffset(controller, this->NumberOfKeptLines), output);
 
-  // Kept lines, renumbered; points compacted to those still used.
-  std::vector<vtkIdType> newLineId(comps.Strength.size(), -1);
-  for (std::size_t c = 0; c < comps.Strength.size(); ++c)
-  {
-    if (comps.Strength[c] >= this->Threshold)
-    {
-      newLineId[c] = this->NumberOfKeptLines++;
-    }
-  }
-  std::vector<vtkIdType> newPoint(np, -1);
-  vtkNew<vtkIdList> kept;
-  vtkNew<vtkCellArray> cells;
-  vtkNew<vtkDoubleArray> strength;
-  strength->SetName(names::Strength);
-  vtkNew<vtkIdTypeArray> lineId;
-  lineId->SetName(names::LineId);
-  vtkIdType numNew = 0;
-  double sumLength = 0.0;
-  vtkIdType numSegments = 0;
-  for (std::size_t l = 0; l < lines.Lines.size(); ++l)
-  {
-    const std::int64_t c = comps.ComponentOfPolyline[l];
-    if (c < 0 || newLineId[c] < 0)
-    {
-      continue;
-    }
-    const auto& line = lines.Lines[l];
-    cells->InsertNextCell(static_cast<vtkIdType>(line.size()));
-    for (std::size_t q = 0; q < line.size(); ++q)
-    {
-      const std::int64_t p = line[q];
-      if (newPoint[p] < 0)
-      {
-        newPoint[p] = numNew++;
-      }
-      cells->InsertCellPoint(newPoint[p]);
-      if (q > 0)
-      {
-        const double* a = &lines.Points[3 * line[q - 1]];
-        const double* b = &lines.Points[3 * p];
-        sumLength += std::sqrt(
-          (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
-        ++numSegments;
-      }
-    }
-    kept->InsertNextId(firstLineCell + static_cast<vtkIdType>(l));
-    strength->InsertNextValue(comps.Strength[c]);
-    lineId->InsertNextValue(newLineId[c]);
-  }
-
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(numNew);
-  vtkNew<vtkIdList> oldIds;
-  oldIds->SetNumberOfIds(numNew);
-  double sumK = 0.0;
-  for (vtkIdType p = 0; p < np; ++p)
-  {
-    if (newPoint[p] >= 0)
-    {
-      points->SetPoint(newPoint[p], &lines.Points[3 * p]);
-      oldIds->SetId(newPoint[p], p);
-      sumK += std::abs(lines.Curvature[p]);
-    }
-  }
-  output->SetPoints(points);
-  output->SetLines(cells);
-  output->GetPointData()->CopyAllocate(input->GetPointData(), numNew);
-  for (vtkIdType p = 0; p < numNew; ++p)
-  {
-    output->GetPointData()->CopyData(input->GetPointData(), oldIds->GetId(p), p);
-  }
-  output->GetCellData()->CopyAllocate(input->GetCellData(), kept->GetNumberOfIds());
-  for (vtkIdType c = 0; c < kept->GetNumberOfIds(); ++c)
-  {
-    output->GetCellData()->CopyData(input->GetCellData(), kept->GetId(c), c);
-  }
-  if (controller)
-  {
-    std::vector<vtkIdType> counts;
-    vtkRidgeValleyDistributed::AllGather(
-      controller, std::vector<double>(static_cast<std::size_t>(this->NumberOfKeptLines)), &counts);
-    vtkIdType offset = 0;
-    for (int r = 0; r < controller->GetLocalProcessId(); ++r)
-    {
-      offset += counts[r];
-    }
-    for (vtkIdType c = 0; c < lineId->GetNumberOfTuples(); ++c)
-    {
-      lineId->SetValue(c, lineId->GetValue(c) + offset);
-    }
-  }
-  output->GetCellData()->AddArray(strength);
-  output->GetCellData()->AddArray(lineId);
-  output->GetCellData()->SetActiveScalars(names::FeatureType); // what ParaView colours by on Apply
-
-  vtkNew<vtkDoubleArray> thickness;
-  thickness->SetName(names::Thickness);
-  thickness->SetNumberOfTuples(numNew);
-  double totals[4] = { sumK, static_cast<double>(numNew), sumLength, static_cast<double>(numSegments) };
+  // Thickness from the mean |k| and segment length of the kept lines (of all ranks).
+  const vtkIdType numNew = static_cast<vtkIdType>(kept.OldPoint.size());
+  double totals[4] = { kept.SumAbsCurvature, static_cast<double>(numNew), kept.SumSegmentLength,
+    static_cast<double>(kept.NumberOfSegments) };
   if (controller)
   {
     double local[4] = { totals[0], totals[1], totals[2], totals[3] };
@@ -215,13 +196,13 @@ int vtkRidgeStrengthFilter::RequestData(
   }
   const double meanK = totals[1] > 0 ? totals[0] / totals[1] : 0.0;
   const double meanLength = totals[3] > 0 ? totals[2] / totals[3] : 0.0;
+  vtkNew<vtkDoubleArray> thickness;
+  thickness->SetName(names::Thickness);
+  thickness->SetNumberOfTuples(numNew);
   for (vtkIdType p = 0; p < numNew; ++p)
   {
-    const double k = std::abs(lines.Curvature[oldIds->GetId(p)]);
-    // Capped: on a crease of a CAD-like part |k| is as large as the fit is tight, many times the mean.
-    constexpr double maximumRatio = 4.0;
-    thickness->SetValue(
-      p, meanK > 0.0 ? this->ThicknessScale * std::min(k / meanK, maximumRatio) * meanLength : 0.0);
+    thickness->SetValue(p,
+      rv::LineThickness(lines.Curvature[kept.OldPoint[p]], meanK, meanLength, this->ThicknessScale));
   }
   output->GetPointData()->AddArray(thickness);
   return 1;
