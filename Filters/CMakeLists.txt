@@ -29,6 +29,7 @@ set(core_sources
   Core/rvMeshEdges.cxx
   Core/rvMeshFile.cxx
   Core/rvMeshNormals.cxx
+  Core/rvNoiseAdaptation.cxx
   Core/rvPointHierarchy.cxx
   Core/rvPlatform.cxx
   Core/rvPolynomial.cxx
@@ -54,6 +55,7 @@ set(core_headers
   Core/rvMeshEdges.h
   Core/rvMeshFile.h
   Core/rvMeshNormals.h
+  Core/rvNoiseAdaptation.h
   Core/rvPointHierarchy.h
   Core/rvPlatform.h
   Core/rvPolynomial.h

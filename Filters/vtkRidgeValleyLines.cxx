@@ -5,6 +5,8 @@
 #include "vtkRidgeValleyDistributed.h"
 #include "vtkRidgeValleyMesh.h"
 
+#include "rvNoiseAdaptation.h"
+
 #include "vtkCSRBFImplicitFitter.h"
 #include "vtkCSRBFImplicitFunction.h"
 #include "vtkImplicitCurvature.h"
@@ -27,6 +29,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -36,32 +39,6 @@ namespace names = vtkRidgeValleyArrayNames;
 
 namespace
 {
-/// Noise adaptation (see the header): the noisy-mesh threshold on sigma / h, the fit settings for a
-/// noisy mesh, the largest sigma / (octree cell edge) of the level traced, and the coarsest level
-/// that noise adaptation may choose (cells of 1/32 of the bounding cube).
-constexpr double NoisySigma = 0.04;
-/// Below NoisySigma a mesh still counts as noisy when its residual hardly shrinks from F_{n-2} to
-/// F_{n-1}: sigma_{n-2} < ResidualRatio sigma_{n-1}, slower than third order in the cell size. The
-/// fitting error of a resolved surface falls faster (exact meshes of the six analytic surfaces,
-/// 3e3-1e5 vertices, two triangulations: ratios 11-150, >= 24 from 6e3 vertices); vertices off the
-/// surface below the sampling scale (a mesher's interpolation error, a scanner's texture) leave it
-/// near 1 (flying edges without projection: 0.9-7.5 from 6e3 vertices; igea 3.2, nefertiti 1.7).
-/// Sigma must also be above the fit's own floor.
-constexpr double ResidualRatio = 8.0;
-constexpr double ResidualFloor = 1e-4;
-constexpr double NoisyRegularization = 2.0;
-constexpr double NoisySupportFactor = 8.0;
-constexpr double NoisyRepresentativeFitRadius = 4.0;
-/// Line ends joined across up to this many mean edge lengths on a noisy mesh (rv::JoinLineEnds).
-/// Fig. 5, 18,888 vertices, sigma 0.1 %, T >= 1 ridge recall, seeds 1 / 7 / 3: 0.898 / 0.911 /
-/// 0.907 without, 0.908 / 0.911 / 0.907 with 2-4 (6: seed 7's precision 0.977 -> 0.972).
-constexpr double NoisyJoinGaps = 3.0;
-constexpr double SigmaPerCell = 0.05;
-constexpr int CoarsestAdaptiveLevel = 5;
-/// The strength threshold of the automatic setting (Threshold < 0) on a noise-adapted mesh.
-constexpr double AdaptedThreshold = 1.0;
-constexpr vtkIdType NoiseSamples = 4000;
-
 /// Progress range of each stage within the one-step filter.
 struct StageRange
 {
@@ -164,6 +141,36 @@ std::array<vtkAlgorithm*, 4> vtkRidgeValleyLines::Stages()
   return { this->Fitter, this->CurvatureStage, this->Extractor, this->Strength };
 }
 
+/// Runs the stages one by one, timing each (0 for a stage that did not need to re-run), so that
+/// an abort stops at the running stage.
+struct vtkRidgeValleyLines::StageClock
+{
+  double Seconds[4] = { 0.0, 0.0, 0.0, 0.0 };
+  vtkRidgeValleyLines* Self;
+  /// Updates the stage; false when it (or this filter) was aborted.
+  bool Run(int stage, vtkAlgorithm* algorithm)
+  {
+    const auto t0 = std::chrono::steady_clock::now();
+    algorithm->Update();
+    this->Seconds[stage] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return !this->Self->StageAborted(algorithm);
+  }
+};
+
+bool vtkRidgeValleyLines::StageAborted(vtkAlgorithm* stage)
+{
+  if (!this->CheckAbort() && !stage->GetAbortOutput())
+  {
+    return false;
+  }
+  // An aborted stage is marked modified so that it runs again next time; its outputs are not passed on.
+  for (vtkAlgorithm* s : this->Stages())
+  {
+    s->Modified();
+  }
+  return true;
+}
+
 int vtkRidgeValleyLines::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -181,81 +188,91 @@ int vtkRidgeValleyLines::RequestData(
     this->Input->ShallowCopy(surface);
     this->InputTime = input->GetMTime();
   }
-
-  // Stages run one by one, so that an abort stops at the running stage; an aborted stage is marked
-  // modified so that it runs again next time, and its outputs are not passed on.
   for (vtkAlgorithm* stage : this->Stages())
   {
     stage->SetAbortExecute(0);
   }
-  auto aborted = [this](vtkAlgorithm* stage)
-  {
-    if (!this->CheckAbort() && !stage->GetAbortOutput())
-    {
-      return false;
-    }
-    for (vtkAlgorithm* s : this->Stages())
-    {
-      s->Modified();
-    }
-    return true;
-  };
-
-  // Wall time of each stage's update in this call (0 for a stage that did not need to re-run) and the
-  // bytes this process received from the others (distributed runs), reported as field data.
-  double seconds[4] = { 0.0, 0.0, 0.0, 0.0 };
+  StageClock clock{ {}, this };
   const std::uint64_t bytesBefore = vtkRidgeValleyDistributed::GetReceivedBytes();
-  auto timed = [&seconds](int stage, vtkAlgorithm* algorithm)
+  if (!this->Fit(clock))
   {
-    const auto t0 = std::chrono::steady_clock::now();
-    algorithm->Update();
-    seconds[stage] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  };
+    return 1;
+  }
+  const bool adapted = this->NoiseAdaptation != NOISE_ADAPTATION_OFF && this->Noise.Noisy;
+  const int evaluationLevel = this->EvaluationLevel(adapted);
+  // On a noisy mesh the analytic test: the finite-difference test (4) on the edge's end values
+  // breaks the lines of the smoothed F_k into pieces that a threshold drops (Fig. 5 with 0.1 % noise,
+  // 86,688 vertices: T >= 1 ridge recall 0.79 -> 0.94; see the class description).
+  const int derivativeTest = adapted ? vtkRidgeValleyExtractor::ANALYTIC : this->DerivativeTest;
+  this->CurvatureStage->SetEvaluationLevel(evaluationLevel);
+  this->CurvatureStage->SetPrecision(this->Precision);
+  this->CurvatureStage->SetComputeSecondDerivatives(
+    derivativeTest != vtkRidgeValleyExtractor::FINITE_DIFFERENCE);
+  this->CurvatureStage->SetSecondDerivativesAtCrossingsOnly(true); // all the extractor reads
+  this->CurvatureStage->SetSecondDerivativesForEitherTest(
+    derivativeTest == vtkRidgeValleyExtractor::EITHER);
+  if (!clock.Run(1, this->CurvatureStage))
+  {
+    return 1;
+  }
+  this->Extractor->SetExtractRidges(this->ExtractRidges);
+  this->Extractor->SetExtractValleys(this->ExtractValleys);
+  this->Extractor->SetDerivativeTest(derivativeTest);
+  this->Extractor->SetUmbilicTolerance(this->UmbilicTolerance);
+  this->Extractor->SetBoundaryRings(this->BoundaryRings);
+  this->Extractor->SetBridgeGaps(this->BridgeGaps);
+  this->Extractor->SetJoinGaps(adapted ? rv::NoisyJoinGaps : 0.0);
+  if (!clock.Run(2, this->Extractor))
+  {
+    return 1;
+  }
+  const double threshold =
+    this->Threshold >= 0.0 ? this->Threshold : (adapted ? rv::AdaptedThreshold : 0.0);
+  this->Strength->SetThreshold(threshold);
+  this->Strength->SetThicknessScale(this->ThicknessScale);
+  if (!clock.Run(3, this->Strength))
+  {
+    return 1;
+  }
+  output->ShallowCopy(this->Strength->GetOutput());
+  this->AddFieldData(output, clock.Seconds, evaluationLevel, threshold,
+    vtkRidgeValleyDistributed::GetReceivedBytes() - bytesBefore);
+  return 1;
+}
 
-  // Fit with the user's settings, or with the noisy-mesh ones when the (still valid) last noise
-  // decision said so; a new decision may then refit once.
-  const double fitProperties[3] = { static_cast<double>(this->MaximumLevel), this->SupportFactor,
-    this->Regularization };
-  const bool estimate = this->NoiseAdaptation != NOISE_ADAPTATION_OFF;
-  const bool decided = estimate && this->Noise.InputTime == this->InputTime &&
-    this->Noise.Mode == this->NoiseAdaptation &&
-    std::equal(fitProperties, fitProperties + 3, this->Noise.FitProperties);
-  auto configureFit = [this](bool noisy)
+void vtkRidgeValleyLines::ConfigureFit(bool noisy)
+{
+  const rv::AdaptedFitSettings s = rv::FitSettingsFor(noisy, this->NoiseEstimate(), this->SupportFactor,
+    this->Regularization, vtkCSRBFImplicitFitter::DefaultRepresentativeFitRadius,
+    vtkCSRBFImplicitFitter::DefaultMinimumBlendCellSize);
+  this->Fitter->SetMaximumLevel(this->MaximumLevel);
+  this->Fitter->SetSupportFactor(s.SupportFactor);
+  this->Fitter->SetRegularization(s.Regularization);
+  this->Fitter->SetRepresentativeFitRadius(s.RepresentativeFitRadius);
+  this->Fitter->SetMinimumBlendCellSize(s.MinimumBlendCellSize);
+}
+
+rv::NoiseEstimate vtkRidgeValleyLines::NoiseEstimate() const
+{
+  rv::NoiseEstimate e;
+  e.Sigma = this->Noise.Sigma;
+  e.CoarseSigma = this->Noise.CoarseSigma;
+  e.Spacing = this->Noise.Spacing;
+  return e;
+}
+
+namespace
+{
+/// Relays the warnings of a stage that may run twice in one update (a noise decision refits) once
+/// each: the fitter's warnings about the input (points without a usable normal, ...).
+class WarningRelay
+{
+public:
+  explicit WarningRelay(vtkAlgorithm* stage)
+    : Stage(stage)
   {
-    this->Fitter->SetMaximumLevel(this->MaximumLevel);
-    this->Fitter->SetSupportFactor(noisy ? std::max(this->SupportFactor, NoisySupportFactor) : this->SupportFactor);
-    this->Fitter->SetRegularization(
-      noisy ? std::max(this->Regularization, NoisyRegularization) : this->Regularization);
-    this->Fitter->SetRepresentativeFitRadius(noisy ? NoisyRepresentativeFitRadius
-                                                   : vtkCSRBFImplicitFitter::DefaultRepresentativeFitRadius);
-    // Curvature of a noisy mesh comes from a coarse level, which needs its own tangent planes; on
-    // a mesh that is noisy only by its residual ratio (sigma <= NoisySigma h) that level is fine
-    // enough to keep the default rule (no blending on levels narrower than 4 point spacings).
-    const bool blendAll = noisy && this->Noise.Sigma > NoisySigma * this->Noise.Spacing;
-    this->Fitter->SetMinimumBlendCellSize(
-      blendAll ? 0.0 : vtkCSRBFImplicitFitter::DefaultMinimumBlendCellSize);
-  };
-  configureFit(decided && this->Noise.Noisy);
-  // A noise decision may fit twice; the fitter's warnings about the input (points without a usable
-  // normal, ...) would then be printed twice. They are relayed once each for this update.
-  struct WarningRelay
-  {
-    vtkAlgorithm* Stage = nullptr;
-    unsigned long Tag = 0;
-    std::vector<std::string> Shown;
-    vtkNew<vtkCallbackCommand> Command;
-    ~WarningRelay()
-    {
-      if (this->Stage && this->Tag)
-      {
-        this->Stage->RemoveObserver(this->Tag);
-      }
-    }
-  } relay;
-  if (estimate && !decided)
-  {
-    relay.Command->SetClientData(&relay.Shown);
-    relay.Command->SetCallback(
+    this->Command->SetClientData(&this->Shown);
+    this->Command->SetCallback(
       [](vtkObject*, unsigned long, void* clientData, void* callData)
       {
         auto* shown = static_cast<std::vector<std::string>*>(clientData);
@@ -266,8 +283,35 @@ int vtkRidgeValleyLines::RequestData(
           vtkOutputWindowDisplayWarningText(text.c_str());
         }
       });
-    relay.Stage = this->Fitter;
-    relay.Tag = this->Fitter->AddObserver(vtkCommand::WarningEvent, relay.Command);
+    this->Tag = stage->AddObserver(vtkCommand::WarningEvent, this->Command);
+  }
+  ~WarningRelay() { this->Stage->RemoveObserver(this->Tag); }
+  WarningRelay(const WarningRelay&) = delete;
+  WarningRelay& operator=(const WarningRelay&) = delete;
+
+private:
+  vtkAlgorithm* Stage;
+  unsigned long Tag = 0;
+  std::vector<std::string> Shown;
+  vtkNew<vtkCallbackCommand> Command;
+};
+} // namespace
+
+bool vtkRidgeValleyLines::Fit(StageClock& clock)
+{
+  // Fit with the user's settings, or with the noisy-mesh ones when the (still valid) last noise
+  // decision said so; a new decision may then refit once.
+  const double fitProperties[3] = { static_cast<double>(this->MaximumLevel), this->SupportFactor,
+    this->Regularization };
+  const bool estimate = this->NoiseAdaptation != NOISE_ADAPTATION_OFF;
+  const bool decided = estimate && this->Noise.InputTime == this->InputTime &&
+    this->Noise.Mode == this->NoiseAdaptation &&
+    std::equal(fitProperties, fitProperties + 3, this->Noise.FitProperties);
+  this->ConfigureFit(decided && this->Noise.Noisy);
+  std::unique_ptr<WarningRelay> relay;
+  if (estimate && !decided)
+  {
+    relay.reset(new WarningRelay(this->Fitter));
   }
   vtkMultiProcessController* controller = vtkRidgeValleyDistributed::Active(this->Controller);
   // The fit failed (the fitter reported why). Distributed, the fit is global, but a rank with an
@@ -278,10 +322,9 @@ int vtkRidgeValleyLines::RequestData(
     return controller ? vtkRidgeValleyDistributed::AllSum(controller, levels > 0 ? 1.0 : 0.0) == 0.0
                       : levels == 0;
   };
-  timed(0, this->Fitter);
-  if (aborted(this->Fitter) || fitFailed())
+  if (!clock.Run(0, this->Fitter) || fitFailed())
   {
-    return 1;
+    return false;
   }
   if (estimate && !decided)
   {
@@ -290,108 +333,63 @@ int vtkRidgeValleyLines::RequestData(
     this->Noise.Mode = this->NoiseAdaptation;
     std::copy(fitProperties, fitProperties + 3, this->Noise.FitProperties);
     this->EstimateNoise(this->Noise.Sigma, this->Noise.CoarseSigma, this->Noise.Spacing);
-    const double sigma = this->Noise.Sigma, h = this->Noise.Spacing;
-    this->Noise.Noisy = this->NoiseAdaptation == NOISE_ADAPTATION_ON || sigma > NoisySigma * h ||
-      (sigma > ResidualFloor * h && this->Noise.CoarseSigma > 0.0 &&
-        this->Noise.CoarseSigma < ResidualRatio * sigma);
+    this->Noise.Noisy =
+      this->NoiseAdaptation == NOISE_ADAPTATION_ON || rv::IsNoisy(this->NoiseEstimate());
     if (this->Noise.Noisy)
     {
-      const double first = seconds[0];
-      configureFit(true);
-      timed(0, this->Fitter);
-      seconds[0] += first;
-      if (aborted(this->Fitter) || fitFailed())
+      const double first = clock.Seconds[0];
+      this->ConfigureFit(true);
+      const bool fitted = clock.Run(0, this->Fitter);
+      clock.Seconds[0] += first;
+      if (!fitted || fitFailed())
       {
-        return 1;
+        return false;
       }
     }
   }
+  return true;
+}
+
+int vtkRidgeValleyLines::EvaluationLevel(bool adapted)
+{
   const int levels = this->Fitter->GetNumberOfLevels();
-  int evaluationLevel = this->SmoothingLevels > 0 ? std::max(1, levels - this->SmoothingLevels) : 0;
-  const bool adapted = estimate && this->Noise.Noisy; // noisy-mesh level, test and joining
-  if (adapted && this->SmoothingLevels == 0 && levels >= 2)
+  if (this->SmoothingLevels > 0)
   {
-    // The finest level below n whose cell edge (support radius / (support factor sqrt 3)) is at
-    // least sigma / SigmaPerCell, but none coarser than CoarsestAdaptiveLevel.
+    return std::max(1, levels - this->SmoothingLevels);
+  }
+  if (adapted && levels >= 2)
+  {
     vtkCSRBFImplicitFunction* f = this->Fitter->GetImplicitFunction();
-    const double toCell = 1.0 / (this->Fitter->GetSupportFactor() * std::sqrt(3.0));
-    int k = levels - 1;
-    while (k > std::max(1, CoarsestAdaptiveLevel) &&
-      this->Noise.Sigma > SigmaPerCell * f->GetLevelSupportRadius(k) * toCell)
-    {
-      --k;
-    }
-    evaluationLevel = k;
+    return rv::AdaptedEvaluationLevel(this->NoiseEstimate(), levels, this->Fitter->GetSupportFactor(),
+      [f](int k) { return f->GetLevelSupportRadius(k); });
   }
-  // On a noisy mesh the analytic test: the finite-difference test (4) on the edge's end values
-  // breaks the lines of the smoothed F_k into pieces that a threshold drops (Fig. 5 with 0.1 % noise,
-  // 86,688 vertices: T >= 1 ridge recall 0.79 -> 0.94; see the class description).
-  const int derivativeTest = adapted ? 1 : this->DerivativeTest;
-  this->CurvatureStage->SetEvaluationLevel(evaluationLevel);
-  this->CurvatureStage->SetPrecision(this->Precision);
-  this->CurvatureStage->SetComputeSecondDerivatives(derivativeTest != 0);
-  this->CurvatureStage->SetSecondDerivativesAtCrossingsOnly(true); // all the extractor reads
-  this->CurvatureStage->SetSecondDerivativesForEitherTest(derivativeTest == 2);
-  timed(1, this->CurvatureStage);
-  if (aborted(this->CurvatureStage))
-  {
-    return 1;
-  }
-  this->Extractor->SetExtractRidges(this->ExtractRidges);
-  this->Extractor->SetExtractValleys(this->ExtractValleys);
-  this->Extractor->SetDerivativeTest(derivativeTest);
-  this->Extractor->SetUmbilicTolerance(this->UmbilicTolerance);
-  this->Extractor->SetBoundaryRings(this->BoundaryRings);
-  this->Extractor->SetBridgeGaps(this->BridgeGaps);
-  this->Extractor->SetJoinGaps(adapted ? NoisyJoinGaps : 0.0);
-  timed(2, this->Extractor);
-  if (aborted(this->Extractor))
-  {
-    return 1;
-  }
-  const double threshold =
-    this->Threshold >= 0.0 ? this->Threshold : (adapted ? AdaptedThreshold : 0.0);
-  this->Strength->SetThreshold(threshold);
-  this->Strength->SetThicknessScale(this->ThicknessScale);
-  timed(3, this->Strength);
-  if (aborted(this->Strength))
-  {
-    return 1;
-  }
-  output->ShallowCopy(this->Strength->GetOutput());
+  return 0;
+}
+
+void vtkRidgeValleyLines::AddFieldData(vtkPolyData* output, const double seconds[4],
+  int evaluationLevel, double threshold, std::uint64_t receivedBytes)
+{
   vtkNew<vtkFieldData> fd;
   fd->ShallowCopy(output->GetFieldData());
-  vtkNew<vtkDoubleArray> stageSeconds;
-  stageSeconds->SetName(names::StageSeconds);
-  for (double t : seconds)
+  auto add = [&fd](const char* name, std::initializer_list<double> values)
   {
-    stageSeconds->InsertNextValue(t);
-  }
-  fd->AddArray(stageSeconds);
-  vtkNew<vtkDoubleArray> level;
-  level->SetName(names::EvaluationLevel);
-  level->InsertNextValue(evaluationLevel);
-  fd->AddArray(level);
-  vtkNew<vtkDoubleArray> thresholdUsed;
-  thresholdUsed->SetName(names::StrengthThreshold);
-  thresholdUsed->InsertNextValue(threshold);
-  fd->AddArray(thresholdUsed);
-  if (estimate)
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name);
+    for (double v : values)
+    {
+      a->InsertNextValue(v);
+    }
+    fd->AddArray(a);
+  };
+  add(names::StageSeconds, { seconds[0], seconds[1], seconds[2], seconds[3] });
+  add(names::EvaluationLevel, { static_cast<double>(evaluationLevel) });
+  add(names::StrengthThreshold, { threshold });
+  if (this->NoiseAdaptation != NOISE_ADAPTATION_OFF)
   {
-    vtkNew<vtkDoubleArray> noise;
-    noise->SetName(names::NoiseEstimate);
-    noise->InsertNextValue(this->Noise.Sigma);
-    noise->InsertNextValue(this->Noise.Spacing);
-    noise->InsertNextValue(this->Noise.CoarseSigma);
-    fd->AddArray(noise);
+    add(names::NoiseEstimate, { this->Noise.Sigma, this->Noise.Spacing, this->Noise.CoarseSigma });
   }
-  vtkNew<vtkDoubleArray> received;
-  received->SetName(names::ReceivedBytes);
-  received->InsertNextValue(
-    static_cast<double>(vtkRidgeValleyDistributed::GetReceivedBytes() - bytesBefore));
-  fd->AddArray(received);
+  add(names::ReceivedBytes, { static_cast<double>(receivedBytes) });
   output->SetFieldData(fd);
-  return 1;
 }
 
 void vtkRidgeValleyLines::EstimateNoise(double& sigma, double& coarseSigma, double& spacing)
@@ -405,7 +403,7 @@ void vtkRidgeValleyLines::EstimateNoise(double& sigma, double& coarseSigma, doub
   const vtkIdType n = this->Input->GetNumberOfPoints();
   if (levels >= 2 && n > 0 && f->SetFitData(this->Fitter->GetOutput()))
   {
-    const vtkIdType stride = std::max<vtkIdType>(1, n / NoiseSamples);
+    const vtkIdType stride = std::max<vtkIdType>(1, n / static_cast<vtkIdType>(rv::NoiseSamples));
     for (int c = 0; c < 2 && levels - 1 - c >= 1; ++c)
     {
       f->SetEvaluationLevel(levels - 1 - c);
@@ -425,7 +423,7 @@ void vtkRidgeValleyLines::EstimateNoise(double& sigma, double& coarseSigma, doub
     for (vtkCellArray* cells : { this->Input->GetPolys(), this->Input->GetStrips() })
     {
       const vtkIdType numCells = cells ? cells->GetNumberOfCells() : 0;
-      const vtkIdType cellStride = std::max<vtkIdType>(1, numCells / NoiseSamples);
+      const vtkIdType cellStride = std::max<vtkIdType>(1, numCells / static_cast<vtkIdType>(rv::NoiseSamples));
       for (vtkIdType c = 0; c < numCells; c += cellStride)
       {
         vtkIdType npts = 0;
@@ -467,7 +465,7 @@ void vtkRidgeValleyLines::EstimateNoise(double& sigma, double& coarseSigma, doub
       weighted = vtkRidgeValleyDistributed::AllSum(controller, weighted);
       count = vtkRidgeValleyDistributed::AllSum(controller, count);
     }
-    *estimates[c] = count > 0.0 ? weighted / count / 0.6745 : 0.0;
+    *estimates[c] = count > 0.0 ? rv::SigmaFromMedianDistance(weighted / count) : 0.0;
   }
   if (controller)
   {

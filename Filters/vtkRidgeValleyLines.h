@@ -37,8 +37,10 @@
  * mean edge lengths are joined (vtkRidgeValleyExtractor::JoinGaps), and the default (automatic)
  * Threshold drops lines with T < 1. SmoothingLevels > 0 overrides the level choice. The analytic
  * test's de/dt is computed only where the extractor reads it
- * (vtkImplicitCurvature::SecondDerivativesAtCrossingsOnly). What this gives on the noisy test
- * surfaces, and where it falls short, is in Documentation/accuracy.md.
+ * (vtkImplicitCurvature::SecondDerivativesAtCrossingsOnly). The rules and their constants are
+ * rv::IsNoisy, rv::FitSettingsFor and rv::AdaptedEvaluationLevel (Filters/Core/rvNoiseAdaptation.h).
+ * What this gives on the noisy test surfaces, and where it falls short, is in
+ * Documentation/accuracy.md.
  *
  * Output: the lines of vtkRidgeStrengthFilter (cell arrays FeatureType, Strength, LineId; point arrays
  * Curvature, MeshEdge, EdgeParameter, Thickness; MeshEdgePiece in distributed runs) and field data
@@ -68,6 +70,12 @@ class vtkMultiProcessController;
 #include "vtkSmartPointer.h" // for members
 
 #include <array> // for Stages()
+#include <cstdint> // for std::uint64_t
+
+namespace rv
+{
+struct NoiseEstimate;
+}
 
 class vtkCSRBFImplicitFitter;
 class vtkImplicitCurvature;
@@ -243,6 +251,17 @@ private:
   /// Estimates the vertex noise of the input against the current fit: sigma against F_{n-1},
   /// coarseSigma the same against F_{n-2} (0 with fewer than 3 levels), h (collective).
   void EstimateNoise(double& sigma, double& coarseSigma, double& spacing);
+  rv::NoiseEstimate NoiseEstimate() const;
+  struct StageClock;
+  bool StageAborted(vtkAlgorithm* stage);
+  /// The fit with the user's or the noisy-mesh settings (rvNoiseAdaptation.h), deciding on the noise
+  /// when the input or the fit settings changed; false when it failed or was aborted.
+  bool Fit(StageClock& clock);
+  void ConfigureFit(bool noisy);
+  /// The F_k traced: SmoothingLevels, else the noise-adapted level, else 0 (all levels).
+  int EvaluationLevel(bool adapted);
+  void AddFieldData(vtkPolyData* output, const double seconds[4], int evaluationLevel,
+    double threshold, std::uint64_t receivedBytes);
   vtkSmartPointer<vtkCSRBFImplicitFitter> Fitter;
   vtkSmartPointer<vtkImplicitCurvature> CurvatureStage;
   vtkSmartPointer<vtkRidgeValleyExtractor> Extractor;
