@@ -204,6 +204,239 @@ rv::JoinedLines GatherAndJoin(vtkMultiProcessController* controller, const rv::R
 }
 } // namespace
 
+/// The curvature arrays the tracing reads, by role (k_max, k_min, t_max, t_min, e_max, e_min,
+/// validity, de_max/dt, de_min/dt): Values[i] points into the input's own double array or into
+/// Data[i], a converted copy (always a copy in a distributed run, whose shared points then take
+/// their owners' values; the input is not modified).
+struct vtkRidgeValleyExtractor::CurvatureArrays
+{
+  static constexpr int Roles = 9;
+  static constexpr int Components[Roles] = { 1, 1, 3, 3, 1, 1, 1, 1, 1 };
+  rv::BigVector<double> Data[Roles]; // (huge pages)
+  const double* Values[Roles] = {};
+  bool WithSecondDerivatives = false;
+};
+constexpr int vtkRidgeValleyExtractor::CurvatureArrays::Components[];
+
+bool vtkRidgeValleyExtractor::ReadCurvature(vtkPolyData* input, bool distributed, CurvatureArrays& arrays)
+{
+  // de/dt is read by the Analytic and Either tests (Either falls back to test (4) without it).
+  arrays.WithSecondDerivatives = this->DerivativeTest != FINITE_DIFFERENCE;
+  const char* roles[CurvatureArrays::Roles] = { "k_max", "k_min", "t_max", "t_min", "e_max", "e_min",
+    "validity", "de_max/dt", "de_min/dt" };
+  const int* components = CurvatureArrays::Components;
+  const vtkIdType n = input->GetNumberOfPoints();
+  // A double array is read in place (vtkImplicitCurvature's are doubles: no copy of its 13 values
+  // per point, 208 MB at 2e6 vertices); others are converted.
+  for (int i = 0; i < CurvatureArrays::Roles; ++i)
+  {
+    const bool required = i < 6 || (i >= 7 && this->DerivativeTest == ANALYTIC);
+    vtkDataArray* a = this->GetInputArrayToProcess(i, input);
+    if (!a)
+    {
+      if (i >= 7)
+      {
+        arrays.WithSecondDerivatives = false;
+      }
+      if (required)
+      {
+        vtkErrorMacro("Missing input array for " << roles[i]
+                                                 << (i >= 7 ? " (the Analytic derivative test needs "
+                                                              "vtkImplicitCurvature's "
+                                                              "ComputeSecondDerivatives)"
+                                                            : " (run vtkImplicitCurvature first)")
+                                                 << ".");
+        return false;
+      }
+      continue;
+    }
+    if (a->GetNumberOfComponents() != components[i] || a->GetNumberOfTuples() != n)
+    {
+      vtkErrorMacro("Input array " << (a->GetName() ? a->GetName() : "(unnamed)") << " for "
+                                   << roles[i] << " must have " << components[i]
+                                   << " component(s) and one tuple per point.");
+      return false;
+    }
+    auto* d = vtkDoubleArray::SafeDownCast(a);
+    if (d && !distributed)
+    {
+      arrays.Values[i] = d->GetPointer(0);
+      continue;
+    }
+    rv::BigVector<double>& data = arrays.Data[i];
+    data.resize(static_cast<std::size_t>(n) * components[i]);
+    if (d)
+    {
+      std::copy_n(d->GetPointer(0), data.size(), data.data());
+      continue;
+    }
+    for (vtkIdType p = 0; p < n; ++p)
+    {
+      for (int c = 0; c < components[i]; ++c)
+      {
+        data[p * components[i] + c] = a->GetComponent(p, c);
+      }
+    }
+  }
+  return true;
+}
+
+/// Distributed: the points on the piece's border are shared with other pieces. They take the lowest
+/// rank's values, so that every piece decides the same on a shared edge, and the boundary rings are
+/// counted over the whole mesh (a piece border is not a mesh boundary).
+struct vtkRidgeValleyExtractor::DistributedPiece
+{
+  std::unique_ptr<vtkRidgeValleyDistributed::SharedPoints> Shared;
+  std::vector<unsigned char> NearBoundary;
+  rv::MeshEdges Edges;
+  rv::BoundaryExchange Exchange;
+
+  DistributedPiece(vtkMultiProcessController* controller, const std::vector<std::int64_t>& triangles,
+    const std::vector<double>& points, CurvatureArrays& arrays, int boundaryRings)
+  {
+    const std::size_t n = points.size() / 3;
+    this->Edges = rv::BuildEdges(triangles.data(), triangles.size() / 3, n);
+    std::vector<unsigned char> border(n, 0);
+    for (std::size_t e = 0; e < this->Edges.A.size(); ++e)
+    {
+      if (this->Edges.TriangleCount[e] != 2)
+      {
+        border[this->Edges.A[e]] = border[this->Edges.B[e]] = 1;
+      }
+    }
+    std::vector<std::int64_t> candidates;
+    for (std::size_t p = 0; p < n; ++p)
+    {
+      if (border[p])
+      {
+        candidates.push_back(static_cast<std::int64_t>(p));
+      }
+    }
+    this->Shared = std::make_unique<vtkRidgeValleyDistributed::SharedPoints>(controller, points, candidates);
+    vtkRidgeValleyDistributed::SharedPoints* shared = this->Shared.get();
+    for (int i = 0; i < CurvatureArrays::Roles; ++i)
+    {
+      // de/dt is computed only at the ends of a piece's own candidate edges
+      // (vtkImplicitCurvature::SecondDerivativesAtCrossingsOnly): a shared point may have it on
+      // one piece only.
+      if (i >= 7)
+        shared->CopyFirstFinite(arrays.Data[i].data());
+      else
+        shared->CopyFromOwner(arrays.Data[i].data(), CurvatureArrays::Components[i]);
+    }
+    this->Exchange.TrianglesElsewhere = [shared](const std::vector<std::int64_t>& a,
+                                          const std::vector<std::int64_t>& b)
+    { return shared->EdgesElsewhere(a, b); };
+    this->Exchange.CombineShared = [shared](std::vector<unsigned char>& flags)
+    { shared->CombineOr(flags); };
+    this->Exchange.SumElsewhere = [shared](const std::vector<std::int64_t>& a,
+                                    const std::vector<std::int64_t>& b, const std::vector<int>& values)
+    { return shared->SumOnEdgesElsewhere(a, b, values); };
+    this->NearBoundary = rv::MarkNearBoundary(this->Edges, n, boundaryRings, &this->Exchange);
+  }
+};
+
+rv::RidgeParameters vtkRidgeValleyExtractor::TracingParameters(bool withSecondDerivatives) const
+{
+  rv::RidgeParameters params;
+  params.Ridges = this->ExtractRidges;
+  params.Valleys = this->ExtractValleys;
+  params.Test = !withSecondDerivatives           ? rv::DerivativeTest::FiniteDifference
+    : this->DerivativeTest == EITHER             ? rv::DerivativeTest::Either
+                                                 : rv::DerivativeTest::Analytic;
+  params.UmbilicTolerance = this->UmbilicTolerance;
+  params.BoundaryRings = this->BoundaryRings;
+  params.BridgeGaps = this->BridgeGaps;
+  params.JoinGaps = this->JoinGaps;
+  return params;
+}
+
+bool vtkRidgeValleyExtractor::ReadTriangles(
+  vtkPolyData* input, bool distributed, std::vector<std::int64_t>& triangles)
+{
+  vtkMultiProcessController* controller = vtkRidgeValleyDistributed::Active(this->Controller);
+  vtkRidgeValleyMesh::TriangleStatistics triangleStats;
+  const vtkIdType n = input->GetNumberOfPoints();
+  if (n > 0)
+  {
+    triangles = vtkRidgeValleyMesh::ExtractTriangles(input, &triangleStats);
+  }
+  const bool outOfRange = triangleStats.OutOfRange > 0;
+  if (outOfRange)
+  {
+    vtkErrorMacro(<< vtkRidgeValleyMesh::DescribeOutOfRange(triangleStats, n));
+  }
+  if (distributed ? vtkRidgeValleyDistributed::AllSum(controller, outOfRange ? 1.0 : 0.0) > 0.0 : outOfRange)
+  {
+    return false;
+  }
+  if (triangleStats.Duplicates > 0)
+  {
+    vtkWarningMacro(<< triangleStats.Duplicates
+                    << " repeated triangles (the same three vertices as an earlier one) ignored.");
+  }
+  if (triangles.empty() && !distributed)
+  {
+    vtkErrorMacro("Input has no triangles (polygons or strips): ridges are traced on mesh edges.");
+    return false;
+  }
+  return true;
+}
+
+
+rv::RidgeInput vtkRidgeValleyExtractor::TracingInput(const std::vector<double>& points,
+  const std::vector<std::int64_t>& triangles, const CurvatureArrays& arrays, DistributedPiece* piece,
+  std::vector<unsigned char>& valid)
+{
+  const std::size_t n = points.size() / 3;
+  valid.assign(n, 0); // no validity array: all valid
+  for (std::size_t p = 0; p < n; ++p)
+  {
+    valid[p] = !arrays.Values[6] || arrays.Values[6][p] != 0.0 ? 1 : 0;
+  }
+  rv::RidgeInput in;
+  in.NumberOfPoints = n;
+  in.Points = points.data();
+  in.Triangles = triangles.data();
+  in.NumberOfTriangles = triangles.size() / 3;
+  in.KMax = arrays.Values[0];
+  in.KMin = arrays.Values[1];
+  in.TMax = arrays.Values[2];
+  in.TMin = arrays.Values[3];
+  in.EMax = arrays.Values[4];
+  in.EMin = arrays.Values[5];
+  in.Valid = valid.data();
+  in.DEMax = arrays.WithSecondDerivatives ? arrays.Values[7] : nullptr; // present unless an empty piece
+  in.DEMin = arrays.WithSecondDerivatives ? arrays.Values[8] : nullptr;
+  in.NearBoundary = piece ? piece->NearBoundary.data() : nullptr;
+  in.Edges = piece ? &piece->Edges : nullptr;
+  in.Exchange = piece ? &piece->Exchange : nullptr;
+  return in;
+}
+
+void vtkRidgeValleyExtractor::WriteJoinedLines(vtkMultiProcessController* controller,
+  const rv::RidgeLines& lines, const DistributedPiece& piece, const std::vector<double>& points,
+  double joinGaps, vtkPolyData* output)
+{
+  // The whole mesh's lines on every rank; each rank outputs the connected lines assigned to it.
+  // Gap joining (JoinGaps) needs the whole mesh's lines: after the pieces' lines are joined, with
+  // the mean edge length over all pieces (an edge on a border counts once per piece holding it).
+  double maxGap = 0.0;
+  if (joinGaps > 0.0)
+  {
+    const double sum =
+      vtkRidgeValleyDistributed::AllSum(controller, rv::EdgeLengthSum(piece.Edges, points.data()));
+    const double count =
+      vtkRidgeValleyDistributed::AllSum(controller, static_cast<double>(piece.Edges.A.size()));
+    maxGap = count > 0.0 ? joinGaps * sum / count : 0.0;
+  }
+  const rv::JoinedLines joined = GatherAndJoin(controller, lines, *piece.Shared, maxGap);
+  const int rank = controller->GetLocalProcessId();
+  WriteLines(
+    joined.Lines, [&](std::size_t l) { return joined.PieceOfLine[l] == rank; }, &joined.PieceOfPoint,
+    output);
+}
+
 int vtkRidgeValleyExtractor::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -227,225 +460,58 @@ int vtkRidgeValleyExtractor::RequestData(
     stopAll(true);
     return 1;
   }
-  vtkRidgeValleyMesh::TriangleStatistics triangleStats;
-  const std::vector<std::int64_t> triangles = emptyPiece
-    ? std::vector<std::int64_t>()
-    : vtkRidgeValleyMesh::ExtractTriangles(input, &triangleStats);
-  if (stopAll(triangleStats.OutOfRange > 0))
-  {
-    if (triangleStats.OutOfRange > 0)
-    {
-      vtkErrorMacro(<< vtkRidgeValleyMesh::DescribeOutOfRange(triangleStats, n));
-    }
-    return 1;
-  }
-  if (triangleStats.Duplicates > 0)
-  {
-    vtkWarningMacro(<< triangleStats.Duplicates
-                    << " repeated triangles (the same three vertices as an earlier one) ignored.");
-  }
-  if (triangles.empty() && !controller)
-  {
-    vtkErrorMacro("Input has no triangles (polygons or strips): ridges are traced on mesh edges.");
-    return 1;
-  }
-
-  // Input arrays as contiguous doubles.
-  // de/dt is read by the Analytic and Either tests (Either falls back to test (4) without it).
-  bool withSecondDerivatives = this->DerivativeTest != FINITE_DIFFERENCE;
-  const char* roles[9] = { "k_max", "k_min", "t_max", "t_min", "e_max", "e_min", "validity",
-    "de_max/dt", "de_min/dt" };
-  const int components[9] = { 1, 1, 3, 3, 1, 1, 1, 1, 1 };
-  // values[i]: what the tracing reads. A double array is read in place (vtkImplicitCurvature's are
-  // doubles: no copy of its 13 values per point, 208 MB at 2e6 vertices); others are converted into
-  // data[i], and so is every array of a distributed run, whose shared points then take their
-  // owners' values (the input is not modified).
-  rv::BigVector<double> data[9]; // (huge pages)
-  const double* values[9] = {};
-  bool failed = false;
-  for (int i = 0; i < 9 && !failed && !emptyPiece; ++i)
-  {
-    const bool required = i < 6 || (i >= 7 && this->DerivativeTest == ANALYTIC);
-    vtkDataArray* a = this->GetInputArrayToProcess(i, input);
-    if (!a)
-    {
-      if (i >= 7)
-      {
-        withSecondDerivatives = false;
-      }
-      if (required)
-      {
-        vtkErrorMacro("Missing input array for " << roles[i]
-                                                 << (i >= 7 ? " (the Analytic derivative test needs "
-                                                              "vtkImplicitCurvature's "
-                                                              "ComputeSecondDerivatives)"
-                                                            : " (run vtkImplicitCurvature first)")
-                                                 << ".");
-        failed = true;
-      }
-      continue;
-    }
-    if (a->GetNumberOfComponents() != components[i] || a->GetNumberOfTuples() != n)
-    {
-      vtkErrorMacro("Input array " << (a->GetName() ? a->GetName() : "(unnamed)") << " for "
-                                   << roles[i] << " must have " << components[i]
-                                   << " component(s) and one tuple per point.");
-      failed = true;
-      continue;
-    }
-    auto* d = vtkDoubleArray::SafeDownCast(a);
-    if (d && !controller)
-    {
-      values[i] = d->GetPointer(0);
-      continue;
-    }
-    data[i].resize(static_cast<std::size_t>(n) * components[i]);
-    if (d)
-    {
-      std::copy_n(d->GetPointer(0), data[i].size(), data[i].data());
-      continue;
-    }
-    for (vtkIdType p = 0; p < n; ++p)
-    {
-      for (int c = 0; c < components[i]; ++c)
-      {
-        data[i][p * components[i] + c] = a->GetComponent(p, c);
-      }
-    }
-  }
-  if (stopAll(failed))
+  std::vector<std::int64_t> triangles;
+  if (!this->ReadTriangles(input, controller != nullptr, triangles))
   {
     return 1;
   }
-  for (int i = 0; i < 9; ++i)
+  CurvatureArrays arrays;
+  const bool read = emptyPiece || this->ReadCurvature(input, controller != nullptr, arrays);
+  if (emptyPiece)
+  {
+    arrays.WithSecondDerivatives = this->DerivativeTest != FINITE_DIFFERENCE;
+  }
+  if (stopAll(!read))
+  {
+    return 1;
+  }
+  for (int i = 0; i < CurvatureArrays::Roles; ++i)
   {
     // Absent optional arrays: validity means all valid, the second derivatives are not read by
     // the FiniteDifference test. Distributed runs give every array storage (exchanged below).
     if (controller)
     {
-      data[i].resize(static_cast<std::size_t>(n) * components[i], i == 6 ? 1.0 : 0.0);
+      arrays.Data[i].resize(static_cast<std::size_t>(n) * CurvatureArrays::Components[i], i == 6 ? 1.0 : 0.0);
     }
-    if (!values[i] && !data[i].empty())
+    if (!arrays.Values[i] && !arrays.Data[i].empty())
     {
-      values[i] = data[i].data();
+      arrays.Values[i] = arrays.Data[i].data();
     }
   }
   const std::vector<double> points =
     emptyPiece ? std::vector<double>() : vtkRidgeValleyMesh::GetPoints(input);
-
-  rv::RidgeParameters params;
-  params.Ridges = this->ExtractRidges;
-  params.Valleys = this->ExtractValleys;
-  if (this->DerivativeTest == EITHER && !withSecondDerivatives && !emptyPiece &&
+  if (this->DerivativeTest == EITHER && !arrays.WithSecondDerivatives && !emptyPiece &&
     (!controller || controller->GetLocalProcessId() == 0))
   {
     vtkWarningMacro("No de/dt arrays (vtkImplicitCurvature's ComputeSecondDerivatives): the "
                     "derivative test Either is the finite-difference test (4) alone.");
   }
-  params.Test = !withSecondDerivatives           ? rv::DerivativeTest::FiniteDifference
-    : this->DerivativeTest == EITHER             ? rv::DerivativeTest::Either
-                                                 : rv::DerivativeTest::Analytic;
-  params.UmbilicTolerance = this->UmbilicTolerance;
-  params.BoundaryRings = this->BoundaryRings;
-  params.BridgeGaps = this->BridgeGaps;
-  params.JoinGaps = this->JoinGaps;
-
-  // Distributed: the points on the piece's border are shared with other pieces. They take the lowest
-  // rank's values, so that every piece decides the same on a shared edge, and the boundary rings are
-  // counted over the whole mesh (a piece border is not a mesh boundary).
-  std::unique_ptr<vtkRidgeValleyDistributed::SharedPoints> shared;
-  std::vector<unsigned char> nearBoundary;
-  rv::MeshEdges edges;
-  rv::BoundaryExchange exchange;
+  const rv::RidgeParameters params = this->TracingParameters(arrays.WithSecondDerivatives);
+  std::unique_ptr<DistributedPiece> piece;
   if (controller)
   {
-    edges = rv::BuildEdges(triangles.data(), triangles.size() / 3, static_cast<std::size_t>(n));
-    std::vector<unsigned char> border(static_cast<std::size_t>(n), 0);
-    for (std::size_t e = 0; e < edges.A.size(); ++e)
-    {
-      if (edges.TriangleCount[e] != 2)
-      {
-        border[edges.A[e]] = border[edges.B[e]] = 1;
-      }
-    }
-    std::vector<std::int64_t> candidates;
-    for (vtkIdType p = 0; p < n; ++p)
-    {
-      if (border[p])
-      {
-        candidates.push_back(p);
-      }
-    }
-    shared = std::make_unique<vtkRidgeValleyDistributed::SharedPoints>(controller, points, candidates);
-    for (int i = 0; i < 9; ++i)
-    {
-      // de/dt is computed only at the ends of a piece's own candidate edges
-      // (vtkImplicitCurvature::SecondDerivativesAtCrossingsOnly): a shared point may have it on
-      // one piece only.
-      if (i >= 7)
-        shared->CopyFirstFinite(data[i].data());
-      else
-        shared->CopyFromOwner(data[i].data(), components[i]);
-    }
-    exchange.TrianglesElsewhere = [&shared](const std::vector<std::int64_t>& a,
-                                    const std::vector<std::int64_t>& b)
-    { return shared->EdgesElsewhere(a, b); };
-    exchange.CombineShared = [&shared](std::vector<unsigned char>& flags)
-    { shared->CombineOr(flags); };
-    exchange.SumElsewhere = [&shared](const std::vector<std::int64_t>& a, const std::vector<std::int64_t>& b,
-                              const std::vector<int>& values)
-    { return shared->SumOnEdgesElsewhere(a, b, values); };
-    nearBoundary =
-      rv::MarkNearBoundary(edges, static_cast<std::size_t>(n), params.BoundaryRings, &exchange);
+    piece = std::make_unique<DistributedPiece>(controller, triangles, points, arrays, params.BoundaryRings);
   }
-
-  std::vector<unsigned char> valid(static_cast<std::size_t>(n)); // no validity array: all valid
-  for (vtkIdType p = 0; p < n; ++p)
-  {
-    valid[p] = !values[6] || values[6][p] != 0.0 ? 1 : 0;
-  }
-  rv::RidgeInput in;
-  in.NumberOfPoints = static_cast<std::size_t>(n);
-  in.Points = points.data();
-  in.Triangles = triangles.data();
-  in.NumberOfTriangles = triangles.size() / 3;
-  in.KMax = values[0];
-  in.KMin = values[1];
-  in.TMax = values[2];
-  in.TMin = values[3];
-  in.EMax = values[4];
-  in.EMin = values[5];
-  in.Valid = valid.data();
-  in.DEMax = withSecondDerivatives ? values[7] : nullptr; // present unless an empty piece
-  in.DEMin = withSecondDerivatives ? values[8] : nullptr;
-  in.NearBoundary = controller ? nearBoundary.data() : nullptr;
-  in.Edges = controller ? &edges : nullptr;
-  in.Exchange = controller ? &exchange : nullptr;
-  const rv::RidgeLines lines = rv::TraceRidges(in, params, vtkRidgeValleyExecution::Make(this));
+  std::vector<unsigned char> valid;
+  const rv::RidgeLines lines = rv::TraceRidges(TracingInput(points, triangles, arrays, piece.get(), valid),
+    params, vtkRidgeValleyExecution::Make(this));
   this->UpdateProgress(0.9);
-
   if (!controller)
   {
     WriteLines(lines, [](std::size_t) { return true; }, nullptr, output);
     return 1;
   }
-  // The whole mesh's lines on every rank; each rank outputs the connected lines assigned to it.
-  // Gap joining (JoinGaps) needs the whole mesh's lines: after the pieces' lines are joined, with
-  // the mean edge length over all pieces (an edge on a border counts once per piece holding it).
-  double maxGap = 0.0;
-  if (params.JoinGaps > 0.0)
-  {
-    const double sum =
-      vtkRidgeValleyDistributed::AllSum(controller, rv::EdgeLengthSum(edges, points.data()));
-    const double count =
-      vtkRidgeValleyDistributed::AllSum(controller, static_cast<double>(edges.A.size()));
-    maxGap = count > 0.0 ? params.JoinGaps * sum / count : 0.0;
-  }
-  const rv::JoinedLines joined = GatherAndJoin(controller, lines, *shared, maxGap);
-  const int rank = controller->GetLocalProcessId();
-  WriteLines(
-    joined.Lines, [&](std::size_t l) { return joined.PieceOfLine[l] == rank; }, &joined.PieceOfPoint,
-    output);
+  WriteJoinedLines(controller, lines, *piece, points, params.JoinGaps, output);
   return 1;
 }
 

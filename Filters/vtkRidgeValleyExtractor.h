@@ -74,7 +74,16 @@
 #include "RidgeValleyFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+#include <cstdint> // for std::int64_t
+#include <vector>  // for the private helpers
+
 class vtkMultiProcessController;
+namespace rv
+{
+struct RidgeInput;
+struct RidgeLines;
+struct RidgeParameters;
+}
 
 class RIDGEVALLEYFILTERS_EXPORT vtkRidgeValleyExtractor : public vtkPolyDataAlgorithm
 {
@@ -167,6 +176,21 @@ protected:
 private:
   vtkRidgeValleyExtractor(const vtkRidgeValleyExtractor&) = delete;
   void operator=(const vtkRidgeValleyExtractor&) = delete;
+
+  struct CurvatureArrays;
+  struct DistributedPiece;
+  /// The input's triangles (false, with the error reported, when unusable; collective when distributed).
+  bool ReadTriangles(vtkPolyData* input, bool distributed, std::vector<std::int64_t>& triangles);
+  /// The curvature arrays by role (false, with the error reported, when one is missing or malformed).
+  bool ReadCurvature(vtkPolyData* input, bool distributed, CurvatureArrays& arrays);
+  rv::RidgeParameters TracingParameters(bool withSecondDerivatives) const;
+  /// The core's view of the piece (`valid`: storage for the validity flags it points to).
+  static rv::RidgeInput TracingInput(const std::vector<double>& points,
+    const std::vector<std::int64_t>& triangles, const CurvatureArrays& arrays,
+    DistributedPiece* piece, std::vector<unsigned char>& valid);
+  static void WriteJoinedLines(vtkMultiProcessController* controller, const rv::RidgeLines& lines,
+    const DistributedPiece& piece, const std::vector<double>& points, double joinGaps,
+    vtkPolyData* output);
 };
 
 #endif
