@@ -25,7 +25,10 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <memory>
+#include <vector>
 
 vtkStandardNewMacro(vtkImplicitCurvature);
 vtkCxxSetObjectMacro(vtkImplicitCurvature, Controller, vtkMultiProcessController);
@@ -84,30 +87,163 @@ vtkSmartPointer<vtkDoubleArray> MakeArray(const char* name, int components, vtkI
   a->SetNumberOfTuples(n);
   return a;
 }
+
+/// Bounding cube of the finite points: its diagonal scales the tolerances.
+rv::BoundingCube FiniteBoundingCube(const std::vector<double>& points)
+{
+  std::vector<double> finite;
+  finite.reserve(points.size());
+  for (std::size_t i = 0; 3 * i < points.size(); ++i)
+  {
+    const double* p = &points[3 * i];
+    if (std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]))
+    {
+      finite.insert(finite.end(), p, p + 3);
+    }
+  }
+  return rv::ComputeBoundingCube(finite.data(), finite.size() / 3);
+}
+
+/// Vertices in Morton order of their positions, so that consecutive evaluations of F touch the same
+/// grid cells and centres (3x faster than file order on scans; results are written at each vertex's
+/// own index, so the order does not change them).
+rv::BigVector<std::uint32_t> MortonOrder(const std::vector<double>& points, const rv::BoundingCube& cube)
+{
+  std::vector<double> ordered = points;
+  for (double& x : ordered)
+  {
+    x = std::isfinite(x) ? x : 0.0;
+  }
+  return rv::PointOctree(ordered.data(), ordered.size() / 3, cube).GetMortonOrder();
+}
+
+/// Why a vertex has no (full) result, counted per vertex and summarised once.
+enum VertexFailure : unsigned char
+{
+  NO_FAILURE = 0,
+  NON_FINITE = 1,     ///< non-finite coordinates
+  NOT_PROJECTED = 2,  ///< the projection onto F = 0 did not converge
+  UMBILIC = 3         ///< principal directions undefined (curvature still written)
+};
+
 } // namespace
 
-int vtkImplicitCurvature::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+/// The output arrays, written vertex by vertex.
+struct vtkImplicitCurvature::OutputArrays
 {
-  if (this->CheckAbort())
+  vtkSmartPointer<vtkDoubleArray> Normals, KMax, KMin, TMax, TMin, EMax, EMin, Distance, DEMax, DEMin;
+  vtkNew<vtkUnsignedCharArray> Valid;
+  vtkNew<vtkPoints> Projected;
+
+  OutputArrays(vtkIdType n, bool secondDerivatives, bool projectPoints)
   {
-    return 1; // aborted (here or upstream): empty output, no error
-  }
-  vtkSmartPointer<vtkPolyData> input =
-    vtkRidgeValleyMesh::AsSurface(vtkDataObject::GetData(inputVector[0]));
-  vtkPolyData* fitData = vtkPolyData::GetData(inputVector[1]);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  this->NumberOfInvalidPoints = 0;
-  if (!input || input->GetNumberOfPoints() == 0)
-  {
-    if (input && vtkRidgeValleyDistributed::Active(this->Controller))
+    this->Normals = MakeArray(names::Normals, 3, n);
+    this->KMax = MakeArray(names::MaxCurvature, 1, n);
+    this->KMin = MakeArray(names::MinCurvature, 1, n);
+    this->TMax = MakeArray(names::MaxDirection, 3, n);
+    this->TMin = MakeArray(names::MinDirection, 3, n);
+    this->EMax = MakeArray(names::MaxCurvatureDerivative, 1, n);
+    this->EMin = MakeArray(names::MinCurvatureDerivative, 1, n);
+    this->Distance = MakeArray(names::ProjectionDistance, 1, n);
+    if (secondDerivatives)
     {
-      return 1; // an empty piece of a distributed mesh: nothing to do here
+      this->DEMax = MakeArray(names::MaxCurvatureSecondDerivative, 1, n);
+      this->DEMin = MakeArray(names::MinCurvatureSecondDerivative, 1, n);
     }
-    vtkErrorMacro("Input mesh has no points.");
-    return 1;
+    this->Valid->SetName(names::IsValid);
+    this->Valid->SetNumberOfTuples(n);
+    this->Projected->SetDataTypeToDouble();
+    this->Projected->SetNumberOfPoints(projectPoints ? n : 0);
   }
 
+  void Set(vtkIdType id, const rv::SurfacePoint& sp, unsigned char failure, bool withSecond,
+    const double* v, bool projectPoints)
+  {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const rv::SurfaceCurvature& c = sp.Curvature;
+    const bool haveCurvature = failure == NO_FAILURE || failure == UMBILIC;
+    const bool haveDirections = failure == NO_FAILURE;
+    const double nanVec[3] = { nan, nan, nan };
+    this->Normals->SetTypedTuple(id, haveCurvature ? c.Normal : nanVec);
+    this->KMax->SetValue(id, haveCurvature ? c.KMax : nan);
+    this->KMin->SetValue(id, haveCurvature ? c.KMin : nan);
+    this->TMax->SetTypedTuple(id, haveDirections ? c.TMax : nanVec);
+    this->TMin->SetTypedTuple(id, haveDirections ? c.TMin : nanVec);
+    this->EMax->SetValue(id, haveDirections ? c.EMax : nan);
+    this->EMin->SetValue(id, haveDirections ? c.EMin : nan);
+    if (this->DEMax)
+    {
+      this->DEMax->SetValue(id, haveDirections && withSecond ? c.DEMax : nan);
+      this->DEMin->SetValue(id, haveDirections && withSecond ? c.DEMin : nan);
+    }
+    this->Distance->SetValue(id, failure == NON_FINITE ? nan : sp.Projection.Distance);
+    this->Valid->SetValue(id, failure == NO_FAILURE ? 1 : 0);
+    if (projectPoints)
+    {
+      this->Projected->SetPoint(id, haveCurvature ? sp.Projection.Point : v);
+    }
+  }
+
+  void AddTo(vtkPointData* pd) const
+  {
+    for (vtkDoubleArray* a : { this->KMax.Get(), this->KMin.Get(), this->TMax.Get(), this->TMin.Get(),
+           this->EMax.Get(), this->EMin.Get(), this->DEMax.Get(), this->DEMin.Get(), this->Distance.Get() })
+    {
+      if (a)
+      {
+        pd->AddArray(a);
+      }
+    }
+    pd->AddArray(this->Valid);
+    pd->SetNormals(this->Normals);
+  }
+};
+
+/// How F is differentiated at a vertex: the CS-RBF model's analytic jets (through the sampled coarse
+/// levels when SampleCoarseLevels), a vtkDifferentiableImplicitFunction's, or finite differences of
+/// a plain vtkImplicitFunction's gradient; 4th derivatives optionally differenced.
+struct vtkImplicitCurvature::SurfaceEvaluator
+{
+  rv::JetFunction Jets;
+  std::shared_ptr<rv::SampledLevels> Sampled; // coarse levels sampled (see SampleCoarseLevels)
+  double FourthStep = 0.0;                    // > 0: differenced 4th derivatives with this step
+  bool Analytic = false;
+
+  /// Orders 0-3 from `lower`; order 4 as orders 0-3 exact (what a direct 4th-order evaluation
+  /// gives) with the 4th derivatives differenced.
+  rv::JetFunction WithDifferencedFourth(rv::JetFunction lower) const
+  {
+    const rv::JetFunction& exact = this->Jets;
+    return [&exact, lower, h = this->FourthStep](const double* x, int order, rv::Jet& jet)
+    {
+      if (order < 4)
+      {
+        lower(x, order, jet);
+        return;
+      }
+      exact(x, 3, jet);
+      rv::DifferenceFourth([&exact](const double* y, rv::Jet& out) { exact(y, 3, out); }, x, h, jet.Fourth);
+    };
+  }
+
+  rv::SurfacePoint Evaluate(const double* v, const rv::SurfacePointParameters& pass) const
+  {
+    const bool differenced = this->FourthStep > 0.0 && pass.SecondDerivatives;
+    if (this->Sampled)
+    {
+      // Every evaluation of this vertex's projection expands the sampled levels from the samples
+      // of the vertex's cells: one smooth function for the whole Newton iteration.
+      const rv::SampledLevels* s = this->Sampled.get();
+      const rv::JetFunction anchored = [s, v](const double* x, int order, rv::Jet& jet)
+      { s->EvaluateJet(x, order, jet, v); };
+      return rv::EvaluateSurfacePoint(differenced ? this->WithDifferencedFourth(anchored) : anchored, v, pass);
+    }
+    return rv::EvaluateSurfacePoint(differenced ? this->WithDifferencedFourth(this->Jets) : this->Jets, v, pass);
+  }
+};
+
+vtkImplicitFunction* vtkImplicitCurvature::ResolveFunction(vtkPolyData* fitData)
+{
   // The implicit function: the fit on port 1, else the one set by SetImplicitFunction.
   vtkImplicitFunction* function = this->ImplicitFunction;
   if (fitData)
@@ -117,7 +253,7 @@ int vtkImplicitCurvature::RequestData(
       if (!this->FitFunction->SetFitData(fitData))
       {
         vtkErrorMacro("Input port 1 is not a usable CS-RBF fit (see the error above).");
-        return 1;
+        return nullptr;
       }
       this->FitFunctionBuildTime = fitData->GetMTime();
     }
@@ -127,59 +263,48 @@ int vtkImplicitCurvature::RequestData(
   {
     vtkErrorMacro("No implicit surface: connect a fit (vtkCSRBFImplicitFitter) to input port 1 or "
                   "call SetImplicitFunction().");
-    return 1;
   }
+  return function;
+}
 
-  const vtkIdType n = input->GetNumberOfPoints();
-  const std::vector<double> points = vtkRidgeValleyMesh::GetPoints(input);
-  // Bounding cube of the finite points: its diagonal D scales the tolerances.
-  std::vector<double> finite;
-  finite.reserve(points.size());
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    const double* p = &points[3 * i];
-    if (std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]))
-    {
-      finite.insert(finite.end(), p, p + 3);
-    }
-  }
-  const rv::BoundingCube cube = rv::ComputeBoundingCube(finite.data(), finite.size() / 3);
-  finite.clear();
-  finite.shrink_to_fit();
-  const double D = cube.Diagonal() > 0.0 ? cube.Diagonal() : 1.0;
-  const double dNormalised = 20.0 * std::sqrt(3.0);
-
-  // How F is differentiated.
-  rv::JetFunction jets;
-  std::shared_ptr<rv::SampledLevels> sampled; // coarse levels sampled (see SampleCoarseLevels)
+void vtkImplicitCurvature::MakeEvaluator(
+  vtkImplicitFunction* function, const std::vector<double>& points, double D, SurfaceEvaluator& e)
+{
   auto* differentiable = vtkDifferentiableImplicitFunction::SafeDownCast(function);
   auto* csrbf = vtkCSRBFImplicitFunction::SafeDownCast(function);
   if (csrbf && csrbf->GetModel())
   {
     std::shared_ptr<const rv::CSRBFModel> model = csrbf->GetModel();
     const int level = this->EvaluationLevel > 0 ? this->EvaluationLevel : csrbf->GetEvaluationLevel();
-    jets = [model, level](const double* x, int order, rv::Jet& jet)
+    e.Jets = [model, level](const double* x, int order, rv::Jet& jet)
     { model->EvaluateJet(x, order, jet, level); };
     if (this->SampleCoarseLevels)
     {
-      sampled = std::make_shared<rv::SampledLevels>();
-      sampled->Build(*model, level, points.data(), static_cast<std::size_t>(n), rv::SampledLevelsParameters(),
+      e.Sampled = std::make_shared<rv::SampledLevels>();
+      e.Sampled->Build(*model, level, points.data(), points.size() / 3, rv::SampledLevelsParameters(),
         vtkRidgeValleyExecution::Make(this));
-      if (sampled->GetNumberOfSampledLevels() == 0)
+      if (e.Sampled->GetNumberOfSampledLevels() == 0)
       {
-        sampled.reset();
+        e.Sampled.reset();
       }
     }
+    // Differenced 4th derivatives (see the header): step sigma_k / 10^4 of the evaluated level.
+    if (this->DifferencedFourthDerivatives && this->ComputeSecondDerivatives)
+    {
+      e.FourthStep = model->Levels[model->ClampLevels(level) - 1].SupportRadius / 1e4;
+    }
+    e.Analytic = true;
   }
   else if (differentiable)
   {
-    jets = [differentiable](const double* x, int order, rv::Jet& jet)
+    e.Jets = [differentiable](const double* x, int order, rv::Jet& jet)
     { differentiable->EvaluateJet(x, order, jet); };
+    e.Analytic = true;
   }
   else
   {
     const double h = this->FiniteDifferenceStep * D;
-    jets = [function, h](const double* x, int order, rv::Jet& jet)
+    e.Jets = [function, h](const double* x, int order, rv::Jet& jet)
     {
       auto value = [function](const double* y)
       {
@@ -202,7 +327,11 @@ int vtkImplicitCurvature::RequestData(
       rv::FiniteDifferenceJet(value, gradient, x, h, order, jet);
     };
   }
+}
 
+rv::SurfacePointParameters vtkImplicitCurvature::ProjectionParameters(double D, bool analytic) const
+{
+  const double dNormalised = 20.0 * std::sqrt(3.0);
   rv::SurfacePointParameters params;
   params.Tolerance = this->Precision * D / (dNormalised * dNormalised);
   params.MaximumIterations = this->MaximumIterations;
@@ -212,13 +341,160 @@ int vtkImplicitCurvature::RequestData(
   params.UmbilicTolerance = 1e-9 / D;
   // With analytic jets, a first Newton step within 10 tolerances takes the start's jet Taylor-shifted
   // (rv::ProjectOntoSurface): one evaluation per vertex instead of two on a fitted mesh, with the
-  // derivative error of evaluating anywhere within the tolerance band (see the README for the
-  // measured effect). Finite-difference jets keep evaluating (their start is first order only).
-  params.TaylorRadius = (csrbf && csrbf->GetModel()) || differentiable ? 10.0 * params.Tolerance : 0.0;
+  // derivative error of evaluating anywhere within the tolerance band. Finite-difference jets keep
+  // evaluating (their start is first order only).
+  params.TaylorRadius = analytic ? 10.0 * params.Tolerance : 0.0;
+  return params;
+}
+
+/// The vertices of the edges where the extractor's analytic test reads de/dt (both ends of an edge
+/// passing rv::ZeroCrossingCondition for ridges or valleys; with eitherOnly, not those that test (4)
+/// already decides), in visiting order.
+std::vector<std::uint32_t> vtkImplicitCurvature::CrossingVertices(const OutputArrays& arrays,
+  const std::vector<double>& points, const std::vector<std::int64_t>& triangles,
+  const std::vector<unsigned char>& failure, const std::uint32_t* visit) const
+{
+  rv::RidgeInput in;
+  in.KMax = arrays.KMax->GetPointer(0);
+  in.KMin = arrays.KMin->GetPointer(0);
+  in.TMax = arrays.TMax->GetPointer(0);
+  in.TMin = arrays.TMin->GetPointer(0);
+  in.EMax = arrays.EMax->GetPointer(0);
+  in.EMin = arrays.EMin->GetPointer(0);
+  in.Points = points.data();
+  const bool eitherOnly = this->SecondDerivativesForEitherTest && !this->ProjectPoints; // the extractor sees these points
+  std::vector<unsigned char> needed(failure.size(), 0);
+  for (std::size_t t = 0; 3 * t < triangles.size(); ++t)
+  {
+    for (int side = 0; side < 3; ++side)
+    {
+      const std::int64_t a = triangles[3 * t + side], b = triangles[3 * t + (side + 1) % 3];
+      if (failure[a] != NO_FAILURE || failure[b] != NO_FAILURE)
+      {
+        continue;
+      }
+      double e1, e2, t2[3];
+      for (const bool ridge : { true, false })
+      {
+        if (rv::ZeroCrossingCondition(in, ridge, a, b, e1, e2, t2) &&
+          !(eitherOnly && rv::PassesDifferenceTest(in, ridge, a, b, e1, e2, t2)))
+        {
+          needed[a] = needed[b] = 1;
+        }
+      }
+    }
+  }
+  std::vector<std::uint32_t> vertices;
+  for (std::size_t k = 0; k < failure.size(); ++k)
+  {
+    if (needed[visit[k]])
+    {
+      vertices.push_back(visit[k]);
+    }
+  }
+  return vertices;
+}
+
+bool vtkImplicitCurvature::EvaluateVertices(const SurfaceEvaluator& evaluator,
+  const rv::SurfacePointParameters& pass, const std::vector<double>& points, const std::uint32_t* visit,
+  OutputArrays& arrays, std::vector<unsigned char>& failure)
+{
+  auto body = [&](std::size_t begin, std::size_t end)
+  {
+    for (std::size_t k = begin; k < end; ++k)
+    {
+      const std::size_t i = visit[k];
+      const double* v = &points[3 * i];
+      rv::SurfacePoint sp;
+      if (!(std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2])))
+      {
+        failure[i] = NON_FINITE;
+      }
+      else
+      {
+        sp = evaluator.Evaluate(v, pass);
+        failure[i] = !sp.Projection.Converged ? NOT_PROJECTED : (!sp.Curvature.Valid ? UMBILIC : NO_FAILURE);
+      }
+      arrays.Set(static_cast<vtkIdType>(i), sp, failure[i], pass.SecondDerivatives, v, this->ProjectPoints);
+    }
+  };
+  // Blocks of vertices between progress reports and abort checks (from this thread only).
+  const rv::ExecutionContext ctx = vtkRidgeValleyExecution::Make(this);
+  const std::size_t total = failure.size();
+  const std::size_t block = std::max<std::size_t>(4096, total / 50 + 1);
+  for (std::size_t b = 0; b < total; b += block)
+  {
+    if (ctx.Aborted())
+    {
+      return false;
+    }
+    ctx.For(b, std::min(total, b + block), 64, body);
+    ctx.ReportProgress(static_cast<double>(std::min(total, b + block)) / total);
+  }
+  return true;
+}
+
+bool vtkImplicitCurvature::EvaluateSecondDerivatives(const SurfaceEvaluator& evaluator,
+  const rv::SurfacePointParameters& params, const std::vector<double>& points,
+  const std::vector<std::uint32_t>& vertices, OutputArrays& arrays)
+{
+  const rv::ExecutionContext ctx = vtkRidgeValleyExecution::Make(this);
+  if (ctx.Aborted())
+  {
+    return false;
+  }
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  ctx.For(0, vertices.size(), 16,
+    [&](std::size_t begin, std::size_t end)
+    {
+      for (std::size_t k = begin; k < end; ++k)
+      {
+        const std::size_t i = vertices[k];
+        const rv::SurfacePoint sp = evaluator.Evaluate(&points[3 * i], params);
+        const bool ok = sp.Projection.Converged && sp.Curvature.Valid;
+        arrays.DEMax->SetValue(static_cast<vtkIdType>(i), ok ? sp.Curvature.DEMax : nan);
+        arrays.DEMin->SetValue(static_cast<vtkIdType>(i), ok ? sp.Curvature.DEMin : nan);
+      }
+    });
+  return true;
+}
+
+int vtkImplicitCurvature::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (this->CheckAbort())
+  {
+    return 1; // aborted (here or upstream): empty output, no error
+  }
+  vtkSmartPointer<vtkPolyData> input =
+    vtkRidgeValleyMesh::AsSurface(vtkDataObject::GetData(inputVector[0]));
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  this->NumberOfInvalidPoints = 0;
+  if (!input || input->GetNumberOfPoints() == 0)
+  {
+    if (input && vtkRidgeValleyDistributed::Active(this->Controller))
+    {
+      return 1; // an empty piece of a distributed mesh: nothing to do here
+    }
+    vtkErrorMacro("Input mesh has no points.");
+    return 1;
+  }
+  vtkImplicitFunction* function = this->ResolveFunction(vtkPolyData::GetData(inputVector[1]));
+  if (!function)
+  {
+    return 1;
+  }
+  const vtkIdType n = input->GetNumberOfPoints();
+  const std::vector<double> points = vtkRidgeValleyMesh::GetPoints(input);
+  const rv::BoundingCube cube = FiniteBoundingCube(points);
+  const double D = cube.Diagonal() > 0.0 ? cube.Diagonal() : 1.0;
+  SurfaceEvaluator evaluator;
+  this->MakeEvaluator(function, points, D, evaluator);
+  const rv::SurfacePointParameters params = this->ProjectionParameters(D, evaluator.Analytic);
   // With SecondDerivativesAtCrossingsOnly the first pass evaluates to 3rd order everywhere and a
-  // second pass the 4th-order de/dt at the vertices that need it.
+  // second pass the 4th-order de/dt at the vertices that need it. The triangles decide where de/dt
+  // is needed: read (and checked) before any evaluation.
   const bool crossingsOnly = this->ComputeSecondDerivatives && this->SecondDerivativesAtCrossingsOnly;
-  // The triangles decide where de/dt is needed: read (and checked) before any evaluation.
   vtkRidgeValleyMesh::TriangleStatistics triangleStats;
   const std::vector<std::int64_t> triangles = crossingsOnly
     ? vtkRidgeValleyMesh::ExtractTriangles(input, &triangleStats)
@@ -230,241 +506,50 @@ int vtkImplicitCurvature::RequestData(
   }
   rv::SurfacePointParameters firstPass = params;
   firstPass.SecondDerivatives = params.SecondDerivatives && !crossingsOnly;
-
-  auto normals = MakeArray(names::Normals, 3, n);
-  auto kmax = MakeArray(names::MaxCurvature, 1, n);
-  auto kmin = MakeArray(names::MinCurvature, 1, n);
-  auto tmax = MakeArray(names::MaxDirection, 3, n);
-  auto tmin = MakeArray(names::MinDirection, 3, n);
-  auto emax = MakeArray(names::MaxCurvatureDerivative, 1, n);
-  auto emin = MakeArray(names::MinCurvatureDerivative, 1, n);
-  auto distance = MakeArray(names::ProjectionDistance, 1, n);
-  vtkSmartPointer<vtkDoubleArray> demax, demin;
-  if (this->ComputeSecondDerivatives)
+  OutputArrays arrays(n, this->ComputeSecondDerivatives, this->ProjectPoints);
+  const rv::BigVector<std::uint32_t> visit = MortonOrder(points, cube);
+  std::vector<unsigned char> failure(n, NO_FAILURE);
+  if (!this->EvaluateVertices(evaluator, firstPass, points, visit.data(), arrays, failure))
   {
-    demax = MakeArray(names::MaxCurvatureSecondDerivative, 1, n);
-    demin = MakeArray(names::MinCurvatureSecondDerivative, 1, n);
+    return 1; // aborted
   }
-  vtkNew<vtkUnsignedCharArray> valid;
-  valid->SetName(names::IsValid);
-  valid->SetNumberOfTuples(n);
-  vtkNew<vtkPoints> projected;
-  projected->SetDataTypeToDouble();
-  projected->SetNumberOfPoints(this->ProjectPoints ? n : 0);
-
-  // Vertices are visited in Morton order of their positions, so that consecutive evaluations of F
-  // touch the same grid cells and centres (3x faster than file order on scans; results are written
-  // at each vertex's own index, so the order does not change them).
-  std::vector<double> ordered = points;
-  for (double& x : ordered)
-  {
-    x = std::isfinite(x) ? x : 0.0;
-  }
-  const rv::BigVector<std::uint32_t> visit =
-    rv::PointOctree(ordered.data(), static_cast<std::size_t>(n), cube).GetMortonOrder();
-  ordered.clear();
-  ordered.shrink_to_fit();
-
-  // Failure classes, counted per vertex and summarised once.
-  std::vector<unsigned char> failure(n, 0); // 1 non-finite, 2 projection, 3 directions
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  // Differenced 4th derivatives (see the header): step sigma_k / 10^4 of the evaluated level.
-  double fourthStep = 0.0;
-  if (this->DifferencedFourthDerivatives && this->ComputeSecondDerivatives && csrbf &&
-    csrbf->GetModel())
-  {
-    const rv::CSRBFModel& m = *csrbf->GetModel();
-    const int level = this->EvaluationLevel > 0 ? this->EvaluationLevel : csrbf->GetEvaluationLevel();
-    fourthStep = m.Levels[m.ClampLevels(level) - 1].SupportRadius / 1e4;
-  }
-  // Orders 0-3 from `lower`; order 4 as orders 0-3 exact (what a direct 4th-order evaluation gives)
-  // with the 4th derivatives differenced. Only built for passes that need 4th derivatives.
-  auto withDifferencedFourth = [&jets, fourthStep](rv::JetFunction lower) -> rv::JetFunction
-  {
-    const rv::JetFunction& exact = jets;
-    return [&exact, lower, h = fourthStep](const double* x, int order, rv::Jet& jet)
-    {
-      if (order < 4)
-      {
-        lower(x, order, jet);
-        return;
-      }
-      exact(x, 3, jet);
-      rv::DifferenceFourth(
-        [&exact](const double* y, rv::Jet& out) { exact(y, 3, out); }, x, h, jet.Fourth);
-    };
-  };
-  // One vertex's surface point, through the sampled levels when there are any.
-  auto evaluate = [&](const double* v, const rv::SurfacePointParameters& pass)
-  {
-    const bool differenced = fourthStep > 0.0 && pass.SecondDerivatives;
-    if (sampled)
-    {
-      // Every evaluation of this vertex's projection expands the sampled levels from the samples
-      // of the vertex's cells: one smooth function for the whole Newton iteration.
-      const rv::SampledLevels* s = sampled.get();
-      const rv::JetFunction anchored = [s, v](const double* x, int order, rv::Jet& jet)
-      { s->EvaluateJet(x, order, jet, v); };
-      return rv::EvaluateSurfacePoint(
-        differenced ? withDifferencedFourth(anchored) : anchored, v, pass);
-    }
-    return rv::EvaluateSurfacePoint(differenced ? withDifferencedFourth(jets) : jets, v, pass);
-  };
-  auto body = [&](std::size_t begin, std::size_t end)
-  {
-    for (std::size_t k = begin; k < end; ++k)
-    {
-      const std::size_t i = visit[k];
-      const vtkIdType id = static_cast<vtkIdType>(i);
-      const double* v = &points[3 * i];
-      rv::SurfacePoint sp;
-      if (!(std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2])))
-      {
-        failure[i] = 1;
-      }
-      else
-      {
-        sp = evaluate(v, firstPass);
-        failure[i] = !sp.Projection.Converged ? 2 : (!sp.Curvature.Valid ? 3 : 0);
-      }
-      const rv::SurfaceCurvature& c = sp.Curvature;
-      const bool haveCurvature = failure[i] == 0 || failure[i] == 3;
-      const bool haveDirections = failure[i] == 0;
-      const double nanVec[3] = { nan, nan, nan };
-      normals->SetTypedTuple(id, haveCurvature ? c.Normal : nanVec);
-      kmax->SetValue(id, haveCurvature ? c.KMax : nan);
-      kmin->SetValue(id, haveCurvature ? c.KMin : nan);
-      tmax->SetTypedTuple(id, haveDirections ? c.TMax : nanVec);
-      tmin->SetTypedTuple(id, haveDirections ? c.TMin : nanVec);
-      emax->SetValue(id, haveDirections ? c.EMax : nan);
-      emin->SetValue(id, haveDirections ? c.EMin : nan);
-      if (demax)
-      {
-        demax->SetValue(id, haveDirections && firstPass.SecondDerivatives ? c.DEMax : nan);
-        demin->SetValue(id, haveDirections && firstPass.SecondDerivatives ? c.DEMin : nan);
-      }
-      distance->SetValue(id, failure[i] == 1 ? nan : sp.Projection.Distance);
-      valid->SetValue(id, failure[i] == 0 ? 1 : 0);
-      if (this->ProjectPoints)
-      {
-        projected->SetPoint(id, failure[i] == 0 || failure[i] == 3 ? sp.Projection.Point : v);
-      }
-    }
-  };
-  // Blocks of vertices between progress reports and abort checks (from this thread only).
-  const rv::ExecutionContext ctx = vtkRidgeValleyExecution::Make(this);
-  const std::size_t total = static_cast<std::size_t>(n);
-  const std::size_t block = std::max<std::size_t>(4096, total / 50 + 1);
-  for (std::size_t b = 0; b < total; b += block)
-  {
-    if (ctx.Aborted())
-    {
-      return 1;
-    }
-    ctx.For(b, std::min(total, b + block), 64, body);
-    ctx.ReportProgress(static_cast<double>(std::min(total, b + block)) / total);
-  }
-
+  this->NumberOfSecondDerivativePoints = arrays.DEMax ? n : 0;
   if (crossingsOnly)
   {
-    // The vertices of the edges where the extractor's analytic test reads de/dt: both ends of an
-    // edge passing rv::ZeroCrossingCondition for ridges or valleys.
-    rv::RidgeInput in;
-    in.KMax = kmax->GetPointer(0);
-    in.KMin = kmin->GetPointer(0);
-    in.TMax = tmax->GetPointer(0);
-    in.TMin = tmin->GetPointer(0);
-    in.EMax = emax->GetPointer(0);
-    in.EMin = emin->GetPointer(0);
-    in.Points = points.data();
-    const bool eitherOnly = this->SecondDerivativesForEitherTest && !this->ProjectPoints; // the extractor sees these points
-    std::vector<unsigned char> needed(total, 0);
-    for (std::size_t t = 0; 3 * t < triangles.size(); ++t)
+    const std::vector<std::uint32_t> second =
+      this->CrossingVertices(arrays, points, triangles, failure, visit.data());
+    this->NumberOfSecondDerivativePoints = static_cast<vtkIdType>(second.size());
+    if (!this->EvaluateSecondDerivatives(evaluator, params, points, second, arrays))
     {
-      for (int side = 0; side < 3; ++side)
-      {
-        const std::int64_t a = triangles[3 * t + side], b = triangles[3 * t + (side + 1) % 3];
-        if (failure[a] != 0 || failure[b] != 0)
-        {
-          continue;
-        }
-        double e1, e2, t2[3];
-        for (const bool ridge : { true, false })
-        {
-          if (rv::ZeroCrossingCondition(in, ridge, a, b, e1, e2, t2) &&
-            !(eitherOnly && rv::PassesDifferenceTest(in, ridge, a, b, e1, e2, t2)))
-          {
-            needed[a] = needed[b] = 1;
-          }
-        }
-      }
+      return 1; // aborted
     }
-    std::vector<std::uint32_t> secondVisit;
-    for (std::uint32_t i : visit)
-    {
-      if (needed[i])
-      {
-        secondVisit.push_back(i);
-      }
-    }
-    this->NumberOfSecondDerivativePoints = static_cast<vtkIdType>(secondVisit.size());
-    if (ctx.Aborted())
-    {
-      return 1;
-    }
-    ctx.For(0, secondVisit.size(), 16,
-      [&](std::size_t begin, std::size_t end)
-      {
-        for (std::size_t k = begin; k < end; ++k)
-        {
-          const std::size_t i = secondVisit[k];
-          const rv::SurfacePoint sp = evaluate(&points[3 * i], params);
-          const bool ok = sp.Projection.Converged && sp.Curvature.Valid;
-          demax->SetValue(static_cast<vtkIdType>(i), ok ? sp.Curvature.DEMax : nan);
-          demin->SetValue(static_cast<vtkIdType>(i), ok ? sp.Curvature.DEMin : nan);
-        }
-      });
   }
-  else
+  this->ReportInvalidPoints(failure);
+  output->ShallowCopy(input);
+  if (this->ProjectPoints)
   {
-    this->NumberOfSecondDerivativePoints = demax ? n : 0;
+    output->SetPoints(arrays.Projected);
   }
+  arrays.AddTo(output->GetPointData());
+  return 1;
+}
 
+void vtkImplicitCurvature::ReportInvalidPoints(const std::vector<unsigned char>& failure)
+{
   vtkIdType counts[4] = { 0, 0, 0, 0 };
   for (unsigned char f : failure)
   {
     ++counts[f];
   }
-  this->NumberOfInvalidPoints = counts[1] + counts[2] + counts[3];
+  this->NumberOfInvalidPoints = counts[NON_FINITE] + counts[NOT_PROJECTED] + counts[UMBILIC];
   if (this->NumberOfInvalidPoints > 0)
   {
-    vtkWarningMacro(<< this->NumberOfInvalidPoints << " of " << n << " vertices are invalid (IsValid = 0): "
-                    << counts[1] << " with non-finite coordinates, " << counts[2]
-                    << " whose projection onto F = 0 did not converge, " << counts[3]
+    vtkWarningMacro(<< this->NumberOfInvalidPoints << " of " << failure.size()
+                    << " vertices are invalid (IsValid = 0): " << counts[NON_FINITE]
+                    << " with non-finite coordinates, " << counts[NOT_PROJECTED]
+                    << " whose projection onto F = 0 did not converge, " << counts[UMBILIC]
                     << " at umbilics (principal directions undefined).");
   }
-
-  output->ShallowCopy(input);
-  if (this->ProjectPoints)
-  {
-    output->SetPoints(projected);
-  }
-  vtkPointData* pd = output->GetPointData();
-  pd->AddArray(kmax);
-  pd->AddArray(kmin);
-  pd->AddArray(tmax);
-  pd->AddArray(tmin);
-  pd->AddArray(emax);
-  pd->AddArray(emin);
-  if (demax)
-  {
-    pd->AddArray(demax);
-    pd->AddArray(demin);
-  }
-  pd->AddArray(distance);
-  pd->AddArray(valid);
-  pd->SetNormals(normals);
-  return 1;
 }
 
 void vtkImplicitCurvature::PrintSelf(ostream& os, vtkIndent indent)

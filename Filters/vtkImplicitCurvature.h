@@ -62,6 +62,14 @@ class vtkMultiProcessController;
 class vtkCSRBFImplicitFunction;
 class vtkImplicitFunction;
 
+#include <cstdint> // for the private helpers
+#include <vector>  // for the private helpers
+
+namespace rv
+{
+struct SurfacePointParameters;
+}
+
 class RIDGEVALLEYFILTERS_EXPORT vtkImplicitCurvature : public vtkPolyDataAlgorithm
 {
 public:
@@ -232,6 +240,30 @@ private:
   /// The fit of port 1 as a function, rebuilt only when that input changes.
   vtkCSRBFImplicitFunction* FitFunction;
   vtkMTimeType FitFunctionBuildTime = 0;
+
+  struct SurfaceEvaluator;
+  /// The fit on port 1 (fitData), else the function set; nullptr, with the error reported, if none.
+  vtkImplicitFunction* ResolveFunction(vtkPolyData* fitData);
+  /// How F is differentiated (D: the diagonal of the points' bounding cube).
+  void MakeEvaluator(vtkImplicitFunction* function, const std::vector<double>& points, double D,
+    SurfaceEvaluator& evaluator);
+  rv::SurfacePointParameters ProjectionParameters(double D, bool analytic) const;
+  struct OutputArrays;
+  /// The vertices whose de/dt the extractor reads (SecondDerivativesAtCrossingsOnly), in the
+  /// visiting order `visit` (one entry per vertex).
+  std::vector<std::uint32_t> CrossingVertices(const OutputArrays& arrays,
+    const std::vector<double>& points, const std::vector<std::int64_t>& triangles,
+    const std::vector<unsigned char>& failure, const std::uint32_t* visit) const;
+  /// The first pass over every vertex, in the order `visit` (false when aborted).
+  bool EvaluateVertices(const SurfaceEvaluator& evaluator, const rv::SurfacePointParameters& pass,
+    const std::vector<double>& points, const std::uint32_t* visit, OutputArrays& arrays,
+    std::vector<unsigned char>& failure);
+  /// de/dt (4th order) at the given vertices only (false when aborted).
+  bool EvaluateSecondDerivatives(const SurfaceEvaluator& evaluator,
+    const rv::SurfacePointParameters& params, const std::vector<double>& points,
+    const std::vector<std::uint32_t>& vertices, OutputArrays& arrays);
+  /// The one summary warning of the invalid vertices by cause; sets NumberOfInvalidPoints.
+  void ReportInvalidPoints(const std::vector<unsigned char>& failure);
 };
 
 #endif
