@@ -193,34 +193,23 @@ rv::CSRBFModel PieceOfModel(const rv::CSRBFFitResult& fit, int rank, std::vector
 }
 } // namespace
 
-int vtkCSRBFImplicitFitter::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+/// The oriented points of the fit (this piece's, then, distributed, every piece's).
+struct vtkCSRBFImplicitFitter::OrientedPoints
 {
-  if (this->CheckAbort())
-  {
-    return 1; // aborted (here or upstream): empty output, no error
-  }
-  vtkSmartPointer<vtkPolyData> input =
-    vtkRidgeValleyMesh::AsSurface(vtkDataObject::GetData(inputVector[0]));
-  vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  this->ImplicitFunction->SetFitData(nullptr);
-  vtkMultiProcessController* controller = vtkRidgeValleyDistributed::Active(this->Controller);
-  const int rank = controller ? controller->GetLocalProcessId() : 0;
-  // In a distributed run the data checked below are the whole mesh's, identical on every rank: rank 0
-  // reports for all.
-  const bool reporter = rank == 0;
-  const vtkIdType numLocal = input ? input->GetNumberOfPoints() : 0;
-  if (!controller && numLocal == 0)
-  {
-    vtkErrorMacro("Input has no points: nothing to fit.");
-    return 1;
-  }
-  std::vector<double> points =
-    input ? vtkRidgeValleyMesh::GetPoints(input) : std::vector<double>();
+  std::vector<double> Points, Normals;
+  std::vector<unsigned char> Usable; ///< per point: its normal is usable
+  std::vector<int> Owner;            ///< distributed: the rank whose piece holds the point
+  bool InputNormals = false;         ///< the input's normals (else area-weighted from triangles)
+  vtkIdType NonFinite = 0, NoNormal = 0; ///< points left out of the fit, by cause
+  vtkIdType NumberOfInputPoints = 0;     ///< of the whole mesh
+};
 
+bool vtkCSRBFImplicitFitter::ComputeNormals(vtkPolyData* input, OrientedPoints& o)
+{
+  vtkMultiProcessController* controller = vtkRidgeValleyDistributed::Active(this->Controller);
+  const bool reporter = !controller || controller->GetLocalProcessId() == 0;
+  const vtkIdType numLocal = input ? input->GetNumberOfPoints() : 0;
   // Normals: the input's, or area-weighted from its triangles.
-  std::vector<double> normals;
-  std::vector<unsigned char> usable;
   vtkDataArray* inputNormals = input ? input->GetPointData()->GetNormals() : nullptr;
   if (input && !inputNormals)
   {
@@ -236,10 +225,11 @@ int vtkCSRBFImplicitFitter::RequestData(
     useNormals = this->UseInputNormals && lacking == 0.0 &&
       vtkRidgeValleyDistributed::AllSum(controller, useNormals ? 1.0 : 0.0) > 0.0;
   }
+  o.InputNormals = useNormals;
   if (useNormals)
   {
-    normals.assign(3 * numLocal, 0.0);
-    usable.assign(numLocal, 0);
+    o.Normals.assign(3 * numLocal, 0.0);
+    o.Usable.assign(numLocal, 0);
     for (vtkIdType i = 0; i < numLocal; ++i)
     {
       double n[3];
@@ -249,250 +239,198 @@ int vtkCSRBFImplicitFitter::RequestData(
       {
         for (int a = 0; a < 3; ++a)
         {
-          normals[3 * i + a] = n[a] / len;
+          o.Normals[3 * i + a] = n[a] / len;
         }
-        usable[i] = 1;
+        o.Usable[i] = 1;
       }
     }
+    return true;
+  }
+  vtkRidgeValleyMesh::TriangleStatistics stats;
+  std::vector<std::int64_t> triangles =
+    input ? vtkRidgeValleyMesh::ExtractTriangles(input, &stats) : std::vector<std::int64_t>();
+  const double badCells = controller
+    ? vtkRidgeValleyDistributed::AllSum(controller, static_cast<double>(stats.OutOfRange))
+    : static_cast<double>(stats.OutOfRange);
+  if (badCells > 0.0)
+  {
+    if (stats.OutOfRange > 0)
+    {
+      vtkErrorMacro(<< vtkRidgeValleyMesh::DescribeOutOfRange(stats, input->GetNumberOfPoints()));
+    }
+    return false;
+  }
+  const double numTriangles = controller
+    ? vtkRidgeValleyDistributed::AllSum(controller, static_cast<double>(triangles.size()))
+    : static_cast<double>(triangles.size());
+  if (numTriangles == 0.0)
+  {
+    if (reporter)
+    {
+      vtkErrorMacro("Input has neither triangles (polygons or strips) nor a 3-component point "
+                    "array 'Normals': the fit needs oriented points.");
+    }
+    return false;
+  }
+  // Inconsistently oriented faces would cancel in the normal sums: orient them first (in a
+  // distributed run, within each piece).
+  const std::size_t flipped = rv::OrientConsistently(triangles);
+  if (flipped > 0)
+  {
+    vtkWarningMacro("" << flipped << " of " << triangles.size() / 3
+                       << " triangles were inconsistently oriented; they are reoriented to agree "
+                          "with the majority of their connected component for the normals.");
+  }
+  if (controller)
+  {
+    rv::AccumulateAreaWeightedNormals(
+      o.Points.data(), static_cast<std::size_t>(numLocal), triangles, o.Normals);
+    o.Usable.assign(numLocal, 1);
   }
   else
   {
-    vtkRidgeValleyMesh::TriangleStatistics stats;
-    std::vector<std::int64_t> triangles =
-      input ? vtkRidgeValleyMesh::ExtractTriangles(input, &stats) : std::vector<std::int64_t>();
-    const double badCells = controller
-      ? vtkRidgeValleyDistributed::AllSum(controller, static_cast<double>(stats.OutOfRange))
-      : static_cast<double>(stats.OutOfRange);
-    if (badCells > 0.0)
-    {
-      if (stats.OutOfRange > 0)
-      {
-        vtkErrorMacro(<< vtkRidgeValleyMesh::DescribeOutOfRange(stats, input->GetNumberOfPoints()));
-      }
-      return 1;
-    }
-    const double numTriangles = controller
-      ? vtkRidgeValleyDistributed::AllSum(controller, static_cast<double>(triangles.size()))
-      : static_cast<double>(triangles.size());
-    if (numTriangles == 0.0)
-    {
-      if (reporter)
-      {
-        vtkErrorMacro("Input has neither triangles (polygons or strips) nor a 3-component point "
-                      "array 'Normals': the fit needs oriented points.");
-      }
-      return 1;
-    }
-    // Inconsistently oriented faces would cancel in the normal sums: orient them first (in a
-    // distributed run, within each piece).
-    const std::size_t flipped = rv::OrientConsistently(triangles);
-    if (flipped > 0)
-    {
-      vtkWarningMacro("" << flipped << " of " << triangles.size() / 3
-                         << " triangles were inconsistently oriented; they are reoriented to agree "
-                            "with the majority of their connected component for the normals.");
-    }
-    if (controller)
-    {
-      rv::AccumulateAreaWeightedNormals(
-        points.data(), static_cast<std::size_t>(numLocal), triangles, normals);
-      usable.assign(numLocal, 1);
-    }
-    else
-    {
-      rv::ComputeAreaWeightedNormals(
-        points.data(), static_cast<std::size_t>(numLocal), triangles, normals, usable);
-    }
+    rv::ComputeAreaWeightedNormals(
+      o.Points.data(), static_cast<std::size_t>(numLocal), triangles, o.Normals, o.Usable);
   }
-  std::vector<int> owner;
+  return true;
+}
+
+void vtkCSRBFImplicitFitter::SelectFitPoints(vtkIdType numLocal, OrientedPoints& o)
+{
+  vtkMultiProcessController* controller = vtkRidgeValleyDistributed::Active(this->Controller);
   vtkIdType gatheredNonFinite = 0;
   if (controller)
   {
     vtkIdType localNonFinite = 0;
     for (vtkIdType i = 0; i < numLocal; ++i)
     {
-      localNonFinite += std::isfinite(points[3 * i] + points[3 * i + 1] + points[3 * i + 2]) ? 0 : 1;
+      localNonFinite +=
+        std::isfinite(o.Points[3 * i] + o.Points[3 * i + 1] + o.Points[3 * i + 2]) ? 0 : 1;
     }
     gatheredNonFinite = static_cast<vtkIdType>(
       vtkRidgeValleyDistributed::AllSum(controller, static_cast<double>(localNonFinite)));
-    GatherOrientedPoints(controller, points, normals, usable, !useNormals, owner);
+    GatherOrientedPoints(controller, o.Points, o.Normals, o.Usable, !o.InputNormals, o.Owner);
   }
-  const vtkIdType numPoints = static_cast<vtkIdType>(points.size() / 3);
-  const vtkIdType numInput = controller
+  const vtkIdType numPoints = static_cast<vtkIdType>(o.Points.size() / 3);
+  o.NumberOfInputPoints = controller
     ? static_cast<vtkIdType>(vtkRidgeValleyDistributed::AllSum(controller, double(numLocal)))
     : numLocal;
-
   // Keep finite points with a usable normal.
-  std::vector<double> fitPoints, fitNormals;
-  std::vector<int> fitOwner;
-  vtkIdType nonFinite = 0, noNormal = 0;
   std::vector<unsigned char> keep(numPoints, 0);
   for (vtkIdType i = 0; i < numPoints; ++i)
   {
-    const double* p = &points[3 * i];
+    const double* p = &o.Points[3 * i];
     if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
     {
-      ++nonFinite;
+      ++o.NonFinite;
     }
-    else if (!usable[i])
+    else if (!o.Usable[i])
     {
-      ++noNormal;
+      ++o.NoNormal;
     }
     else
     {
       keep[i] = 1;
     }
   }
-  if (nonFinite == 0 && noNormal == 0)
+  if (o.NonFinite > 0 || o.NoNormal > 0)
   {
-    // The usual case: every point is fitted, no copy (at 2e6 points 96 MB written anew).
-    fitPoints = std::move(points);
-    fitNormals = std::move(normals);
-    fitOwner = std::move(owner);
-  }
-  else
-  {
-    const std::size_t kept = static_cast<std::size_t>(numPoints - nonFinite - noNormal);
-    fitPoints.resize(3 * kept);
-    fitNormals.resize(3 * kept);
+    // (The usual case, every point fitted, needs no copy: at 2e6 points 96 MB written anew.)
+    const std::size_t kept = static_cast<std::size_t>(numPoints - o.NonFinite - o.NoNormal);
+    std::vector<double> points(3 * kept), normals(3 * kept);
+    std::vector<int> owner;
     std::size_t j = 0;
     for (vtkIdType i = 0; i < numPoints; ++i)
     {
       if (keep[i])
       {
-        std::copy(&points[3 * i], &points[3 * i] + 3, &fitPoints[3 * j]);
-        std::copy(&normals[3 * i], &normals[3 * i] + 3, &fitNormals[3 * j]);
+        std::copy(&o.Points[3 * i], &o.Points[3 * i] + 3, &points[3 * j]);
+        std::copy(&o.Normals[3 * i], &o.Normals[3 * i] + 3, &normals[3 * j]);
         if (controller)
         {
-          fitOwner.push_back(owner[i]);
+          owner.push_back(o.Owner[i]);
         }
         ++j;
       }
     }
+    o.Points = std::move(points);
+    o.Normals = std::move(normals);
+    o.Owner = std::move(owner);
   }
-  nonFinite += gatheredNonFinite;
-  points = std::vector<double>();
-  normals = std::vector<double>();
-  const std::size_t n = fitPoints.size() / 3;
+  o.NonFinite += gatheredNonFinite;
+}
+
+bool vtkCSRBFImplicitFitter::CheckSpansSurface(const OrientedPoints& o)
+{
+  vtkMultiProcessController* controller = vtkRidgeValleyDistributed::Active(this->Controller);
+  const int rank = controller ? controller->GetLocalProcessId() : 0;
+  const std::size_t n = o.Points.size() / 3;
   if (n < 4)
   {
-    if (reporter)
+    if (rank == 0)
     {
-      vtkErrorMacro("Only " << n << " of " << numInput
+      vtkErrorMacro("Only " << n << " of " << o.NumberOfInputPoints
                           << " points have finite coordinates and a usable normal; at least 4 are "
                              "needed to fit a surface.");
     }
-    return 1;
+    return false;
   }
   // A set that lies on a line (or in a point) spans no surface, whatever normals rounding gave its
-  // slivers: an error, not lines.
+  // slivers: an error, not lines. Moments about one point of the set (rank 0's first,
+  // distributed): no cancellation far from 0.
+  double origin[3] = { o.Points[0], o.Points[1], o.Points[2] };
+  if (controller)
   {
-    // Moments about one point of the set (rank 0's first, distributed): no cancellation far from 0.
-    double origin[3] = { fitPoints[0], fitPoints[1], fitPoints[2] };
-    if (controller)
+    for (double& c : origin)
+      c = vtkRidgeValleyDistributed::AllSum(controller, rank == 0 ? c : 0.0);
+  }
+  rv::PointMoments moments = rv::ComputePointMoments(o.Points.data(), n, origin);
+  if (controller)
+  {
+    for (double& m : moments)
+      m = vtkRidgeValleyDistributed::AllSum(controller, m);
+  }
+  const std::array<double, 3> extents = rv::PrincipalExtents(moments);
+  if (extents[1] > CollinearityTolerance * extents[0])
+  {
+    return true;
+  }
+  if (rank == 0)
+  {
+    if (extents[0] == 0.0)
     {
-      for (double& o : origin)
-        o = vtkRidgeValleyDistributed::AllSum(controller, rank == 0 ? o : 0.0);
+      vtkErrorMacro("All " << o.NumberOfInputPoints << " points coincide: there is no surface to fit.");
     }
-    rv::PointMoments moments = rv::ComputePointMoments(fitPoints.data(), n, origin);
-    if (controller)
+    else
     {
-      for (double& m : moments)
-        m = vtkRidgeValleyDistributed::AllSum(controller, m);
-    }
-    const std::array<double, 3> extents = rv::PrincipalExtents(moments);
-    if (!(extents[1] > CollinearityTolerance * extents[0]))
-    {
-      if (reporter)
-      {
-        if (extents[0] == 0.0)
-        {
-          vtkErrorMacro("All " << numInput << " points coincide: there is no surface to fit.");
-        }
-        else
-        {
-          vtkErrorMacro("The points lie on a line (spread along their principal axes "
-            << extents[0] << ", " << extents[1] << ", " << extents[2]
-            << "): there is no surface to fit.");
-        }
-      }
-      return 1;
+      vtkErrorMacro("The points lie on a line (spread along their principal axes "
+        << extents[0] << ", " << extents[1] << ", " << extents[2] << "): there is no surface to fit.");
     }
   }
-  if (reporter && (nonFinite > 0 || noNormal > 0))
+  return false;
+}
+
+void vtkCSRBFImplicitFitter::WarnAboutInput(const OrientedPoints& o, bool reporter)
+{
+  if (reporter && (o.NonFinite > 0 || o.NoNormal > 0))
   {
-    vtkWarningMacro("Fit ignores " << nonFinite << " point(s) with non-finite coordinates and "
-                                   << noNormal
+    vtkWarningMacro("Fit ignores " << o.NonFinite << " point(s) with non-finite coordinates and "
+                                   << o.NoNormal
                                    << " point(s) without a usable normal (isolated, in degenerate "
                                       "triangles only, or zero input normal).");
   }
-
   // Orientation heuristic: outward normals point away from the centroid on average.
+  const std::size_t n = o.Points.size() / 3;
+  if (reporter && rv::OutwardNormalSum(o.Points.data(), o.Normals.data(), n) < -0.25 * static_cast<double>(n))
   {
-    double c[3] = { 0.0, 0.0, 0.0 };
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      for (int a = 0; a < 3; ++a)
-      {
-        c[a] += fitPoints[3 * i + a] / static_cast<double>(n);
-      }
-    }
-    double outward = 0.0;
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      double d[3], len = 0.0;
-      for (int a = 0; a < 3; ++a)
-      {
-        d[a] = fitPoints[3 * i + a] - c[a];
-        len += d[a] * d[a];
-      }
-      len = std::sqrt(len);
-      if (len > 0.0)
-      {
-        outward += (d[0] * fitNormals[3 * i] + d[1] * fitNormals[3 * i + 1] +
-                     d[2] * fitNormals[3 * i + 2]) /
-          len;
-      }
-    }
-    if (reporter && outward < -0.25 * static_cast<double>(n))
-    {
-      vtkWarningMacro("The normals point towards the centroid on average: the mesh looks inward-"
-                      "oriented, so the fitted surface is mirrored (F > 0 inside) and ridges and "
-                      "valleys will be swapped. Reverse the mesh orientation if this is unintended.");
-    }
+    vtkWarningMacro("The normals point towards the centroid on average: the mesh looks inward-"
+                    "oriented, so the fitted surface is mirrored (F > 0 inside) and ridges and "
+                    "valleys will be swapped. Reverse the mesh orientation if this is unintended.");
   }
+}
 
-  rv::CSRBFFitParameters params;
-  params.SupportFactor = this->SupportFactor;
-  params.FinestSupportFactor = this->FinestSupportFactor;
-  params.RepresentativeFitRadius = this->RepresentativeFitRadius;
-  params.MinimumBlendCellSize = this->MinimumBlendCellSize;
-  params.Regularization = this->Regularization;
-  params.MaximumLevel = this->MaximumLevel;
-  params.SolverTolerance = this->SolverTolerance;
-  params.MaximumIterations = this->MaximumIterations;
-  const rv::ExecutionContext ctx = vtkRidgeValleyExecution::Make(this);
-  // Distributed: every rank solves each level for its own centres and a halo, and the ranks exchange
-  // their own coefficients (rv::CSRBFPartition).
-  rv::CSRBFPartition partition;
-  partition.Owner = fitOwner.data();
-  partition.Piece = rank;
-  partition.NumberOfPieces = controller ? controller->GetNumberOfProcesses() : 1;
-  partition.AllGather = [controller](const std::vector<double>& own)
-  { return vtkRidgeValleyDistributed::AllGather(controller, own); };
-  rv::CSRBFFitResult fit = rv::FitCSRBF(
-    fitPoints.data(), fitNormals.data(), n, params, ctx, controller ? &partition : nullptr);
-
-  if (fit.Aborted)
-  {
-    return 1;
-  }
-  if (!fit.Success)
-  {
-    vtkErrorMacro("Fit failed: " << fit.Error << ".");
-    return 1;
-  }
-
+void vtkCSRBFImplicitFitter::WarnAboutUnconvergedLevels(const rv::CSRBFFitResult& fit)
+{
   std::ostringstream unconverged;
   int numUnconverged = 0;
   for (const auto& level : fit.Levels)
@@ -509,7 +447,11 @@ int vtkCSRBFImplicitFitter::RequestData(
                                                                 << " on level(s) "
                                                                 << unconverged.str() << ".");
   }
+}
 
+void vtkCSRBFImplicitFitter::WriteFit(rv::CSRBFFitResult& fit, vtkPolyData* output)
+{
+  vtkMultiProcessController* controller = vtkRidgeValleyDistributed::Active(this->Controller);
   // Distributed: this rank's part of F, each centre marked as a duplicate on every rank but its owner,
   // so that the union of the ranks' outputs holds every centre once.
   std::vector<unsigned char> duplicate;
@@ -518,7 +460,7 @@ int vtkCSRBFImplicitFitter::RequestData(
   rv::CSRBFModel piece;
   if (controller)
   {
-    piece = PieceOfModel(fit, rank, duplicate);
+    piece = PieceOfModel(fit, controller->GetLocalProcessId(), duplicate);
   }
   vtkSmartPointer<vtkPolyData> fitData =
     vtkCSRBFImplicitFunction::CreateFitData(controller ? piece : fit.Model);
@@ -577,6 +519,72 @@ int vtkCSRBFImplicitFitter::RequestData(
         std::make_shared<const rv::CSRBFModel>(std::move(fit.Model)), output);
     }
   }
+}
+
+int vtkCSRBFImplicitFitter::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (this->CheckAbort())
+  {
+    return 1; // aborted (here or upstream): empty output, no error
+  }
+  vtkSmartPointer<vtkPolyData> input =
+    vtkRidgeValleyMesh::AsSurface(vtkDataObject::GetData(inputVector[0]));
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  this->ImplicitFunction->SetFitData(nullptr);
+  vtkMultiProcessController* controller = vtkRidgeValleyDistributed::Active(this->Controller);
+  const int rank = controller ? controller->GetLocalProcessId() : 0;
+  // In a distributed run the data checked below are the whole mesh's, identical on every rank: rank 0
+  // reports for all.
+  const vtkIdType numLocal = input ? input->GetNumberOfPoints() : 0;
+  if (!controller && numLocal == 0)
+  {
+    vtkErrorMacro("Input has no points: nothing to fit.");
+    return 1;
+  }
+  OrientedPoints o;
+  o.Points = input ? vtkRidgeValleyMesh::GetPoints(input) : std::vector<double>();
+  if (!this->ComputeNormals(input, o))
+  {
+    return 1;
+  }
+  this->SelectFitPoints(numLocal, o);
+  if (!this->CheckSpansSurface(o))
+  {
+    return 1;
+  }
+  this->WarnAboutInput(o, rank == 0);
+
+  rv::CSRBFFitParameters params;
+  params.SupportFactor = this->SupportFactor;
+  params.FinestSupportFactor = this->FinestSupportFactor;
+  params.RepresentativeFitRadius = this->RepresentativeFitRadius;
+  params.MinimumBlendCellSize = this->MinimumBlendCellSize;
+  params.Regularization = this->Regularization;
+  params.MaximumLevel = this->MaximumLevel;
+  params.SolverTolerance = this->SolverTolerance;
+  params.MaximumIterations = this->MaximumIterations;
+  // Distributed: every rank solves each level for its own centres and a halo, and the ranks exchange
+  // their own coefficients (rv::CSRBFPartition).
+  rv::CSRBFPartition partition;
+  partition.Owner = o.Owner.data();
+  partition.Piece = rank;
+  partition.NumberOfPieces = controller ? controller->GetNumberOfProcesses() : 1;
+  partition.AllGather = [controller](const std::vector<double>& own)
+  { return vtkRidgeValleyDistributed::AllGather(controller, own); };
+  rv::CSRBFFitResult fit = rv::FitCSRBF(o.Points.data(), o.Normals.data(), o.Points.size() / 3,
+    params, vtkRidgeValleyExecution::Make(this), controller ? &partition : nullptr);
+  if (fit.Aborted)
+  {
+    return 1;
+  }
+  if (!fit.Success)
+  {
+    vtkErrorMacro("Fit failed: " << fit.Error << ".");
+    return 1;
+  }
+  this->WarnAboutUnconvergedLevels(fit);
+  this->WriteFit(fit, output);
   return 1;
 }
 

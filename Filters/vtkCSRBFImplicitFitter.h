@@ -72,6 +72,10 @@
 class vtkMultiProcessController;
 
 class vtkCSRBFImplicitFunction;
+namespace rv
+{
+struct CSRBFFitResult;
+}
 
 class RIDGEVALLEYFILTERS_EXPORT vtkCSRBFImplicitFitter : public vtkPolyDataAlgorithm
 {
@@ -211,6 +215,19 @@ protected:
 private:
   vtkCSRBFImplicitFitter(const vtkCSRBFImplicitFitter&) = delete;
   void operator=(const vtkCSRBFImplicitFitter&) = delete;
+
+  struct OrientedPoints;
+  /// The normals of the input's points (o.Points): the input's, or area-weighted from its triangles
+  /// (false, with the error reported, when there are neither; collective when distributed).
+  bool ComputeNormals(vtkPolyData* input, OrientedPoints& o);
+  /// Distributed: gathers every piece's points; then keeps the finite ones with a usable normal.
+  void SelectFitPoints(vtkIdType numLocal, OrientedPoints& o);
+  /// At least 4 points not on one line (false, with the error reported).
+  bool CheckSpansSurface(const OrientedPoints& o);
+  void WarnAboutInput(const OrientedPoints& o, bool reporter);
+  void WarnAboutUnconvergedLevels(const rv::CSRBFFitResult& fit);
+  /// The fit data (this rank's piece, distributed), its field data, and the ImplicitFunction.
+  void WriteFit(rv::CSRBFFitResult& fit, vtkPolyData* output);
 };
 
 #endif

@@ -253,4 +253,32 @@ std::size_t OrientConsistently(std::vector<std::int64_t>& triangles)
   return flipped;
 }
 
+double OutwardNormalSum(const double* points, const double* normals, std::size_t n)
+{
+  double c[3] = { 0.0, 0.0, 0.0 };
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      c[a] += points[3 * i + a] / static_cast<double>(n);
+    }
+  }
+  double outward = 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    double d[3], len = 0.0;
+    for (int a = 0; a < 3; ++a)
+    {
+      d[a] = points[3 * i + a] - c[a];
+      len += d[a] * d[a];
+    }
+    len = std::sqrt(len);
+    if (len > 0.0)
+    {
+      outward += (d[0] * normals[3 * i] + d[1] * normals[3 * i + 1] + d[2] * normals[3 * i + 2]) / len;
+    }
+  }
+  return outward;
+}
+
 } // namespace rv

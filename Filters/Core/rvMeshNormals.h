@@ -32,6 +32,13 @@ void AccumulateAreaWeightedNormals(const double* points, std::size_t numPoints,
 void NormalizeNormals(std::vector<double>& normals, std::vector<unsigned char>& valid);
 
 /**
+ * Sum over the points of the cosine between the normal and the direction from the points' centroid
+ * (points at the centroid count 0): near +n for outward normals of a closed, roughly star-shaped
+ * surface, near -n for inward ones.
+ */
+double OutwardNormalSum(const double* points, const double* normals, std::size_t n);
+
+/**
  * Makes the orientation of a triangle list consistent across its manifold edges (each interior edge
  * traversed once in each direction), in place. Breadth-first over each edge-connected component, each
  * triangle is flipped to agree with the one it was reached from; then each component keeps the
