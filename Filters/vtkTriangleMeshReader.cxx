@@ -544,6 +544,35 @@ int vtkTriangleMeshReader::RequestInformation(
   return 1;
 }
 
+namespace
+{
+/// VTK's reader for .obj, .stl, .vtp or (otherwise) legacy .vtk, set to the file.
+vtkSmartPointer<vtkAlgorithm> MakeVTKReader(const std::string& ext, const std::string& name)
+{
+  if (ext == ".obj")
+  {
+    auto r = vtkSmartPointer<vtkOBJReader>::New();
+    r->SetFileName(name.c_str());
+    return r;
+  }
+  if (ext == ".stl")
+  {
+    auto r = vtkSmartPointer<vtkSTLReader>::New();
+    r->SetFileName(name.c_str());
+    return r;
+  }
+  if (ext == ".vtp")
+  {
+    auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+    r->SetFileName(name.c_str());
+    return r;
+  }
+  auto r = vtkSmartPointer<vtkPolyDataReader>::New();
+  r->SetFileName(name.c_str());
+  return r;
+}
+} // namespace
+
 int vtkTriangleMeshReader::RequestData(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
@@ -604,32 +633,7 @@ int vtkTriangleMeshReader::RequestData(
     }
     bytes.clear();
     bytes.shrink_to_fit();
-    vtkSmartPointer<vtkAlgorithm> reader;
-    if (ext == ".obj")
-    {
-      auto r = vtkSmartPointer<vtkOBJReader>::New();
-      r->SetFileName(name.c_str());
-      reader = r;
-    }
-    else if (ext == ".stl")
-    {
-      auto r = vtkSmartPointer<vtkSTLReader>::New();
-      r->SetFileName(name.c_str());
-      reader = r;
-    }
-    else if (ext == ".vtp")
-    {
-      auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-      r->SetFileName(name.c_str());
-      reader = r;
-    }
-    else
-    {
-      auto r = vtkSmartPointer<vtkPolyDataReader>::New();
-      r->SetFileName(name.c_str());
-      reader = r;
-    }
-    if (!ReadInChildProcess(reader, output, error))
+    if (!ReadInChildProcess(MakeVTKReader(ext, name), output, error))
     {
       output->Initialize();
       const bool period = !error.empty() && error.back() == '.';
