@@ -48,6 +48,7 @@ set(core_headers
   Core/rvCurvature.h
   Core/rvDual.h
   Core/rvExecution.h
+  Core/rvHugePageArena.h
   Core/rvJet.h
   Core/rvLevelSums.h
   Core/rvLineComparison.h

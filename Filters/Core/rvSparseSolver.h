@@ -4,6 +4,7 @@
 #define rvSparseSolver_h
 
 #include "rvExecution.h"
+#include "rvHugePageArena.h"
 #include "rvUninitializedAllocator.h"
 
 #include <algorithm>
