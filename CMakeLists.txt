@@ -16,6 +16,7 @@ set(BUILD_SHARED_LIBS ON)
 option(BUILD_TESTING "Build the RidgeValley tests" ON)
 option(RIDGEVALLEY_WRAP_PYTHON "Python-wrap the VTK module (import ridgevalley in pvpython or /usr/bin/python3)" ON)
 option(RIDGEVALLEY_ENABLE_SANITIZERS "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RIDGEVALLEY_BUILD_PLUGIN "Build the ParaView plugin (OFF: the VTK module, the command line and the Python package only)" ON)
 set(RIDGEVALLEY_DATA_DIR "" CACHE PATH
   "Directory holding the real scans (stanford-bunny.obj, igea.ply, ...); tests that need them are skipped when empty")
 
@@ -93,17 +94,19 @@ if(RIDGEVALLEY_WRAP_PYTHON)
 endif()
 
 # The ParaView plugin (XML over the module's classes).
-paraview_plugin_scan(
-  PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
-  PROVIDES_PLUGINS ridgevalley_plugins
-  ENABLE_BY_DEFAULT ON)
-paraview_plugin_build(
-  PLUGINS ${ridgevalley_plugins}
-  RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
-  LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
-  LIBRARY_SUBDIRECTORY "paraview-plugins"
-  PLUGINS_FILE_NAME "ridgevalley.plugins.xml"
-  DISABLE_XML_DOCUMENTATION ON)
+if(RIDGEVALLEY_BUILD_PLUGIN)
+  paraview_plugin_scan(
+    PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
+    PROVIDES_PLUGINS ridgevalley_plugins
+    ENABLE_BY_DEFAULT ON)
+  paraview_plugin_build(
+    PLUGINS ${ridgevalley_plugins}
+    RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
+    LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    LIBRARY_SUBDIRECTORY "paraview-plugins"
+    PLUGINS_FILE_NAME "ridgevalley.plugins.xml"
+    DISABLE_XML_DOCUMENTATION ON)
+endif()
 
 add_subdirectory(Applications)
 

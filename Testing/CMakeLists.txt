@@ -10,7 +10,7 @@ set_tests_properties(Build.CoreLinksNoVTK PROPERTIES PASS_REGULAR_EXPRESSION "co
 
 # pvpython: the plugin's proxies by their XML names.
 find_program(RIDGEVALLEY_PVPYTHON pvpython)
-if(RIDGEVALLEY_PVPYTHON)
+if(RIDGEVALLEY_PVPYTHON AND TARGET RidgeValley)
   add_test(NAME Python.PluginProxies
     COMMAND "${RIDGEVALLEY_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPluginProxies.py"
             "$<TARGET_FILE:RidgeValley>")
@@ -59,7 +59,8 @@ endif()
 # use vtkRidgeValleyAccuracy).
 find_program(RIDGEVALLEY_MPIEXEC NAMES mpiexec mpirun)
 find_program(RIDGEVALLEY_PVSERVER pvserver)
-if(RIDGEVALLEY_WRAP_PYTHON AND RIDGEVALLEY_PVPYTHON AND RIDGEVALLEY_PVBATCH AND RIDGEVALLEY_MPIEXEC)
+if(RIDGEVALLEY_WRAP_PYTHON AND RIDGEVALLEY_PVPYTHON AND RIDGEVALLEY_PVBATCH AND RIDGEVALLEY_MPIEXEC AND
+  TARGET RidgeValley)
   set(distributed_script "${CMAKE_CURRENT_SOURCE_DIR}/Parallel/TestDistributed.py")
   # OpenMPI refuses root (CI containers) unless told, and needs no cross-memory attach there.
   set(distributed_env
@@ -121,7 +122,7 @@ set_tests_properties(Install.Consumer PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRES
 # ParaView GUI smoke test under Xvfb (the screenshots land in the build tree for a look).
 find_program(RIDGEVALLEY_PARAVIEW paraview)
 find_program(RIDGEVALLEY_XVFB_RUN xvfb-run)
-if(RIDGEVALLEY_PARAVIEW AND RIDGEVALLEY_XVFB_RUN)
+if(RIDGEVALLEY_PARAVIEW AND RIDGEVALLEY_XVFB_RUN AND TARGET RidgeValley)
   add_test(NAME GUI.ParaViewRidgeValleyLines
     COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/GUI/run-gui-test.sh"
             "$<TARGET_FILE_DIR:RidgeValley>" "${PROJECT_SOURCE_DIR}/Data/fig5-10k.ply"
