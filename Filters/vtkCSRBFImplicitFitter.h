@@ -40,7 +40,7 @@
  * FitLevelSupportRadius (one tuple per level), and FitBoundingCube (origin, edge: the octree's cube,
  * in the points' principal frame, rv::ComputePrincipalFrame). The non-zeros are
  * the entries assembled: kernel values below half a step of the matrix's 16-bit fixed point
- * (r > 0.901 sigma) are exact zeros and left out (rv::SparseSymmetricMatrix::ZeroCodeBound), and the
+ * (r > 0.901 sigma) are exact zeros and left out (rv::QuantizedSymmetricMatrix::ZeroCodeBound), and the
  * zeros the matrix stores in its chunks' gaps are not counted.
  * GetImplicitFunction() returns the fitted function, rebuilt from this output after every update.
  *

@@ -26,11 +26,11 @@ double SecondsSince(Clock::time_point t0)
 /**
  * Assembles Phi + rho I for one level (its centres are already in the model, sorted by bucket) and the
  * right-hand side -F_{k-1}(c_j) - Q_k(c_j), Q_k the level's partition-of-unity blend of the g_i
- * (see CSRBFLevel). Only the strict upper triangle is stored (SparseSymmetricMatrix), built in one
+ * (see CSRBFLevel). Only the strict upper triangle is stored (QuantizedSymmetricMatrix), built in one
  * pass: rows are independent, so threads fill disjoint blocks of rows.
  */
 void AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, double rho,
-  const std::vector<std::size_t>* rows, const double* previousSums, SparseSymmetricMatrix& A,
+  const std::vector<std::size_t>* rows, const double* previousSums, QuantizedSymmetricMatrix& A,
   std::vector<double>& rhs)
 {
   const CSRBFLevel& level = model.Levels[k];
@@ -51,11 +51,11 @@ void AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, 
   { return rows ? column[i] : static_cast<std::int64_t>(i); };
   const double sigma = level.SupportRadius;
   // Entries beyond s = 0.901 of the support are stored as exact zeros (phi there is below the fixed
-  // point's half step, SparseSymmetricMatrix::ZeroCodeBound): left out, the products are the same
+  // point's half step, QuantizedSymmetricMatrix::ZeroCodeBound): left out, the products are the same
   // but ~19 % of the entries and their memory traffic go. The blend below still uses the whole
   // support.
   const double stored =
-    WendlandC4::RadiusBelowValue(SparseSymmetricMatrix::ZeroCodeBound(1.0)) * sigma;
+    WendlandC4::RadiusBelowValue(QuantizedSymmetricMatrix::ZeroCodeBound(1.0)) * sigma;
   const double stored2 = stored * stored;
   const double gs = model.GradientScale;
   const double* c = level.Centers.data();
@@ -65,7 +65,7 @@ void AssembleLevel(const ExecutionContext& ctx, const CSRBFModel& model, int k, 
   // exactly the stored ones. A subset keeps those whose column follows the row.
   rhs.assign(n, 0.0);
   A.Assemble(ctx, n, 1.0, // off-diagonal entries phi(r) lie in [0, phi(0)] = [0, 1]
-    [&](std::size_t s0, std::size_t s1, SparseSymmetricMatrix::RowWriter& row)
+    [&](std::size_t s0, std::size_t s1, QuantizedSymmetricMatrix::RowWriter& row)
     {
       std::vector<std::size_t> index;
       std::vector<double> phi;
@@ -379,7 +379,7 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
     fitted[k].shrink_to_fit();
     report.SolvedCenters = partitioned ? rows.size() : report.NumberOfCenters;
 
-    SparseSymmetricMatrix A;
+    QuantizedSymmetricMatrix A;
     std::vector<double> rhs;
     const auto tAssemble = Clock::now();
     try

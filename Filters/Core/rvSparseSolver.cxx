@@ -29,7 +29,7 @@ struct RowsView
   double Step; ///< M / QuantizationLevels
 };
 
-constexpr int Lanes = static_cast<int>(SparseSymmetricMatrix::ChunkColumns);
+constexpr int Lanes = static_cast<int>(QuantizedSymmetricMatrix::ChunkColumns);
 
 /// The eight partial sums of a row added in a fixed order (the same in every version).
 inline double SumLanes(const double* s)
@@ -140,7 +140,7 @@ void AllowWideMatrixProduct(bool allow)
   WideProductAllowed.store(allow, std::memory_order_relaxed);
 }
 
-std::size_t SparseSymmetricMatrix::GetNumberOfChunks() const
+std::size_t QuantizedSymmetricMatrix::GetNumberOfChunks() const
 {
   std::size_t chunks = 0;
   for (const RowBlock& block : this->Blocks)
@@ -150,7 +150,7 @@ std::size_t SparseSymmetricMatrix::GetNumberOfChunks() const
   return chunks;
 }
 
-std::size_t SparseSymmetricMatrix::GetMemorySize() const
+std::size_t QuantizedSymmetricMatrix::GetMemorySize() const
 {
   const std::size_t bytes = this->Blocks.capacity() * sizeof(RowBlock) +
     (this->Storage ? this->Storage->GetMemorySize() : 0);
@@ -161,7 +161,7 @@ std::size_t SparseSymmetricMatrix::GetMemorySize() const
     this->Cover.capacity() * sizeof(std::uint32_t);
 }
 
-void SparseSymmetricMatrix::RowWriter::Grow()
+void QuantizedSymmetricMatrix::RowWriter::Grow()
 {
   // Called only to open a chunk, so no pointer into the values survives it.
   const std::size_t chunks = std::max<std::size_t>(1024, 2 * this->Columns->size());
@@ -169,12 +169,12 @@ void SparseSymmetricMatrix::RowWriter::Grow()
   this->Values->resize(ChunkColumns * chunks);
 }
 
-void SparseSymmetricMatrix::Assemble(const ExecutionContext& ctx, std::size_t n,
+void QuantizedSymmetricMatrix::Assemble(const ExecutionContext& ctx, std::size_t n,
   double maxMagnitude, const std::function<void(std::size_t r0, std::size_t r1, RowWriter& w)>& fill)
 {
   if (!(maxMagnitude > 0.0) || n >= (std::size_t(1) << 32))
   {
-    throw std::invalid_argument("rv::SparseSymmetricMatrix::Assemble: bad bound or too many rows");
+    throw std::invalid_argument("rv::QuantizedSymmetricMatrix::Assemble: bad bound or too many rows");
   }
   this->MaximumMagnitude = maxMagnitude;
   const std::size_t storageBlocks = (n + StorageRows - 1) / StorageRows;
@@ -228,9 +228,9 @@ void SparseSymmetricMatrix::Assemble(const ExecutionContext& ctx, std::size_t n,
     });
   if (bad)
   {
-    *this = SparseSymmetricMatrix();
+    *this = QuantizedSymmetricMatrix();
     throw std::invalid_argument(
-      "rv::SparseSymmetricMatrix::Assemble: a row missing or out of order, or its columns not "
+      "rv::QuantizedSymmetricMatrix::Assemble: a row missing or out of order, or its columns not "
       "ascending within (row, n)");
   }
   this->Entries = 0;
@@ -286,17 +286,17 @@ void SparseSymmetricMatrix::Assemble(const ExecutionContext& ctx, std::size_t n,
   this->Scratch.assign(total, 0.0);
 }
 
-double SparseSymmetricMatrix::StoredValue(double a) const
+double QuantizedSymmetricMatrix::StoredValue(double a) const
 {
   return Quantize(a * (QuantizationLevels / this->MaximumMagnitude)) *
     (this->MaximumMagnitude / QuantizationLevels);
 }
 
-void SparseSymmetricMatrix::Multiply(const ExecutionContext& ctx, const double* x, double* y) const
+void QuantizedSymmetricMatrix::Multiply(const ExecutionContext& ctx, const double* x, double* y) const
 {
   if (this->BlockRows == 0)
   {
-    throw std::logic_error("rv::SparseSymmetricMatrix::Multiply before Assemble");
+    throw std::logic_error("rv::QuantizedSymmetricMatrix::Multiply before Assemble");
   }
   const std::size_t n = this->GetNumberOfRows();
   const std::size_t blocks = this->WindowEnd.size();
@@ -342,7 +342,7 @@ void SparseSymmetricMatrix::Multiply(const ExecutionContext& ctx, const double* 
     });
 }
 
-ConjugateGradientReport SolveDiagonalPCG(const ExecutionContext& ctx, const SparseSymmetricMatrix& A,
+ConjugateGradientReport SolveDiagonalPCG(const ExecutionContext& ctx, const QuantizedSymmetricMatrix& A,
   const double* b, double* x, double tolerance, int maxIterations,
   DiagonalPreconditioner preconditioner)
 {

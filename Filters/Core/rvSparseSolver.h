@@ -19,7 +19,8 @@ namespace rv
 {
 
 /**
- * A symmetric matrix stored as its strict upper triangle plus its diagonal: half the entries of full
+ * A symmetric matrix whose off-diagonal entries are stored quantised to 16 bits (below), as its
+ * strict upper triangle plus its double-precision diagonal: half the entries of full
  * storage, so half the memory and half the memory traffic of a product, which is what a CG
  * iteration costs.
  *
@@ -53,14 +54,14 @@ namespace rv
  * Construction in one pass over the rows, in blocks of StorageRows rows filled concurrently (each
  * block by one thread, its rows in order, into a reused buffer copied to exact size):
  * @code
- *   A.Assemble(ctx, n, M, [&](std::size_t r0, std::size_t r1, SparseSymmetricMatrix::RowWriter& w) {
+ *   A.Assemble(ctx, n, M, [&](std::size_t r0, std::size_t r1, QuantizedSymmetricMatrix::RowWriter& w) {
  *     for (std::size_t r = r0; r < r1; ++r) {
  *       w.BeginRow(r);
  *       w.Add(j, a_rj); ... }});       // row r's strict-upper entries, columns ascending, |a| <= M
  *   A.Diagonal[r] = ...;               // sized (zeros) by Assemble
  * @endcode
  */
-class SparseSymmetricMatrix
+class QuantizedSymmetricMatrix
 {
 public:
   /// Largest stored magnitude code: a = q * M / QuantizationLevels.
@@ -132,7 +133,7 @@ public:
     }
 
   private:
-    friend class SparseSymmetricMatrix;
+    friend class QuantizedSymmetricMatrix;
     void Grow();
     std::vector<std::int16_t>* Values = nullptr; ///< the filling thread's buffers
     std::vector<std::uint32_t>* Columns = nullptr;
@@ -235,13 +236,13 @@ enum class DiagonalPreconditioner
  * ctx.AbortRequested is polled once per iteration, and ctx.Progress receives the fraction of the
  * residual reduction achieved so far, log(|r| / |b|) / log(tolerance), once per iteration.
  */
-ConjugateGradientReport SolveDiagonalPCG(const ExecutionContext& ctx, const SparseSymmetricMatrix& A,
+ConjugateGradientReport SolveDiagonalPCG(const ExecutionContext& ctx, const QuantizedSymmetricMatrix& A,
   const double* b, double* x, double tolerance, int maxIterations,
   DiagonalPreconditioner preconditioner = DiagonalPreconditioner::MatrixDiagonal);
 
 /// The same with b of A's size and x resized to it.
 inline ConjugateGradientReport SolveDiagonalPCG(const ExecutionContext& ctx,
-  const SparseSymmetricMatrix& A, const std::vector<double>& b, std::vector<double>& x,
+  const QuantizedSymmetricMatrix& A, const std::vector<double>& b, std::vector<double>& x,
   double tolerance, int maxIterations,
   DiagonalPreconditioner preconditioner = DiagonalPreconditioner::MatrixDiagonal)
 {

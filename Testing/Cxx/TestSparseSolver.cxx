@@ -13,12 +13,12 @@
 namespace
 {
 /// 1-D Laplacian-like SPD tridiagonal matrix (diag 2 + shift, off-diagonal -1), upper triangle stored.
-rv::SparseSymmetricMatrix Tridiagonal(std::size_t n, double shift)
+rv::QuantizedSymmetricMatrix Tridiagonal(std::size_t n, double shift)
 {
-  rv::SparseSymmetricMatrix A;
+  rv::QuantizedSymmetricMatrix A;
   // -1 is stored exactly (the bound itself)
   A.Assemble(rv::ExecutionContext(), n, 1.0,
-    [n](std::size_t r0, std::size_t r1, rv::SparseSymmetricMatrix::RowWriter& w)
+    [n](std::size_t r0, std::size_t r1, rv::QuantizedSymmetricMatrix::RowWriter& w)
     {
       for (std::size_t i = r0; i < r1; ++i)
       {
@@ -57,7 +57,7 @@ rv::ExecutionContext Threaded(int threads)
 TEST(SparseSolverTest, SolvesSPDSystemToTolerance)
 {
   const std::size_t n = 500;
-  const rv::SparseSymmetricMatrix A = Tridiagonal(n, 0.1);
+  const rv::QuantizedSymmetricMatrix A = Tridiagonal(n, 0.1);
   std::vector<double> xTrue(n), b(n), x;
   for (std::size_t i = 0; i < n; ++i)
     xTrue[i] = std::sin(0.1 * i);
@@ -74,7 +74,7 @@ TEST(SparseSolverTest, SolvesSPDSystemToTolerance)
 TEST(SparseSolverTest, ResultIsIdenticalForAnyThreadCount)
 {
   const std::size_t n = 20000;
-  const rv::SparseSymmetricMatrix A = Tridiagonal(n, 0.01);
+  const rv::QuantizedSymmetricMatrix A = Tridiagonal(n, 0.01);
   std::vector<double> b(n);
   for (std::size_t i = 0; i < n; ++i)
     b[i] = std::cos(0.37 * i);
@@ -102,9 +102,9 @@ TEST(SparseSolverTest, RowSumPreconditionerSolvesKernelSystemsOfVaryingDensity)
     c[i] = t + 14.5 * t * t; // spacing (1 + 29 t) / (n - 1)
   }
   const double sigma = 40.0 / static_cast<double>(n - 1), rho = 0.1;
-  rv::SparseSymmetricMatrix A;
+  rv::QuantizedSymmetricMatrix A;
   A.Assemble(rv::ExecutionContext(), n, 1.0,
-    [&](std::size_t r0, std::size_t r1, rv::SparseSymmetricMatrix::RowWriter& w)
+    [&](std::size_t r0, std::size_t r1, rv::QuantizedSymmetricMatrix::RowWriter& w)
     {
       for (std::size_t i = r0; i < r1; ++i)
       {
@@ -141,7 +141,7 @@ TEST(SparseSolverTest, RowSumPreconditionerSolvesKernelSystemsOfVaryingDensity)
 
 TEST(SparseSolverTest, ReportsNonConvergenceAndAbort)
 {
-  const rv::SparseSymmetricMatrix A = Tridiagonal(2000, 0.0);
+  const rv::QuantizedSymmetricMatrix A = Tridiagonal(2000, 0.0);
   std::vector<double> b(2000, 1.0), x;
   const auto capped = rv::SolveDiagonalPCG(rv::ExecutionContext(), A, b, x, 1e-12, 5);
   EXPECT_FALSE(capped.Converged);
@@ -157,9 +157,9 @@ TEST(SparseSolverTest, ReportsNonConvergenceAndAbort)
 TEST(SparseSolverTest, RowsArePackedIntoChunksOfEightColumns)
 {
   // Row 0: columns 10, 11, 17 share a chunk (17 is its last column), 18 opens one, 40 and 41 a third.
-  rv::SparseSymmetricMatrix A;
+  rv::QuantizedSymmetricMatrix A;
   A.Assemble(rv::ExecutionContext(), 50, 1.0,
-    [](std::size_t r0, std::size_t r1, rv::SparseSymmetricMatrix::RowWriter& w)
+    [](std::size_t r0, std::size_t r1, rv::QuantizedSymmetricMatrix::RowWriter& w)
     {
       for (std::size_t r = r0; r < r1; ++r)
       {
@@ -175,9 +175,9 @@ TEST(SparseSolverTest, RowsArePackedIntoChunksOfEightColumns)
   // rows skipped or begun twice.
   for (const int bad : { 0, 3, 50, -1, -2 })
   {
-    rv::SparseSymmetricMatrix B;
+    rv::QuantizedSymmetricMatrix B;
     EXPECT_THROW(B.Assemble(rv::ExecutionContext(), 50, 1.0,
-                   [bad](std::size_t r0, std::size_t r1, rv::SparseSymmetricMatrix::RowWriter& w)
+                   [bad](std::size_t r0, std::size_t r1, rv::QuantizedSymmetricMatrix::RowWriter& w)
                    {
                      for (std::size_t r = r0; r < r1; ++r)
                      {
@@ -230,9 +230,9 @@ TEST(SparseSolverTest, HalfStorageProductMatchesTheFullMatrixForAnyThreadCount)
     entries += columns.size();
     diagonal[i] = 3.0 + u(rng);
   }
-  rv::SparseSymmetricMatrix A;
+  rv::QuantizedSymmetricMatrix A;
   A.Assemble(Threaded(3), n, bound,
-    [&](std::size_t r0, std::size_t r1, rv::SparseSymmetricMatrix::RowWriter& w)
+    [&](std::size_t r0, std::size_t r1, rv::QuantizedSymmetricMatrix::RowWriter& w)
     {
       for (std::size_t i = r0; i < r1; ++i)
       {
@@ -263,7 +263,7 @@ TEST(SparseSolverTest, HalfStorageProductMatchesTheFullMatrixForAnyThreadCount)
   EXPECT_GT(worstRounding, 0.5 * bound / 65534.0); // it is fixed point, not float
   EXPECT_EQ(A.StoredValue(5.0 * bound), bound);     // clamped to the bound
   // Values below ZeroCodeBound are stored as zero (assemblers may leave them out); a half step is not.
-  const double zero = rv::SparseSymmetricMatrix::ZeroCodeBound(bound);
+  const double zero = rv::QuantizedSymmetricMatrix::ZeroCodeBound(bound);
   EXPECT_EQ(A.StoredValue(zero), 0.0);
   EXPECT_EQ(A.StoredValue(-zero), 0.0);
   EXPECT_EQ(A.StoredValue(std::nextafter(zero, 0.0)), 0.0);
@@ -283,11 +283,11 @@ TEST(SparseSolverTest, HalfStorageProductMatchesTheFullMatrixForAnyThreadCount)
     ASSERT_EQ(y1[i], yp[i]) << i;
   }
   // A product before Assemble is refused, and so is a bound that is not positive.
-  rv::SparseSymmetricMatrix unfinished;
+  rv::QuantizedSymmetricMatrix unfinished;
   unfinished.Diagonal = { 1.0 };
   double one = 1.0, out = 0.0;
   EXPECT_THROW(unfinished.Multiply(rv::ExecutionContext(), &one, &out), std::logic_error);
   EXPECT_THROW(unfinished.Assemble(rv::ExecutionContext(), 1, 0.0,
-                 [](std::size_t, std::size_t, rv::SparseSymmetricMatrix::RowWriter&) {}),
+                 [](std::size_t, std::size_t, rv::QuantizedSymmetricMatrix::RowWriter&) {}),
     std::invalid_argument);
 }
