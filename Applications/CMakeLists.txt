@@ -16,6 +16,12 @@ target_link_libraries(ridgevalley-benchmark PRIVATE
   RidgeValley::Filters VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersModeling
   VTK::IOXML)
 
+# The solver comparison (a program, not a test): the fit's CG on its 16-bit matrix against Eigen's
+# ConjugateGradient on the same finest-level kernel matrix (Documentation/performance.md).
+add_executable(ridgevalley-solvers ridgevalley-solvers.cxx)
+target_link_libraries(ridgevalley-solvers PRIVATE
+  RidgeValley::Filters VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel Eigen3::Eigen)
+
 # The accuracy program (a program, not a test): the defaults on a matrix of analytic surfaces,
 # triangulations, resolutions and noise levels; writes Documentation/accuracy.md's tables.
 add_executable(ridgevalley-accuracy ridgevalley-accuracy.cxx rvOutputFile.cxx rvRender.cxx)

@@ -136,6 +136,11 @@ add_test(NAME Benchmark.Quick COMMAND ridgevalley-benchmark --quick)
 set_tests_properties(Benchmark.Quick PROPERTIES TIMEOUT 300
   PASS_REGULAR_EXPRESSION "\"vertices_per_second\"" FAIL_REGULAR_EXPRESSION "failed")
 
+# The solver comparison on a small fit: both solvers reach the fit's tolerance (x within 1 %).
+add_test(NAME Benchmark.Solvers COMMAND ridgevalley-solvers --sizes 2e4)
+set_tests_properties(Benchmark.Solvers PROPERTIES TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "\\| [0-9]+ / [0-9]+ \\| [0-9.]+ / [0-9.]+ \\| [0-9.]+ / [0-9.]+ \\| 0\\.00[0-9]+ / 0\\.00[0-9]+ \\|")
+
 # The README's main command on the built-in example, as users run it (no display: no picture).
 add_test(NAME CommandLine.Demo COMMAND ridgevalley --demo -o "${CMAKE_CURRENT_BINARY_DIR}/demo-lines.vtp")
 set_tests_properties(CommandLine.Demo PROPERTIES TIMEOUT 300
