@@ -53,6 +53,64 @@ int vtkImplicitSurfaceSource::RequestInformation(
   return 1;
 }
 
+namespace
+{
+/// The triangles of `in`, each ordered so that its normal agrees with grad F at its centroid
+/// (flying edges does not orient them); other cells are dropped.
+vtkSmartPointer<vtkCellArray> OrientedTriangles(vtkPolyData* mesh, vtkCellArray* in, vtkImplicitFunction* f)
+{
+  auto polys = vtkSmartPointer<vtkCellArray>::New();
+  auto it = vtk::TakeSmartPointer(in->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType npts;
+    const vtkIdType* pts;
+    it->GetCurrentCell(npts, pts);
+    if (npts != 3)
+    {
+      continue;
+    }
+    double a[3], b[3], c[3];
+    mesh->GetPoint(pts[0], a);
+    mesh->GetPoint(pts[1], b);
+    mesh->GetPoint(pts[2], c);
+    double n[3] = { (b[1] - a[1]) * (c[2] - a[2]) - (b[2] - a[2]) * (c[1] - a[1]),
+      (b[2] - a[2]) * (c[0] - a[0]) - (b[0] - a[0]) * (c[2] - a[2]),
+      (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]) };
+    double centroid[3] = { (a[0] + b[0] + c[0]) / 3.0, (a[1] + b[1] + c[1]) / 3.0,
+      (a[2] + b[2] + c[2]) / 3.0 };
+    double g[3];
+    f->FunctionGradient(centroid, g);
+    const vtkIdType tri[3] = { pts[0], pts[1], pts[2] };
+    const vtkIdType flipped[3] = { pts[0], pts[2], pts[1] };
+    polys->InsertNextCell(3, (n[0] * g[0] + n[1] * g[1] + n[2] * g[2]) >= 0.0 ? tri : flipped);
+  }
+  return polys;
+}
+
+/// Every vertex Newton-projected onto F = 0 (h: the sampling grid's spacing); kept where it fails.
+void ProjectOntoF(vtkPolyData* mesh, vtkImplicitFunction* f, double h)
+{
+  rv::JetFunction jet = [f](const double* x, int, rv::Jet& j)
+  {
+    double p[3] = { x[0], x[1], x[2] };
+    j.Value = f->FunctionValue(p);
+    f->FunctionGradient(p, j.Gradient.data());
+  };
+  vtkNew<vtkPoints> onSurface;
+  onSurface->SetDataTypeToDouble();
+  onSurface->SetNumberOfPoints(mesh->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    mesh->GetPoint(i, p);
+    const rv::ProjectionResult r = rv::ProjectOntoSurface(jet, p, 1e-12 * h, 30, h, 2 * h);
+    onSurface->SetPoint(i, r.Converged ? r.Point : p);
+  }
+  mesh->SetPoints(onSurface);
+}
+} // namespace
+
 int vtkImplicitSurfaceSource::RequestData(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
@@ -88,58 +146,12 @@ int vtkImplicitSurfaceSource::RequestData(
 
   vtkNew<vtkPolyData> mesh;
   mesh->SetPoints(clean->GetOutput()->GetPoints());
-  vtkNew<vtkCellArray> polys;
-  vtkCellArray* in = clean->GetOutput()->GetPolys();
-  auto it = vtk::TakeSmartPointer(in->NewIterator());
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-  {
-    vtkIdType npts;
-    const vtkIdType* pts;
-    it->GetCurrentCell(npts, pts);
-    if (npts != 3)
-    {
-      continue;
-    }
-    double a[3], b[3], c[3];
-    mesh->GetPoint(pts[0], a);
-    mesh->GetPoint(pts[1], b);
-    mesh->GetPoint(pts[2], c);
-    double n[3] = { (b[1] - a[1]) * (c[2] - a[2]) - (b[2] - a[2]) * (c[1] - a[1]),
-      (b[2] - a[2]) * (c[0] - a[0]) - (b[0] - a[0]) * (c[2] - a[2]),
-      (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]) };
-    double centroid[3] = { (a[0] + b[0] + c[0]) / 3.0, (a[1] + b[1] + c[1]) / 3.0,
-      (a[2] + b[2] + c[2]) / 3.0 };
-    double g[3];
-    this->ImplicitFunction->FunctionGradient(centroid, g);
-    const vtkIdType tri[3] = { pts[0], pts[1], pts[2] };
-    const vtkIdType flipped[3] = { pts[0], pts[2], pts[1] };
-    polys->InsertNextCell(3, (n[0] * g[0] + n[1] * g[1] + n[2] * g[2]) >= 0.0 ? tri : flipped);
-  }
-  mesh->SetPolys(polys);
-
+  mesh->SetPolys(OrientedTriangles(mesh, clean->GetOutput()->GetPolys(), this->ImplicitFunction));
   if (this->ProjectVertices)
   {
-    vtkImplicitFunction* f = this->ImplicitFunction;
-    rv::JetFunction jet = [f](const double* x, int, rv::Jet& j)
-    {
-      double p[3] = { x[0], x[1], x[2] };
-      j.Value = f->FunctionValue(p);
-      f->FunctionGradient(p, j.Gradient.data());
-    };
-    const double h = (this->ModelBounds[1] - this->ModelBounds[0]) / this->SampleDimensions[0];
-    vtkNew<vtkPoints> onSurface;
-    onSurface->SetDataTypeToDouble();
-    onSurface->SetNumberOfPoints(mesh->GetNumberOfPoints());
-    for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
-    {
-      double p[3];
-      mesh->GetPoint(i, p);
-      const rv::ProjectionResult r = rv::ProjectOntoSurface(jet, p, 1e-12 * h, 30, h, 2 * h);
-      onSurface->SetPoint(i, r.Converged ? r.Point : p);
-    }
-    mesh->SetPoints(onSurface);
+    ProjectOntoF(mesh, this->ImplicitFunction,
+      (this->ModelBounds[1] - this->ModelBounds[0]) / this->SampleDimensions[0]);
   }
-
   AddNoise(mesh, this->NoiseLevel, this->Seed);
   output->ShallowCopy(mesh);
   return 1;
