@@ -131,10 +131,12 @@ if(RIDGEVALLEY_PARAVIEW AND RIDGEVALLEY_XVFB_RUN AND TARGET RidgeValley)
     PASS_REGULAR_EXPRESSION "GUI test OK")
 endif()
 
-# The benchmark's quick mode (timings are printed, never asserted).
+# The benchmark's quick mode (timings are printed, never asserted): on 1 and then 2 threads the same
+# fit (6 levels, 24,536 centres) and the same 30 lines.
 add_test(NAME Benchmark.Quick COMMAND ridgevalley-benchmark --quick)
 set_tests_properties(Benchmark.Quick PROPERTIES TIMEOUT 300
-  PASS_REGULAR_EXPRESSION "\"vertices_per_second\"" FAIL_REGULAR_EXPRESSION "failed")
+  PASS_REGULAR_EXPRESSION "\"threads\": 1,[^\n]*\"levels\": 6, \"centers\": 24536,[^\n]*\"lines\": 30,[^\n]*\n[^\n]*\"threads\": 2,[^\n]*\"levels\": 6, \"centers\": 24536,[^\n]*\"lines\": 30,"
+  FAIL_REGULAR_EXPRESSION "failed")
 
 # The solver comparison on a small fit: both solvers reach the fit's tolerance (x within 1 %).
 add_test(NAME Benchmark.Solvers COMMAND ridgevalley-solvers --sizes 2e4)
@@ -142,6 +144,9 @@ set_tests_properties(Benchmark.Solvers PROPERTIES TIMEOUT 300
   PASS_REGULAR_EXPRESSION "\\| [0-9]+ / [0-9]+ \\| [0-9.]+ / [0-9.]+ \\| [0-9.]+ / [0-9.]+ \\| 0\\.00[0-9]+ / 0\\.00[0-9]+ \\|")
 
 # The README's main command on the built-in example, as users run it (no display: no picture).
+# Ridges and valleys each with precision and recall >= 0.95 against the exact-derivative lines.
 add_test(NAME CommandLine.Demo COMMAND ridgevalley --demo -o "${CMAKE_CURRENT_BINARY_DIR}/demo-lines.vtp")
+set(ridgevalley_good "(1|0\\.9[5-9][0-9]*)")
 set_tests_properties(CommandLine.Demo PROPERTIES TIMEOUT 300
-  PASS_REGULAR_EXPRESSION "accuracy of ridges" FAIL_REGULAR_EXPRESSION "error")
+  PASS_REGULAR_EXPRESSION "accuracy of ridges [^\n]*: precision ${ridgevalley_good}, recall ${ridgevalley_good},[^\n]*\n[^\n]*accuracy of valleys [^\n]*: precision ${ridgevalley_good}, recall ${ridgevalley_good},"
+  FAIL_REGULAR_EXPRESSION "error")
