@@ -220,8 +220,6 @@ constexpr int vtkRidgeValleyExtractor::CurvatureArrays::Components[];
 
 bool vtkRidgeValleyExtractor::ReadCurvature(vtkPolyData* input, bool distributed, CurvatureArrays& arrays)
 {
-  // de/dt is read by the Analytic and Either tests (Either falls back to test (4) without it).
-  arrays.WithSecondDerivatives = this->DerivativeTest != FINITE_DIFFERENCE;
   const char* roles[CurvatureArrays::Roles] = { "k_max", "k_min", "t_max", "t_min", "e_max", "e_min",
     "validity", "de_max/dt", "de_min/dt" };
   const int* components = CurvatureArrays::Components;
@@ -466,11 +464,10 @@ int vtkRidgeValleyExtractor::RequestData(
     return 1;
   }
   CurvatureArrays arrays;
+  // de/dt is read by the Analytic and Either tests (Either falls back to test (4) without it);
+  // ReadCurvature clears this when the de/dt arrays are absent.
+  arrays.WithSecondDerivatives = this->DerivativeTest != FINITE_DIFFERENCE;
   const bool read = emptyPiece || this->ReadCurvature(input, controller != nullptr, arrays);
-  if (emptyPiece)
-  {
-    arrays.WithSecondDerivatives = this->DerivativeTest != FINITE_DIFFERENCE;
-  }
   if (stopAll(!read))
   {
     return 1;

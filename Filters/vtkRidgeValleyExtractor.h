@@ -181,7 +181,8 @@ private:
   struct DistributedPiece;
   /// The input's triangles (false, with the error reported, when unusable; collective when distributed).
   bool ReadTriangles(vtkPolyData* input, bool distributed, std::vector<std::int64_t>& triangles);
-  /// The curvature arrays by role (false, with the error reported, when one is missing or malformed).
+  /// The curvature arrays by role (false, with the error reported, when one is missing or malformed);
+  /// clears arrays.WithSecondDerivatives when the de/dt arrays are absent.
   bool ReadCurvature(vtkPolyData* input, bool distributed, CurvatureArrays& arrays);
   rv::RidgeParameters TracingParameters(bool withSecondDerivatives) const;
   /// The core's view of the piece (`valid`: storage for the validity flags it points to).
