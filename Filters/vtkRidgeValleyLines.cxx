@@ -3,8 +3,11 @@
 
 #include "vtkRidgeValleyArrayNames.h"
 #include "vtkRidgeValleyDistributed.h"
+#include "vtkRidgeValleyExecution.h"
 #include "vtkRidgeValleyMesh.h"
 
+#include "rvCSRBFModel.h"
+#include "rvJet.h"
 #include "rvNoiseAdaptation.h"
 
 #include "vtkCSRBFImplicitFitter.h"
@@ -29,6 +32,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iterator>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -404,21 +409,34 @@ void vtkRidgeValleyLines::EstimateNoise(double& sigma, double& coarseSigma, doub
   if (levels >= 2 && n > 0 && f->SetFitData(this->Fitter->GetOutput()))
   {
     const vtkIdType stride = std::max<vtkIdType>(1, n / static_cast<vtkIdType>(rv::NoiseSamples));
+    const vtkIdType samples = (n + stride - 1) / stride;
+    const std::shared_ptr<const rv::CSRBFModel> model = f->GetModel();
+    vtkPolyData* input = this->Input;
+    const rv::ExecutionContext execution = vtkRidgeValleyExecution::Make(nullptr);
     for (int c = 0; c < 2 && levels - 1 - c >= 1; ++c)
     {
-      f->SetEvaluationLevel(levels - 1 - c);
-      for (vtkIdType i = 0; i < n; i += stride)
-      {
-        double x[3], g[3];
-        this->Input->GetPoint(i, x);
-        const double value = f->EvaluateFunction(x);
-        f->EvaluateGradient(x, g);
-        const double norm = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
-        if (norm > 0.0 && std::isfinite(value) && std::isfinite(norm))
+      // Sample s is vertex s * stride; a sample whose distance is undefined stays NaN and is left out.
+      const int level = levels - 1 - c;
+      std::vector<double> sampled(static_cast<std::size_t>(samples));
+      execution.For(0, static_cast<std::size_t>(samples), 64,
+        [&](std::size_t s0, std::size_t s1)
         {
-          distances[c].push_back(std::abs(value) / norm);
-        }
-      }
+          rv::Jet jet;
+          for (std::size_t s = s0; s < s1; ++s)
+          {
+            double x[3];
+            input->GetPoint(static_cast<vtkIdType>(s) * stride, x);
+            const double value = model->EvaluateValue(x, level);
+            model->EvaluateJet(x, 1, jet, level);
+            const double* g = jet.Gradient.data();
+            const double norm = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+            sampled[s] = norm > 0.0 && std::isfinite(value) && std::isfinite(norm)
+              ? std::abs(value) / norm
+              : std::numeric_limits<double>::quiet_NaN();
+          }
+        });
+      std::copy_if(sampled.begin(), sampled.end(), std::back_inserter(distances[c]),
+        [](double d) { return !std::isnan(d); });
     }
     for (vtkCellArray* cells : { this->Input->GetPolys(), this->Input->GetStrips() })
     {
