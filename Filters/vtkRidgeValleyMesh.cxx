@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkRidgeValleyMesh.h"
 
+#include "rvMeshEdges.h"
+
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkFieldData.h"
@@ -104,28 +106,12 @@ bool WellFormed(vtkCellArray* cells)
 }
 
 /// Removes every triangle whose vertex set equals an earlier one's; returns how many.
-std::size_t DropDuplicateTriangles(std::vector<std::int64_t>& tris)
+std::size_t DropDuplicateTriangles(std::vector<std::int64_t>& tris, vtkIdType numPoints)
 {
-  using Key = std::array<std::int64_t, 3>;
   const std::size_t count = tris.size() / 3;
-  std::vector<std::pair<Key, std::size_t>> keys(count);
-  for (std::size_t t = 0; t < count; ++t)
-  {
-    Key k{ tris[3 * t], tris[3 * t + 1], tris[3 * t + 2] };
-    std::sort(k.begin(), k.end());
-    keys[t] = { k, t };
-  }
-  std::sort(keys.begin(), keys.end());
-  std::vector<unsigned char> drop(count, 0);
-  std::size_t dropped = 0;
-  for (std::size_t i = 1; i < count; ++i)
-  {
-    if (keys[i].first == keys[i - 1].first)
-    {
-      drop[keys[i].second] = 1; // the pair order keeps the earliest triangle of a key
-      ++dropped;
-    }
-  }
+  rv::BigVector<unsigned char> drop;
+  const std::size_t dropped = rv::DuplicateTriangles(
+    tris.data(), count, static_cast<std::size_t>(std::max<vtkIdType>(numPoints, 0)), drop);
   if (dropped == 0)
   {
     return 0;
@@ -238,7 +224,7 @@ std::vector<std::int64_t> ExtractTriangles(vtkPolyData* mesh, TriangleStatistics
   {
     tris.clear();
   }
-  local.Duplicates = static_cast<vtkIdType>(DropDuplicateTriangles(tris));
+  local.Duplicates = static_cast<vtkIdType>(DropDuplicateTriangles(tris, mesh->GetNumberOfPoints()));
   if (stats)
   {
     *stats = local;

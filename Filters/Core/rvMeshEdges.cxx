@@ -2,7 +2,10 @@
 #include "rvMeshEdges.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 namespace rv
 {
@@ -77,6 +80,90 @@ MeshEdges BuildEdges(const std::int64_t* tris, std::size_t numTriangles, std::si
   t.B.resize(numEdges);
   t.TriangleCount.resize(numEdges);
   return t;
+}
+
+std::size_t DuplicateTriangles(const std::int64_t* tris, std::size_t count, std::size_t numPoints,
+  BigVector<unsigned char>& drop)
+{
+  drop.assign(count, 0);
+  using Key = std::array<std::int64_t, 3>;
+  auto sortedCorners = [tris](std::size_t t)
+  {
+    Key k{ tris[3 * t], tris[3 * t + 1], tris[3 * t + 2] };
+    std::sort(k.begin(), k.end());
+    return k;
+  };
+  const bool inRange = std::all_of(tris, tris + 3 * count,
+    [numPoints](std::int64_t v) { return v >= 0 && static_cast<std::uint64_t>(v) < numPoints; });
+  std::size_t dropped = 0;
+  if (!inRange)
+  {
+    std::vector<std::pair<Key, std::size_t>> keys(count);
+    for (std::size_t t = 0; t < count; ++t)
+    {
+      keys[t] = { sortedCorners(t), t };
+    }
+    std::sort(keys.begin(), keys.end());
+    for (std::size_t i = 1; i < count; ++i)
+    {
+      if (keys[i].first == keys[i - 1].first)
+      {
+        drop[keys[i].second] = 1; // the pair order keeps the earliest triangle of a set
+        ++dropped;
+      }
+    }
+    return dropped;
+  }
+  // Equal sets share their smallest corner: a counting sort by it (triangles ascending in each
+  // bucket), then each bucket (about two triangles) sorted by (middle, largest, triangle).
+  BigVector<std::size_t> start(numPoints + 1, 0);
+  for (std::size_t t = 0; t < count; ++t)
+  {
+    ++start[std::min({ tris[3 * t], tris[3 * t + 1], tris[3 * t + 2] }) + 1];
+  }
+  for (std::size_t v = 0; v < numPoints; ++v)
+  {
+    start[v + 1] += start[v];
+  }
+  struct Record
+  {
+    std::int64_t Middle, Largest;
+    std::size_t Triangle;
+    bool operator<(const Record& o) const
+    {
+      return Middle != o.Middle ? Middle < o.Middle
+        : Largest != o.Largest  ? Largest < o.Largest
+                                : Triangle < o.Triangle;
+    }
+  };
+  BigVector<Record> records(count);
+  {
+    BigVector<std::size_t> next(start.begin(), start.end() - 1);
+    for (std::size_t t = 0; t < count; ++t)
+    {
+      const Key k = sortedCorners(t);
+      records[next[k[0]]++] = { k[1], k[2], t };
+    }
+  }
+  for (std::size_t v = 0; v < numPoints; ++v)
+  {
+    Record* begin = records.data() + start[v];
+    Record* end = records.data() + start[v + 1];
+    if (end - begin < 2)
+    {
+      continue;
+    }
+    std::sort(begin, end);
+    for (Record* r = begin + 1; r < end; ++r)
+    {
+      if (r->Middle == (r - 1)->Middle && r->Largest == (r - 1)->Largest)
+      {
+        drop[r->Triangle] = 1;
+        ++dropped;
+      }
+    }
+  }
+  return dropped;
 }
 
 double EdgeLengthSum(const MeshEdges& edges, const double* points)

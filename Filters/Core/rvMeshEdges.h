@@ -25,6 +25,14 @@ struct MeshEdges
 /// mesh's tables are ~400 MB, and their first touch in 4 KiB pages took most of the time).
 MeshEdges BuildEdges(const std::int64_t* triangles, std::size_t numTriangles, std::size_t numPoints);
 
+/**
+ * Marks each triangle whose vertex set equals that of an earlier triangle (drop[t] = 1; the first
+ * of each set stays 0) and returns how many. Linear in the triangles (a counting sort by the
+ * smallest corner) when every id is in [0, numPoints); a comparison sort otherwise.
+ */
+std::size_t DuplicateTriangles(const std::int64_t* triangles, std::size_t numTriangles,
+  std::size_t numPoints, BigVector<unsigned char>& drop);
+
 /// The summed length of the edges, over `points` (3 doubles per point), in edge order.
 double EdgeLengthSum(const MeshEdges& edges, const double* points);
 

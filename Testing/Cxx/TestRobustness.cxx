@@ -2,6 +2,7 @@
 // Awkward input that is still usable: a result, at most a summary warning, never garbage.
 #include "rvTestUtilities.h"
 
+#include "rvMeshEdges.h"
 #include "rvMeshNormals.h"
 
 #include "vtkPolynomialImplicitFunction.h"
@@ -28,6 +29,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 #include <random>
 
 using RobustnessTest = rvtest::Test;
@@ -198,6 +200,41 @@ TEST_F(RobustnessTest, CADPartWithSharpCreasesGivesPlausibleLines)
             << strongest << "\n";
   EXPECT_GT(lines->GetNumberOfCells(), 10);
   EXPECT_GT(strongest, 5.0);
+}
+
+TEST_F(RobustnessTest, DuplicateTrianglesAreTheLaterCopiesOfAVertexSet)
+{
+  // Random triangles over few vertices (many repeats, in every corner order) against a map of the
+  // first triangle of each vertex set; ids outside [0, numPoints) take the comparison sort.
+  std::mt19937_64 rng(5);
+  for (const std::int64_t offset : { std::int64_t(0), std::int64_t(1) << 33, std::int64_t(-7), std::int64_t(5) })
+  {
+    std::uniform_int_distribution<std::int64_t> id(offset, offset + 11);
+    std::vector<std::int64_t> tris;
+    for (int t = 0; t < 3000; ++t)
+    {
+      for (int q = 0; q < 3; ++q)
+        tris.push_back(id(rng));
+    }
+    std::map<std::array<std::int64_t, 3>, std::size_t> first;
+    std::vector<unsigned char> expected(tris.size() / 3, 0);
+    std::size_t expectedCount = 0;
+    for (std::size_t t = 0; t < tris.size() / 3; ++t)
+    {
+      std::array<std::int64_t, 3> k{ tris[3 * t], tris[3 * t + 1], tris[3 * t + 2] };
+      std::sort(k.begin(), k.end());
+      if (!first.emplace(k, t).second)
+      {
+        expected[t] = 1;
+        ++expectedCount;
+      }
+    }
+    rv::BigVector<unsigned char> drop;
+    EXPECT_EQ(rv::DuplicateTriangles(tris.data(), tris.size() / 3, 17, drop), expectedCount);
+    EXPECT_TRUE(std::equal(drop.begin(), drop.end(), expected.begin(), expected.end()))
+      << "offset " << offset;
+    EXPECT_GT(expectedCount, 2000u);
+  }
 }
 
 TEST_F(RobustnessTest, DuplicateTrianglesNonManifoldFinsAndSeveralComponents)
