@@ -17,6 +17,7 @@
 #define vtkRidgeValleyExecution_h
 
 #include "rvExecution.h"
+#include "vtkRidgeValleyThreadPool.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkSMPTools.h"
@@ -66,6 +67,13 @@ inline rv::ExecutionContext Make(vtkAlgorithm* algorithm, double begin = 0.0, do
           static_cast<std::size_t>(std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads()));
         const std::size_t jobs = JobsPerThread * threads;
         const std::size_t g = std::max(grain, (e - b + jobs - 1) / jobs);
+        // On STDThread outside any vtkSMPTools loop, the persistent pool (same jobs, same threads).
+        if (std::strcmp(vtkSMPTools::GetBackend(), "STDThread") == 0 &&
+          !vtkSMPTools::IsParallelScope() &&
+          vtkRidgeValleyThreadPool::For(b, e, g, static_cast<int>(threads), body))
+        {
+          return;
+        }
         vtkSMPTools::For(static_cast<vtkIdType>(b), static_cast<vtkIdType>(e),
           static_cast<vtkIdType>(g), [&body](vtkIdType i0, vtkIdType i1)
           { body(static_cast<std::size_t>(i0), static_cast<std::size_t>(i1)); });
