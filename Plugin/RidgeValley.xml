@@ -340,6 +340,7 @@
       <Hints>
         <!-- the mesh stays visible under the lines -->
         <Visibility replace_input="0"/>
+        <Representation view="RenderView" type="RidgeValleyLinesRepresentation"/>
         <ShowInMenu category="Ridge-Valley"/>
       </Hints>
     </SourceProxy>
@@ -375,6 +376,7 @@
       <Hints>
         <!-- the mesh stays visible under the lines -->
         <Visibility replace_input="0"/>
+        <Representation view="RenderView" type="RidgeValleyLinesRepresentation"/>
         <ShowInMenu category="Ridge-Valley"/>
       </Hints>
     </SourceProxy>
@@ -499,6 +501,7 @@
       <Hints>
         <!-- the mesh stays visible under the lines -->
         <Visibility replace_input="0"/>
+        <Representation view="RenderView" type="RidgeValleyLinesRepresentation"/>
         <ShowInMenu category="Ridge-Valley"/>
         <WarnOnCreate title="Ridge Valley Lines">
           <DataTypeDomain name="input_type">
@@ -509,6 +512,22 @@
         </WarnOnCreate>
       </Hints>
     </SourceProxy>
+  </ProxyGroup>
+
+  <ProxyGroup name="representations">
+    <!-- The lines' display in a render view: ParaView's GeometryRepresentation under its own name,
+         so that the plugin's display defaults (vtkRidgeValleyPluginSettings.cxx: lines 3 pixels
+         wide) apply to the lines and to nothing else. -->
+    <PVRepresentationProxy name="RidgeValleyLinesRepresentation"
+                           class="vtkPVCompositeRepresentation"
+                           processes="client|renderserver|dataserver"
+                           base_proxygroup="representations"
+                           base_proxyname="GeometryRepresentation">
+      <Documentation>
+        The display of ridge and valley lines: ParaView's surface/geometry representation with
+        lines 3 pixels wide; coloured by FeatureType with a two-colour legend, "ridge" and "valley".
+      </Documentation>
+    </PVRepresentationProxy>
   </ProxyGroup>
 
   <ProxyGroup name="sources">

@@ -123,9 +123,14 @@ set_tests_properties(Install.Consumer PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRES
 find_program(RIDGEVALLEY_PARAVIEW paraview)
 find_program(RIDGEVALLEY_XVFB_RUN xvfb-run)
 if(RIDGEVALLEY_PARAVIEW AND RIDGEVALLEY_XVFB_RUN AND TARGET RidgeValley)
+  # A real scan when the data directory is configured (the README's picture is its gui.png).
+  set(_gui_mesh "${PROJECT_SOURCE_DIR}/Data/fig5-10k.ply")
+  if(RIDGEVALLEY_DATA_DIR)
+    set(_gui_mesh "${RIDGEVALLEY_DATA_DIR}/rocker-arm.obj")
+  endif()
   add_test(NAME GUI.ParaViewRidgeValleyLines
     COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/GUI/run-gui-test.sh"
-            "$<TARGET_FILE_DIR:RidgeValley>" "${PROJECT_SOURCE_DIR}/Data/fig5-10k.ply"
+            "$<TARGET_FILE_DIR:RidgeValley>" "${_gui_mesh}"
             "${CMAKE_CURRENT_BINARY_DIR}/gui-test")
   set_tests_properties(GUI.ParaViewRidgeValleyLines PROPERTIES TIMEOUT 300
     PASS_REGULAR_EXPRESSION "GUI test OK")

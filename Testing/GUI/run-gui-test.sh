@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: BSD-3-Clause
 # GUI smoke test: ParaView starts with the RidgeValley plugin under Xvfb, a startup script applies
-# RidgeValleyLines to a mesh, and the whole screen is captured (gui.png) next to the view (view.png).
+# RidgeValleyLines to a mesh, and the whole screen is captured (gui.png; the window alone:
+# gui-window.png) next to the view (view.png).
 # Usage: run-gui-test.sh PLUGIN_DIR MESH OUT_DIR
 set -euo pipefail
 plugin_dir="$1"
@@ -24,6 +25,8 @@ for _ in $(seq 1 180); do
 done
 sleep 3 # let the GUI repaint
 import -window root "$out/gui.png" || true
+# The window alone (the screen's black margin trimmed): Documentation/images/paraview-gui.png.
+convert "$out/gui.png" -bordercolor black -border 1 -trim +repage "$out/gui-window.png" || true
 kill "$pid" 2>/dev/null || true
 wait "$pid" 2>/dev/null || true
 if [ ! -s "$out/view.png" ] || [ ! -s "$out/gui.png" ]; then
@@ -34,8 +37,11 @@ if [ "$lines" -lt 1 ]; then
   echo "GUI test FAILED: RidgeValleyLines produced no lines"; exit 1
 fi
 display=$(cat "$out/display.txt")
-if [ "$display" != "CELLS FeatureType 1" ]; then
-  echo "GUI test FAILED: by default the lines are not coloured by FeatureType over the visible mesh ($display)"; exit 1
+expected="CELLS FeatureType 1 RidgeValleyLinesRepresentation 3 1 1,ridge,2,valley 1 FeatureType"
+if [ "$display" != "$expected" ]; then
+  echo "GUI test FAILED: the default display is not: coloured by FeatureType (categories 1 ridge, 2"
+  echo "valley, legend shown) over the visible mesh, lines 3 wide: got '$display', expected '$expected'"
+  exit 1
 fi
 if grep -q "ERROR" "$out/paraview.log"; then
   echo "GUI test FAILED: errors in the ParaView log"; cat "$out/paraview.log"; exit 1

@@ -5,7 +5,8 @@ Usage: pvpython TestPluginProxies.py PLUGIN_LIBRARY
 """
 import sys
 
-from paraview.simple import LoadPlugin, Sphere, Transform
+from paraview.simple import (GetActiveViewOrCreate, GetColorTransferFunction, LoadPlugin, Show,
+                             Sphere, Transform)
 from paraview import servermanager
 
 # The proxies appear in this namespace under their XML names.
@@ -48,4 +49,20 @@ assert n_before > 0
 one.Threshold = 1000.0
 one.UpdatePipeline()
 assert servermanager.Fetch(one).GetNumberOfCells() == 0
+# The lines' display defaults (Plugin/vtkRidgeValleyPluginSettings.cxx), without rendering: their
+# own representation, 3 px wide, coloured by FeatureType through a categorical map whose legend
+# says "ridge" and "valley"; the mesh's display keeps ParaView's defaults.
+one.Threshold = 0.5
+view = GetActiveViewOrCreate("RenderView")
+mesh_display = Show(ellipsoid, view)
+for source in (one, strength, extractor):
+    display = Show(source, view)
+    assert display.GetXMLName() == "RidgeValleyLinesRepresentation", display.GetXMLName()
+    assert display.LineWidth == 3.0, display.LineWidth
+    assert list(display.ColorArrayName) == ["CELLS", "FeatureType"], display.ColorArrayName
+assert mesh_display.GetXMLName() == "GeometryRepresentation" and mesh_display.LineWidth == 1.0
+lut = GetColorTransferFunction("FeatureType")
+assert lut.InterpretValuesAsCategories == 1
+assert list(lut.Annotations) == ["1", "ridge", "2", "valley"], lut.Annotations
+assert len(lut.IndexedColors) == 6 and lut.IndexedColors[2] > lut.IndexedColors[0], lut.IndexedColors
 print("RidgeValley proxies OK: %d centres, %d lines" % (fit_data.GetNumberOfPoints(), n_before))
