@@ -143,6 +143,17 @@ set_tests_properties(Benchmark.Quick PROPERTIES TIMEOUT 300
   PASS_REGULAR_EXPRESSION "\"threads\": 1,[^\n]*\"levels\": 6, \"centers\": 24536,[^\n]*\"lines\": 30,[^\n]*\n[^\n]*\"threads\": 2,[^\n]*\"levels\": 6, \"centers\": 24536,[^\n]*\"lines\": 30,"
   FAIL_REGULAR_EXPRESSION "failed")
 
+# The pvpython thread benchmark once each way on a small mesh (times printed, never asserted): no SMP
+# setting and VTK_SMP_BACKEND_IN_USE=Sequential give the same lines.
+if(RIDGEVALLEY_PVPYTHON AND TARGET RidgeValley)
+  add_test(NAME Benchmark.PvpythonThreads
+    COMMAND "${RIDGEVALLEY_PVPYTHON}" "${PROJECT_SOURCE_DIR}/Applications/benchmark-pvpython-threads.py"
+            "$<TARGET_FILE:RidgeValley>" "${PROJECT_SOURCE_DIR}/Data/fig5-10k.ply" 1)
+  set_tests_properties(Benchmark.PvpythonThreads PROPERTIES TIMEOUT 300
+    ENVIRONMENT "PVPYTHON=${RIDGEVALLEY_PVPYTHON}"
+    PASS_REGULAR_EXPRESSION "\"polylines\": [1-9][0-9]*, \"same_lines\": true")
+endif()
+
 # The solver comparison on a small fit: both solvers reach the fit's tolerance (x within 1 %).
 add_test(NAME Benchmark.Solvers COMMAND ridgevalley-solvers --sizes 2e4)
 set_tests_properties(Benchmark.Solvers PROPERTIES TIMEOUT 300
