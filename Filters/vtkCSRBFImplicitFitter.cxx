@@ -258,6 +258,11 @@ bool vtkCSRBFImplicitFitter::ComputeNormals(vtkPolyData* input, OrientedPoints& 
     {
       vtkErrorMacro(<< vtkRidgeValleyMesh::DescribeOutOfRange(stats, input->GetNumberOfPoints()));
     }
+    else
+    {
+      vtkErrorMacro(<< "The pieces of other ranks have " << badCells
+                    << " cells with point ids out of range (those ranks name them): not a usable mesh.");
+    }
     return false;
   }
   const double numTriangles = controller

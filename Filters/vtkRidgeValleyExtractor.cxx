@@ -364,8 +364,17 @@ bool vtkRidgeValleyExtractor::ReadTriangles(
   {
     vtkErrorMacro(<< vtkRidgeValleyMesh::DescribeOutOfRange(triangleStats, n));
   }
-  if (distributed ? vtkRidgeValleyDistributed::AllSum(controller, outOfRange ? 1.0 : 0.0) > 0.0 : outOfRange)
+  const double badRanks = distributed
+    ? vtkRidgeValleyDistributed::AllSum(controller, outOfRange ? 1.0 : 0.0)
+    : (outOfRange ? 1.0 : 0.0);
+  if (badRanks > 0.0)
   {
+    if (!outOfRange)
+    {
+      vtkErrorMacro(<< "The pieces of " << badRanks
+                    << " other rank(s) have cells with point ids out of range (those ranks name "
+                       "them): not a usable mesh.");
+    }
     return false;
   }
   if (triangleStats.Duplicates > 0)

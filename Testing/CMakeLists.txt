@@ -100,6 +100,14 @@ if(RIDGEVALLEY_WRAP_PYTHON AND RIDGEVALLEY_PVPYTHON AND RIDGEVALLEY_PVBATCH AND 
   set_tests_properties(Distributed.MPI2Stages.fig5 PROPERTIES TIMEOUT 600 PROCESSORS 2
     FIXTURES_REQUIRED dist_fig5 ENVIRONMENT "${distributed_env}"
     PASS_REGULAR_EXPRESSION "distributed test OK" FAIL_REGULAR_EXPRESSION "ERROR|Traceback|FAIL")
+  # A bad piece on one rank ends every rank with the error (no rank waits in a collective).
+  add_test(NAME Distributed.MPI3BadPiece.fig5
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/Parallel/run-bad-piece-test.sh" "${RIDGEVALLEY_MPIEXEC}"
+            "${RIDGEVALLEY_PVBATCH}" 3 "${CMAKE_CURRENT_SOURCE_DIR}/Parallel/TestBadPiece.py"
+            "$<TARGET_FILE:RidgeValley>" "${PROJECT_SOURCE_DIR}/Data/fig5-10k.ply")
+  set_tests_properties(Distributed.MPI3BadPiece.fig5 PROPERTIES TIMEOUT 300 PROCESSORS 2
+    ENVIRONMENT "${distributed_env}" PASS_REGULAR_EXPRESSION "bad piece test OK"
+    FAIL_REGULAR_EXPRESSION "Traceback|test FAILED")
   if(RIDGEVALLEY_PVSERVER)
     add_test(NAME Distributed.ClientServer.fig5
       COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/Parallel/run-pvserver-test.sh" "${RIDGEVALLEY_MPIEXEC}"
