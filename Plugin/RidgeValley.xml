@@ -503,13 +503,6 @@
         <Visibility replace_input="0"/>
         <Representation view="RenderView" type="RidgeValleyLinesRepresentation"/>
         <ShowInMenu category="Ridge-Valley"/>
-        <WarnOnCreate title="Ridge Valley Lines">
-          <DataTypeDomain name="input_type">
-            <DataType value="vtkPolyData"/>
-          </DataTypeDomain>
-          <MemoryUsage relative="20" />
-          Fitting the implicit surface of a large mesh takes time and memory (about 20 times the mesh).
-        </WarnOnCreate>
       </Hints>
     </SourceProxy>
   </ProxyGroup>
