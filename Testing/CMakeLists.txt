@@ -131,7 +131,7 @@ set_tests_properties(Install.Consumer PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRES
 find_program(RIDGEVALLEY_PARAVIEW paraview)
 find_program(RIDGEVALLEY_XVFB_RUN xvfb-run)
 if(RIDGEVALLEY_PARAVIEW AND RIDGEVALLEY_XVFB_RUN AND TARGET RidgeValley)
-  # A real scan when the data directory is configured (the README's picture is its gui.png).
+  # A real scan when the data directory is configured.
   set(_gui_mesh "${PROJECT_SOURCE_DIR}/Data/fig5-10k.ply")
   if(RIDGEVALLEY_DATA_DIR)
     set(_gui_mesh "${RIDGEVALLEY_DATA_DIR}/rocker-arm.obj")
@@ -142,6 +142,16 @@ if(RIDGEVALLEY_PARAVIEW AND RIDGEVALLEY_XVFB_RUN AND TARGET RidgeValley)
             "${CMAKE_CURRENT_BINARY_DIR}/gui-test")
   set_tests_properties(GUI.ParaViewRidgeValleyLines PROPERTIES TIMEOUT 300
     PASS_REGULAR_EXPRESSION "GUI test OK")
+  # File > Open of a PLY with triangle strips through the plugin's reader, then RidgeValleyLines
+  # from the Filters menu, all by ParaView's widgets (the README's picture is its gui-window.png).
+  if(RIDGEVALLEY_DATA_DIR)
+    add_test(NAME GUI.FileOpenStripsPly
+      COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/GUI/run-gui-open-test.sh"
+              "$<TARGET_FILE_DIR:RidgeValley>" "${RIDGEVALLEY_DATA_DIR}/igea.ply"
+              "${CMAKE_CURRENT_BINARY_DIR}/gui-open-test")
+    set_tests_properties(GUI.FileOpenStripsPly PROPERTIES TIMEOUT 300
+      PASS_REGULAR_EXPRESSION "GUI open test OK")
+  endif()
 endif()
 
 # The benchmark's quick mode (timings are printed, never asserted): on 1 and then 2 threads the same
