@@ -4,7 +4,7 @@
 add_executable(ridgevalley ridgevalley.cxx rvLineFiles.cxx rvOutputFile.cxx rvRender.cxx)
 target_compile_definitions(ridgevalley PRIVATE RIDGEVALLEY_VERSION="${PROJECT_VERSION}")
 target_link_libraries(ridgevalley PRIVATE
-  RidgeValley::Filters
+  RidgeValley::Filters CLI11::CLI11
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeometry VTK::IOGeometry VTK::IOImage VTK::IOLegacy VTK::IOPLY VTK::IOXML
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle)
 vtk_module_autoinit(TARGETS ridgevalley MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)

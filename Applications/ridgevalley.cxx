@@ -34,6 +34,9 @@
 #include "vtkSMPTools.h"
 #include "vtkXMLPolyDataWriter.h"
 
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
 #include <chrono>
 #include <cerrno>
 #include <cmath>
@@ -143,180 +146,160 @@ struct Options
   double Azimuth = 30.0, Elevation = 20.0;
 };
 
-bool Parse(int argc, char** argv, Options& o, std::string& error)
+/// What the options do not allow together (empty when all is well).
+std::string CheckCombination(const Options& o)
 {
-  for (int i = 1; i < argc; ++i)
-  {
-    const std::string a = argv[i];
-    auto value = [&](const char* what) -> const char*
-    {
-      if (i + 1 >= argc)
-      {
-        error = a + " needs " + what;
-        return nullptr;
-      }
-      return argv[++i];
-    };
-    auto number = [&](const char* v, double& out)
+  if (!o.DemoMesh.empty())
+    return std::string();
+  if (!o.Ridges && !o.Valleys)
+    return "--ridges-only and --valleys-only exclude each other";
+  if (o.Demo && !o.Input.empty())
+    return "--demo takes no input file";
+  if (!o.Demo && o.Input.empty())
+    return "no input file (or use --demo)";
+  if (!o.Demo && o.Output.empty() && o.Png.empty())
+    return "nothing to write: give -o OUTPUT.vtp and/or --png FILE";
+  if (o.MaxLevel < 1 || o.MaxLevel > 20)
+    return "--max-level must be 1..20";
+  return std::string();
+}
+
+/// A CLI11 check: the value is a finite number, at least `minimum`, a whole number if `whole`.
+CLI::Validator Number(double minimum, bool whole)
+{
+  return CLI::Validator(
+    [minimum, whole](std::string& v) -> std::string
     {
       char* end = nullptr;
-      out = v ? std::strtod(v, &end) : 0.0;
-      if (!v || end == v || *end || !std::isfinite(out))
-      {
-        error = a + ": not a finite number: " + (v ? v : "");
-        return false;
-      }
-      return true;
-    };
-    // A value that must be one of the names ("a, b or c" in the messages).
-    auto choice = [&](std::initializer_list<std::pair<const char*, int>> names, int& out)
-    {
-      std::string list;
-      std::size_t k = 0;
-      for (const auto& n : names)
-      {
-        list += (k == 0 ? "" : k + 1 == names.size() ? " or " : ", ") + std::string(n.first);
-        ++k;
-      }
-      const char* v = value(list.c_str());
-      if (!v)
-        return false;
-      for (const auto& n : names)
-      {
-        if (std::string(v) == n.first)
-        {
-          out = n.second;
-          return true;
-        }
-      }
-      error = a + " must be " + list;
-      return false;
-    };
-    double x;
-    if (a == "-h" || a == "--help")
-    {
-      std::cout << Usage;
-      std::exit(0);
-    }
-    else if (a == "--version")
-    {
-      std::cout << "ridgevalley " << RIDGEVALLEY_VERSION << " (VTK " << vtkVersion::GetVTKVersion()
-                << ")\n";
-      std::exit(0);
-    }
-    else if (a == "-o" || a == "--output")
-    {
-      const char* v = value("a file name");
-      if (!v)
-        return false;
-      o.Output = v;
-      if (!rvapp::IsLineFormat(o.Output))
-      {
-        error = "-o " + o.Output + ": unsupported extension (use .vtp, .vtk, .ply, .obj or .csv)";
-        return false;
-      }
-    }
-    else if (a == "--write-demo-mesh")
-    {
-      const char* v = value("a file name");
-      if (!v)
-        return false;
-      o.DemoMesh = v;
-    }
-    else if (a == "--png" || a == "--fit" || a == "--curvature" || a == "--stats")
-    {
-      const char* v = value("a file name");
-      if (!v)
-        return false;
-      (a == "--png" ? o.Png : a == "--fit" ? o.Fit : a == "--curvature" ? o.Curvature : o.Stats) = v;
-    }
-    else if (a == "--threshold")
-    {
-      if (!number(value("a number"), x) || x < 0)
-        return error.empty() ? (error = "--threshold must be >= 0", false) : false;
-      o.Threshold = x;
-    }
-    else if (a == "--smoothing" || a == "--max-level" || a == "--threads")
-    {
-      if (!number(value("a whole number"), x) || x < 0 || x != static_cast<int>(x))
-        return error.empty() ? (error = a + " needs a whole number >= 0", false) : false;
-      (a == "--smoothing" ? o.Smoothing : a == "--max-level" ? o.MaxLevel : o.Threads) =
-        static_cast<int>(x);
-    }
-    else if (a == "--view")
-    {
-      const char* v = value("AZ,EL");
-      if (!v || std::sscanf(v, "%lf,%lf", &o.Azimuth, &o.Elevation) != 2)
-        return error.empty() ? (error = "--view needs AZ,EL", false) : false;
-    }
-    else if (a == "--ridges-only")
-      o.Valleys = false;
-    else if (a == "--valleys-only")
-      o.Ridges = false;
-    else if (a == "--derivative-test")
-    {
-      if (!choice({ { "either", 2 }, { "finite-difference", 0 }, { "analytic", 1 } }, o.DerivativeTest))
-        return false;
-    }
-    else if (a == "--no-bridge-gaps")
-      o.BridgeGaps = false;
-    else if (a == "--noisy")
-      o.NoiseAdaptation = 2;
-    else if (a == "--noise-adaptation")
-    {
-      if (!choice({ { "auto", 1 }, { "on", 2 }, { "off", 0 } }, o.NoiseAdaptation))
-        return false;
-    }
-    else if (a == "--demo")
-      o.Demo = true;
-    else if (a == "-q" || a == "--quiet")
-      o.Quiet = true;
-    else if (a == "-v" || a == "--verbose")
-      o.Verbose = true;
-    else if (!a.empty() && a[0] == '-')
-    {
-      error = "unknown option " + a;
-      return false;
-    }
-    else if (o.Input.empty())
-      o.Input = a;
-    else
-    {
-      error = "more than one input file: " + o.Input + ", " + a;
-      return false;
-    }
-  }
-  if (!o.DemoMesh.empty())
-  {
-    return true;
-  }
-  if (!o.Ridges && !o.Valleys)
-  {
-    error = "--ridges-only and --valleys-only exclude each other";
-    return false;
-  }
-  if (o.Demo && !o.Input.empty())
-  {
-    error = "--demo takes no input file";
-    return false;
-  }
-  if (!o.Demo && o.Input.empty())
-  {
-    error = "no input file (or use --demo)";
-    return false;
-  }
-  if (!o.Demo && o.Output.empty() && o.Png.empty())
-  {
-    error = "nothing to write: give -o OUTPUT.vtp and/or --png FILE";
-    return false;
-  }
-  if (o.MaxLevel < 1 || o.MaxLevel > 20)
-  {
-    error = "--max-level must be 1..20";
-    return false;
-  }
-  return true;
+      const double x = std::strtod(v.c_str(), &end);
+      if (v.empty() || end == v.c_str() || *end || !std::isfinite(x))
+        return "not a finite number: " + v;
+      if (whole && x != std::floor(x))
+        return "needs a whole number >= " + std::to_string(static_cast<int>(minimum));
+      if (x < minimum)
+        return whole ? "needs a whole number >= " + std::to_string(static_cast<int>(minimum))
+                     : "must be >= " + std::to_string(static_cast<int>(minimum));
+      return std::string();
+    },
+    "");
 }
+
+/// A CLI11 check and conversion: one of the names ("must be a, b or c" otherwise).
+CLI::Validator Choice(std::initializer_list<const char*> names)
+{
+  std::string list;
+  std::vector<std::string> all(names.begin(), names.end());
+  for (std::size_t k = 0; k < all.size(); ++k)
+    list += (k == 0 ? "" : k + 1 == all.size() ? " or " : ", ") + all[k];
+  return CLI::Validator(
+    [all, list](std::string& v) -> std::string
+    {
+      return std::find(all.begin(), all.end(), v) != all.end() ? std::string() : "must be " + list;
+    },
+    "");
+}
+
+/// Reads the command line into `o` with CLI11. Returns -1 to go on, else the exit status (0 after
+/// --help or --version, 1 on bad usage with the reason printed).
+int Parse(int argc, char** argv, Options& o)
+{
+  CLI::App app;
+  app.set_help_flag(); // the curated Usage text instead of CLI11's
+  bool help = false, version = false, ridgesOnly = false, valleysOnly = false, noBridge = false,
+       noisy = false;
+  std::string threshold, smoothing, maxLevel, threads, view, derivativeTest, noiseAdaptation;
+  app.add_flag("-h,--help", help);
+  app.add_flag("--version", version);
+  app.add_option("input", o.Input);
+  app.add_option("-o,--output", o.Output)
+    ->check(CLI::Validator(
+      [](std::string& v) -> std::string
+      {
+        return rvapp::IsLineFormat(v)
+          ? std::string()
+          : v + ": unsupported extension (use .vtp, .vtk, .ply, .obj or .csv)";
+      },
+      ""));
+  app.add_option("--write-demo-mesh", o.DemoMesh);
+  app.add_option("--png", o.Png);
+  app.add_option("--fit", o.Fit);
+  app.add_option("--curvature", o.Curvature);
+  app.add_option("--stats", o.Stats);
+  app.add_option("--threshold", threshold)->check(Number(0.0, false));
+  app.add_option("--smoothing", smoothing)->check(Number(0.0, true));
+  app.add_option("--max-level", maxLevel)->check(Number(0.0, true));
+  app.add_option("--threads", threads)->check(Number(0.0, true));
+  app.add_option("--view", view)
+    ->check(CLI::Validator(
+      [](std::string& v) -> std::string
+      {
+        double az, el;
+        char extra;
+        return std::sscanf(v.c_str(), "%lf,%lf%c", &az, &el, &extra) == 2 ? std::string()
+                                                                           : "needs AZ,EL";
+      },
+      ""));
+  app.add_flag("--ridges-only", ridgesOnly);
+  app.add_flag("--valleys-only", valleysOnly);
+  app.add_option("--derivative-test", derivativeTest)
+    ->check(Choice({ "either", "finite-difference", "analytic" }));
+  app.add_flag("--no-bridge-gaps", noBridge);
+  app.add_flag("--noisy", noisy);
+  app.add_option("--noise-adaptation", noiseAdaptation)->check(Choice({ "auto", "on", "off" }));
+  app.add_flag("--demo", o.Demo);
+  app.add_flag("-q,--quiet", o.Quiet);
+  app.add_flag("-v,--verbose", o.Verbose);
+  std::string error;
+  try
+  {
+    app.parse(argc, argv);
+  }
+  catch (const CLI::ParseError& e)
+  {
+    error = e.what();
+  }
+  if (help)
+  {
+    std::cout << Usage;
+    return 0;
+  }
+  if (version)
+  {
+    std::cout << "ridgevalley " << RIDGEVALLEY_VERSION << " (VTK " << vtkVersion::GetVTKVersion()
+              << ")\n";
+    return 0;
+  }
+  auto fail = [](const std::string& reason)
+  {
+    std::cerr << "ridgevalley: " << reason << "\n(see ridgevalley --help)\n";
+    return 1;
+  };
+  if (!error.empty())
+    return fail(error);
+  // The values, checked above.
+  if (!threshold.empty())
+    o.Threshold = std::strtod(threshold.c_str(), nullptr);
+  if (!smoothing.empty())
+    o.Smoothing = std::atoi(smoothing.c_str());
+  if (!maxLevel.empty())
+    o.MaxLevel = std::atoi(maxLevel.c_str());
+  if (!threads.empty())
+    o.Threads = std::atoi(threads.c_str());
+  if (!view.empty())
+    std::sscanf(view.c_str(), "%lf,%lf", &o.Azimuth, &o.Elevation);
+  o.Valleys = !ridgesOnly;
+  o.Ridges = !valleysOnly;
+  o.BridgeGaps = !noBridge;
+  if (!derivativeTest.empty())
+    o.DerivativeTest = derivativeTest == "either" ? 2 : derivativeTest == "analytic" ? 1 : 0;
+  if (noisy)
+    o.NoiseAdaptation = 2;
+  if (!noiseAdaptation.empty())
+    o.NoiseAdaptation = noiseAdaptation == "auto" ? 1 : noiseAdaptation == "on" ? 2 : 0;
+  error = CheckCombination(o);
+  return error.empty() ? -1 : fail(error);
+}
+
 
 /// A one-line progress display on a terminal.
 struct Progress
@@ -413,31 +396,9 @@ int CountLines(vtkPolyData* lines, int type, double& length, int& polylines)
 int main(int argc, char** argv)
 {
   Options o;
+  if (const int status = Parse(argc, argv, o); status >= 0)
+    return status;
   std::string error;
-  // --option=value as --option value.
-  std::vector<std::string> words;
-  for (int i = 0; i < argc; ++i)
-  {
-    const std::string a = argv[i];
-    const std::size_t eq = a.find('=');
-    if (i > 0 && a.compare(0, 2, "--") == 0 && eq != std::string::npos)
-    {
-      words.push_back(a.substr(0, eq));
-      words.push_back(a.substr(eq + 1));
-    }
-    else
-    {
-      words.push_back(a);
-    }
-  }
-  std::vector<char*> args;
-  for (std::string& w : words)
-    args.push_back(&w[0]);
-  if (!Parse(static_cast<int>(args.size()), args.data(), o, error))
-  {
-    std::cerr << "ridgevalley: " << error << "\n(see ridgevalley --help)\n";
-    return 1;
-  }
   if (const int status = CheckOutputs(o))
     return status;
   if (!o.Png.empty() && !rvapp::HasDisplay())
