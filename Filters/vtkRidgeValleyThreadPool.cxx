@@ -28,15 +28,13 @@ class Pool
 {
 public:
   explicit Pool(int workers)
+    : Workers(static_cast<std::size_t>(workers))
   {
     for (int w = 0; w < workers; ++w)
     {
-      this->Workers.emplace_back([this]() { this->WorkerLoop(); });
-      this->Workers.back().detach();
+      std::thread([this]() { this->WorkerLoop(); }).detach();
     }
   }
-
-  std::size_t NumberOfWorkers() const { return this->Workers.size(); }
 
   /// Runs one loop; the caller holds the user lock.
   void Run(std::size_t begin, std::size_t end, std::size_t grain, const RangeBody& body)
@@ -55,9 +53,9 @@ public:
     }
     this->Wake.notify_all();
     this->Work();
-    const std::size_t workers = this->Workers.size();
     std::unique_lock<std::mutex> lock(this->Mutex);
-    this->Done.wait(lock, [&]() { return this->Finished.load(std::memory_order_acquire) == workers; });
+    this->Done.wait(
+      lock, [this]() { return this->Finished.load(std::memory_order_acquire) == this->Workers; });
     this->Body = nullptr;
     if (this->Error)
     {
@@ -118,7 +116,7 @@ private:
     }
   }
 
-  std::vector<std::thread> Workers;
+  const std::size_t Workers; // threads besides the caller's
   std::mutex Mutex;
   std::condition_variable Wake, Done;
   std::atomic<std::size_t> Generation{ 0 };
