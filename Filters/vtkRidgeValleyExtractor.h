@@ -13,8 +13,9 @@
  *
  * Ridges: for every mesh edge [v1, v2], t_max(v2) and e_max(v2) are flipped when the directions make an
  * obtuse angle; the edge holds a ridge point when k_max > |k_min| at both ends and e_max(v1) e_max(v2)
- * < 0 (conditions (3)) and e_max attains a maximum there: with DerivativeTest FiniteDifference by the
- * paper's test (4), e_max(v_i) [(v_{3-i} - v_i) . t_max(v_i)] > 0 for i = 1 or 2; with Analytic,
+ * < 0 (conditions (3); e_max = 0 counts as positive, so a line through a vertex where e_max is
+ * exactly 0 passes through that vertex) and e_max attains a maximum there: with DerivativeTest
+ * FiniteDifference by the paper's test (4), e_max(v_i) [(v_{3-i} - v_i) . t_max(v_i)] > 0 for i = 1 or 2; with Analytic,
  * de_max/dt_max < 0 at the crossing (linearly interpolated; the paper's Fig. 5 left); with Either
  * (default), when one of the two holds. Test (4) alone misses crossings where an edge runs nearly along
  * t (it then compares two nearly equal values), the analytic test alone misses weak crests where de/dt
@@ -49,10 +50,11 @@
  *   first (rv::JoinLineEnds). Meant for noisy meshes, where vtkRidgeValleyLines' noise adaptation
  *   sets 3; serial runs only (a distributed run does not join).
  *
- * Output polylines with cell array FeatureType (1 ridge, 2 valley; the active cell scalars) and point arrays Curvature (k_max
- * interpolated as in the paper for ridge points, k_min for valley points; the mean of the three at a
- * junction), MeshEdge (2 ids of the crossed edge, -1 -1 at junctions) and EdgeParameter (s with
- * p = (1 - s) v1 + s v2, -1 at junctions). Points are interpolated on the input's points.
+ * Output polylines with cell array FeatureType (1 ridge, 2 valley; the active cell scalars) and point
+ * arrays Curvature (k_max interpolated as in the paper for ridge points, k_min for valley points; the
+ * mean of the three at a junction), MeshEdge (2 ids of the crossed edge; v v for a crossing at vertex
+ * v, where e is exactly 0; -1 -1 at junctions) and EdgeParameter (s with p = (1 - s) v1 + s v2; 0 at
+ * a vertex; -1 at junctions). Points are interpolated on the input's points.
  *
  * Errors (empty output): no triangles; a required array missing or of the wrong size; the analytic test
  * without second-derivative arrays.

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numeric>
 #include <tuple>
+#include <unordered_map>
 
 namespace rv
 {
@@ -113,7 +114,9 @@ bool ZeroCrossingCondition(const RidgeInput& in, bool ridge, std::int64_t v1, st
     t2[2] = -t2[2];
     e2 = -e2;
   }
-  return e1 * e2 < 0.0;
+  // A sign change, with e = 0 taken as positive (as +0): a vertex exactly on the zero set (a mirror
+  // plane of a symmetric mesh) then lies on one side, so the line passes through it.
+  return (e1 < 0.0) != (e2 < 0.0);
 }
 
 bool PassesDifferenceTest(const RidgeInput& in, bool ridge, std::int64_t v1, std::int64_t v2,
@@ -357,6 +360,8 @@ RidgeLines TraceRidges(const RidgeInput& in, const RidgeParameters& params, cons
     {
       BridgeGaps(edges, in.NumberOfTriangles, crossings, in.Exchange);
     }
+    // A crossing at an end (e exactly 0 there) is that vertex: one point for all its edges.
+    std::unordered_map<std::int64_t, std::int64_t> pointOfVertex;
     for (std::size_t i = 0; i < numEdges; ++i)
     {
       pointOfEdge[i] = -1;
@@ -364,8 +369,19 @@ RidgeLines TraceRidges(const RidgeInput& in, const RidgeParameters& params, cons
       {
         continue;
       }
-      pointOfEdge[i] = static_cast<std::int64_t>(out.NumberOfPoints());
       const double s = crossings[i].S;
+      const std::int64_t atVertex = s == 0.0 ? edges.A[i] : (s == 1.0 ? edges.B[i] : -1);
+      if (atVertex >= 0)
+      {
+        const auto found = pointOfVertex.find(atVertex);
+        if (found != pointOfVertex.end())
+        {
+          pointOfEdge[i] = found->second;
+          continue;
+        }
+        pointOfVertex.emplace(atVertex, static_cast<std::int64_t>(out.NumberOfPoints()));
+      }
+      pointOfEdge[i] = static_cast<std::int64_t>(out.NumberOfPoints());
       const double* a = in.Points + 3 * edges.A[i];
       const double* b = in.Points + 3 * edges.B[i];
       for (int q = 0; q < 3; ++q)
@@ -373,9 +389,9 @@ RidgeLines TraceRidges(const RidgeInput& in, const RidgeParameters& params, cons
         out.Points.push_back((1.0 - s) * a[q] + s * b[q]);
       }
       out.Curvature.push_back(crossings[i].K);
-      out.EdgeA.push_back(edges.A[i]);
-      out.EdgeB.push_back(edges.B[i]);
-      out.EdgeParameter.push_back(s);
+      out.EdgeA.push_back(atVertex >= 0 ? atVertex : edges.A[i]);
+      out.EdgeB.push_back(atVertex >= 0 ? atVertex : edges.B[i]);
+      out.EdgeParameter.push_back(atVertex >= 0 ? 0.0 : s);
       out.PointType.push_back(cls);
     }
 
@@ -388,7 +404,7 @@ RidgeLines TraceRidges(const RidgeInput& in, const RidgeParameters& params, cons
       for (int q = 0; q < 3; ++q)
       {
         const std::int64_t p = pointOfEdge[edges.TriangleEdges[3 * t + q]];
-        if (p >= 0)
+        if (p >= 0 && std::find(pts, pts + count, p) == pts + count) // a vertex point counts once
         {
           pts[count++] = p;
         }

@@ -75,16 +75,18 @@ struct RidgeParameters
 
 /**
  * The traced lines. Points are crossings (one per crossed mesh edge and class, shared by every
- * triangle of that edge, so lines connect across triangles) and triple-junction centres. Lines are
+ * triangle of that edge, so lines connect across triangles; a crossing at an edge's end, where e is
+ * exactly 0, is that vertex, one point for all its edges) and triple-junction centres. Lines are
  * polylines between end points and junctions (or closed loops, first point repeated at the end).
  */
 struct RidgeLines
 {
   std::vector<double> Points;        ///< 3 per point
   std::vector<double> Curvature;     ///< k_max (ridges) or k_min (valleys), interpolated
-  std::vector<std::int64_t> EdgeA;   ///< mesh edge of a crossing (vertex ids), -1 for junctions
+  /// Mesh edge of a crossing (vertex ids); v v for a crossing at vertex v; -1 for junctions.
+  std::vector<std::int64_t> EdgeA;
   std::vector<std::int64_t> EdgeB;
-  std::vector<double> EdgeParameter; ///< crossing = (1 - s) A + s B; -1 for junctions
+  std::vector<double> EdgeParameter; ///< crossing = (1 - s) A + s B; 0 at a vertex; -1 for junctions
   std::vector<int> PointType;        ///< 1 ridge, 2 valley
   std::vector<std::vector<std::int64_t>> Lines;
   std::vector<int> LineType;         ///< 1 ridge, 2 valley
@@ -95,15 +97,17 @@ struct RidgeLines
 /**
  * For each mesh edge [v1, v2] and each class (ridges; valleys mirrored):
  *  1. flip t(v2), e(v2) when t(v1) . t(v2) < 0;
- *  2. condition (3): k_max > |k_min| at both ends (valleys: k_min < -|k_max|) and e(v1) e(v2) < 0;
+ *  2. condition (3): k_max > |k_min| at both ends (valleys: k_min < -|k_max|) and e(v1) e(v2) < 0,
+ *     e = 0 counting as positive (so a line through a vertex where e is exactly 0, e.g. on a mirror
+ *     plane of a symmetric mesh with exact derivatives, passes through it instead of breaking);
  *  3. test (4): e(v_i) [(v_{3-i} - v_i) . t(v_i)] > 0 for i = 1 or 2 (valleys: < 0), or, with the
  *     analytic test, de/dt at the crossing < 0 (valleys: > 0);
  *  4. the crossing p = (|e2| v1 + |e1| v2) / (|e1| + |e2|), with k interpolated by the same weights;
  *  5. with BridgeGaps, an edge passing 1-2 but not 3 gets its crossing when each of its two triangles
  *     holds a line end: exactly one other crossing, joined by a segment on its other side (a one-edge
  *     gap between two line ends).
- * In each triangle, two crossings of a class are joined by a segment, three by segments to their
- * centroid (a triple junction, whose curvature is the mean of the three).
+ * In each triangle, two distinct crossing points of a class are joined by a segment, three by
+ * segments to their centroid (a triple junction, whose curvature is the mean of the three).
  */
 RidgeLines TraceRidges(const RidgeInput& in, const RidgeParameters& params, const ExecutionContext& ctx);
 

@@ -26,7 +26,8 @@ add_executable(RidgeValleyTests
   TestPartitionedTracing.cxx
   TestPointHierarchy.cxx
   TestSparseSolver.cxx
-  TestWendland.cxx)
+  TestWendland.cxx
+  TestZeroAtVertices.cxx)
 target_link_libraries(RidgeValleyTests PRIVATE
   RidgeValley::Filters
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources VTK::FiltersModeling
