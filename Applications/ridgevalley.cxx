@@ -80,8 +80,9 @@ Options:
   --ridges-only         only ridges
   --valleys-only        only valleys
   --derivative-test T   how a crossing is told a maximum or a minimum: either (default; the paper's
-                        test (4) or the sign of the analytic de/dt), finite-difference (test (4)
-                        alone) or analytic (de/dt alone); see vtkRidgeValleyExtractor
+                        test (4) or the sign of the analytic de/dt, and a line needs that sign at
+                        one crossing at least), finite-difference (test (4) alone) or analytic
+                        (de/dt alone); see vtkRidgeValleyExtractor
   --no-bridge-gaps      do not join line ends across single mesh edges (see vtkRidgeValleyExtractor)
   --threads N           threads (default: all cores)
   --png FILE            render mesh and lines to a PNG (needs an X display: xvfb-run -a ...)

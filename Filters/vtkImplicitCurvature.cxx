@@ -348,8 +348,7 @@ rv::SurfacePointParameters vtkImplicitCurvature::ProjectionParameters(double D, 
 }
 
 /// The vertices of the edges where the extractor's analytic test reads de/dt (both ends of an edge
-/// passing rv::ZeroCrossingCondition for ridges or valleys; with eitherOnly, not those that test (4)
-/// already decides), in visiting order.
+/// passing rv::ZeroCrossingCondition for ridges or valleys), in visiting order.
 std::vector<std::uint32_t> vtkImplicitCurvature::CrossingVertices(const OutputArrays& arrays,
   const std::vector<double>& points, const std::vector<std::int64_t>& triangles,
   const std::vector<unsigned char>& failure, const std::uint32_t* visit) const
@@ -362,7 +361,6 @@ std::vector<std::uint32_t> vtkImplicitCurvature::CrossingVertices(const OutputAr
   in.EMax = arrays.EMax->GetPointer(0);
   in.EMin = arrays.EMin->GetPointer(0);
   in.Points = points.data();
-  const bool eitherOnly = this->SecondDerivativesForEitherTest && !this->ProjectPoints; // the extractor sees these points
   std::vector<unsigned char> needed(failure.size(), 0);
   for (std::size_t t = 0; 3 * t < triangles.size(); ++t)
   {
@@ -376,8 +374,7 @@ std::vector<std::uint32_t> vtkImplicitCurvature::CrossingVertices(const OutputAr
       double e1, e2, t2[3];
       for (const bool ridge : { true, false })
       {
-        if (rv::ZeroCrossingCondition(in, ridge, a, b, e1, e2, t2) &&
-          !(eitherOnly && rv::PassesDifferenceTest(in, ridge, a, b, e1, e2, t2)))
+        if (rv::ZeroCrossingCondition(in, ridge, a, b, e1, e2, t2))
         {
           needed[a] = needed[b] = 1;
         }
@@ -562,8 +559,6 @@ void vtkImplicitCurvature::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumProjectionDistance: " << this->MaximumProjectionDistance << "\n";
   os << indent << "ProjectPoints: " << (this->ProjectPoints ? "On" : "Off") << "\n";
   os << indent << "DifferencedFourthDerivatives: " << (this->DifferencedFourthDerivatives ? "On" : "Off")
-     << "\n";
-  os << indent << "SecondDerivativesForEitherTest: " << (this->SecondDerivativesForEitherTest ? "On" : "Off")
      << "\n";
   os << indent << "SecondDerivativesAtCrossingsOnly: " << (this->SecondDerivativesAtCrossingsOnly ? "On" : "Off")
      << "\n";

@@ -143,19 +143,6 @@ public:
 
   ///@{
   /**
-   * With SecondDerivativesAtCrossingsOnly, leave out the edges that pass the paper's test (4)
-   * (default on): the extractor's default test, Either, accepts those without reading de/dt, so its
-   * lines are the same, and on a scan, where e changes sign on many edges, most of the 4th-order
-   * evaluations are saved. Turn it off for the extractor's Analytic test, which reads de/dt on every
-   * candidate edge (vtkRidgeValleyLines does this itself).
-   */
-  vtkSetMacro(SecondDerivativesForEitherTest, bool);
-  vtkGetMacro(SecondDerivativesForEitherTest, bool);
-  vtkBooleanMacro(SecondDerivativesForEitherTest, bool);
-  ///@}
-
-  ///@{
-  /**
    * With ComputeSecondDerivatives on a CS-RBF fit: take F's 4th derivatives (what de/dt needs) from
    * central differences of exact 3rd derivatives at x +- h e_d, h = sigma_k / 10^4 of the evaluated
    * level k (rv::DifferenceFourth; the lower orders stay exact), instead of the exact 4th-order
@@ -224,7 +211,6 @@ protected:
   bool ProjectPoints = false;
   bool ComputeSecondDerivatives = true;
   bool SecondDerivativesAtCrossingsOnly = true;
-  bool SecondDerivativesForEitherTest = true;
   bool DifferencedFourthDerivatives = true;
   vtkIdType NumberOfSecondDerivativePoints = 0;
   bool SampleCoarseLevels = false;

@@ -59,7 +59,7 @@ int vtkRidgeValleyExtractor::FillInputPortInformation(int, vtkInformation* info)
 namespace
 {
 /// Per-point values of one crossing in the gathered line data.
-constexpr int PointRecord = 9; // x y z, curvature, edge a, edge b, edge parameter, class, key
+constexpr int PointRecord = 10; // x y z, curvature, edge a, edge b, edge parameter, class, key, support
 
 /**
  * The output polydata from `lines`, keeping the polylines for which keep(l) is true and their points
@@ -160,6 +160,7 @@ rv::JoinedLines GatherAndJoin(vtkMultiProcessController* controller, const rv::R
     points.push_back(lines.PointType[p]);
     points.push_back(static_cast<double>(key));
   }
+    points.push_back(p < lines.Support.size() ? lines.Support[p] : -1.0);
   std::vector<long long> cells;
   for (std::size_t l = 0; l < lines.Lines.size(); ++l)
   {
@@ -190,6 +191,7 @@ rv::JoinedLines GatherAndJoin(vtkMultiProcessController* controller, const rv::R
       piece.PointType.push_back(static_cast<int>(rec[7]));
       keys[r].push_back(static_cast<std::int64_t>(rec[8]));
     }
+      piece.Support.push_back(static_cast<signed char>(rec[9]));
     pOffset += pointCounts[r];
     const std::size_t cEnd = cOffset + cellCounts[r];
     while (cOffset < cEnd)
@@ -440,8 +442,9 @@ void vtkRidgeValleyExtractor::WriteJoinedLines(vtkMultiProcessController* contro
   const rv::JoinedLines joined = GatherAndJoin(controller, lines, *piece.Shared, maxGap);
   const int rank = controller->GetLocalProcessId();
   WriteLines(
-    joined.Lines, [&](std::size_t l) { return joined.PieceOfLine[l] == rank; }, &joined.PieceOfPoint,
-    output);
+  const std::vector<unsigned char> supported = rv::SupportedLines(joined.Lines);
+    joined.Lines, [&](std::size_t l) { return joined.PieceOfLine[l] == rank && supported[l]; },
+    &joined.PieceOfPoint, output);
 }
 
 int vtkRidgeValleyExtractor::RequestData(
@@ -514,7 +517,8 @@ int vtkRidgeValleyExtractor::RequestData(
   this->UpdateProgress(0.9);
   if (!controller)
   {
-    WriteLines(lines, [](std::size_t) { return true; }, nullptr, output);
+    const std::vector<unsigned char> supported = rv::SupportedLines(lines);
+    WriteLines(lines, [&](std::size_t l) { return supported[l] != 0; }, nullptr, output);
     return 1;
   }
   WriteJoinedLines(controller, lines, *piece, points, params.JoinGaps, output);

@@ -19,8 +19,13 @@
  * de_max/dt_max < 0 at the crossing (linearly interpolated; the paper's Fig. 5 left); with Either
  * (default), when one of the two holds. Test (4) alone misses crossings where an edge runs nearly along
  * t (it then compares two nearly equal values), the analytic test alone misses weak crests where de/dt
- * is small against its error; Either keeps both (see Documentation/accuracy.md). Either without the
- * de/dt arrays is test (4), with one warning. The point is the linear zero of e_max on the edge. Valleys mirror this: k_min < -|k_max|, a minimum of k_min.
+ * is small against its error; Either keeps both (see Documentation/accuracy.md). Either outputs a line
+ * (a connected set of polylines) only when the analytic test holds at one of its crossings at least,
+ * or de/dt is known at none of them (rv::SupportedLines): test (4) also takes for maxima the sign
+ * changes of e along edges where e's zero set runs along t, short pieces next to the junctions of
+ * crests that are minima by de/dt. Either without the de/dt arrays is test (4), with one warning.
+ * The point is the linear zero of e_max on the edge. Valleys mirror this: k_min < -|k_max|, a
+ * minimum of k_min.
  *
  * A crossing is one output point shared by both triangles of its edge, so lines are connected across
  * triangles; two crossings of a class in a triangle are joined by a segment, three are joined to their

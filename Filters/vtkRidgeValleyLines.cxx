@@ -214,8 +214,6 @@ int vtkRidgeValleyLines::RequestData(
   this->CurvatureStage->SetComputeSecondDerivatives(
     derivativeTest != vtkRidgeValleyExtractor::FINITE_DIFFERENCE);
   this->CurvatureStage->SetSecondDerivativesAtCrossingsOnly(true); // all the extractor reads
-  this->CurvatureStage->SetSecondDerivativesForEitherTest(
-    derivativeTest == vtkRidgeValleyExtractor::EITHER);
   if (!clock.Run(1, this->CurvatureStage))
   {
     return 1;

@@ -146,11 +146,6 @@
         <BooleanDomain name="bool"/>
         <Documentation>With ComputeSecondDerivatives: de/dt only at the vertices of edges where the Analytic test reads it (NaN elsewhere; much faster).</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="SecondDerivativesForEitherTest" command="SetSecondDerivativesForEitherTest"
-                         number_of_elements="1" default_values="1" panel_visibility="advanced">
-        <BooleanDomain name="bool"/>
-        <Documentation>With SecondDerivativesAtCrossingsOnly: leave out the edges that pass the paper's test (4), which the Either test accepts without de/dt (default on; turn off for the Analytic test).</Documentation>
-      </IntVectorProperty>
       <IntVectorProperty name="DifferencedFourthDerivatives" command="SetDifferencedFourthDerivatives"
                          number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
@@ -305,7 +300,7 @@
           <Entry value="1" text="Analytic"/>
           <Entry value="2" text="Either"/>
         </EnumerationDomain>
-        <Documentation>How maxima (ridges) are told from minima: FiniteDifference, the paper's test (4) on the edge's end values; Analytic, the sign of the exact de/dt (needs the curvature stage's second derivatives); Either (default), a crossing that passes one of the two.</Documentation>
+        <Documentation>How maxima (ridges) are told from minima: FiniteDifference, the paper's test (4) on the edge's end values; Analytic, the sign of the exact de/dt (needs the curvature stage's second derivatives); Either (default), a crossing that passes one of the two, in a line that passes the analytic test at one crossing at least.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ExtractRidges" command="SetExtractRidges"
                          number_of_elements="1" default_values="1">

@@ -68,6 +68,14 @@ if(RIDGEVALLEY_WRAP_PYTHON AND RIDGEVALLEY_PVPYTHON AND RIDGEVALLEY_PVBATCH AND 
     "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
     "OMPI_MCA_btl_vader_single_copy_mechanism=none" "OMPI_MCA_rmaps_base_oversubscribe=1")
   set(distributed_meshes "fig5=${PROJECT_SOURCE_DIR}/Data/fig5-10k.ply")
+  # The benchmark's 1e5-vertex Fig. 5 mesh: lines next to the crest junctions that the Either test
+  # drops (rv::SupportedLines) only once the pieces' lines are joined.
+  set(benchmark_mesh "${CMAKE_CURRENT_BINARY_DIR}/distributed-fig5-1e5.vtp")
+  add_test(NAME Distributed.WriteMesh.fig5-1e5
+    COMMAND ridgevalley-benchmark --sizes 1e5 --write-mesh "${benchmark_mesh}")
+  set_tests_properties(Distributed.WriteMesh.fig5-1e5 PROPERTIES TIMEOUT 300
+    FIXTURES_SETUP dist_mesh_fig5-1e5)
+  list(APPEND distributed_meshes "fig5-1e5=${benchmark_mesh}")
   if(RIDGEVALLEY_DATA_DIR)
     list(APPEND distributed_meshes "bunny=${RIDGEVALLEY_DATA_DIR}/stanford-bunny.obj")
   endif()
@@ -82,6 +90,9 @@ if(RIDGEVALLEY_WRAP_PYTHON AND RIDGEVALLEY_PVPYTHON AND RIDGEVALLEY_PVBATCH AND 
     set_tests_properties(Distributed.Serial.${name} PROPERTIES TIMEOUT 300 FIXTURES_SETUP dist_${name}
       ENVIRONMENT "${distributed_env}" PASS_REGULAR_EXPRESSION "reference written"
       FAIL_REGULAR_EXPRESSION "ERROR|Traceback")
+    if(name STREQUAL "fig5-1e5")
+      set_tests_properties(Distributed.Serial.${name} PROPERTIES FIXTURES_REQUIRED dist_mesh_fig5-1e5)
+    endif()
     foreach(ranks IN ITEMS 2 3)
       add_test(NAME Distributed.MPI${ranks}.${name}
         COMMAND "${RIDGEVALLEY_MPIEXEC}" --oversubscribe -np ${ranks} "${RIDGEVALLEY_PVBATCH}"

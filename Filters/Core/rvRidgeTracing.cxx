@@ -119,6 +119,10 @@ bool ZeroCrossingCondition(const RidgeInput& in, bool ridge, std::int64_t v1, st
   return (e1 < 0.0) != (e2 < 0.0);
 }
 
+namespace
+{
+/// The paper's extremum test (4) on an edge that passed ZeroCrossingCondition (with its e1, e2, t2):
+/// e(v_i) [(v_{3-i} - v_i) . t(v_i)] > 0 (ridge; < 0 valley) for i = 1 or 2.
 bool PassesDifferenceTest(const RidgeInput& in, bool ridge, std::int64_t v1, std::int64_t v2,
   double e1, double e2, const double t2[3])
 {
@@ -131,8 +135,6 @@ bool PassesDifferenceTest(const RidgeInput& in, bool ridge, std::int64_t v1, std
   return ridge ? (m1 > 0.0 || m2 > 0.0) : (m1 < 0.0 || m2 < 0.0);
 }
 
-namespace
-{
 /// A crossing candidate on one edge for one class.
 struct Crossing
 {
@@ -142,6 +144,7 @@ struct Crossing
   bool Weak = false;
   double S = 0.0; ///< parameter from A to B
   double K = 0.0;
+  signed char Support = -1; ///< RidgeLines::Support
 };
 
 Crossing TestEdge(const RidgeInput& in, const RidgeParameters& p, const std::vector<unsigned char>& usable,
@@ -173,8 +176,10 @@ Crossing TestEdge(const RidgeInput& in, const RidgeParameters& p, const std::vec
   bool extremum = false;
   if (p.Test == DerivativeTest::Either && DE)
   {
-    // Test (4) first: vtkImplicitCurvature may compute de/dt only where it fails.
-    extremum = differencePasses() || analyticPasses();
+    const bool known = std::isfinite(DE[v1]) && std::isfinite(DE[v2]);
+    const bool analytic = known && analyticPasses();
+    c.Support = known ? (analytic ? 1 : 0) : -1;
+    extremum = analytic || differencePasses();
   }
   else if (p.Test == DerivativeTest::Analytic && DE)
   {
@@ -393,6 +398,7 @@ RidgeLines TraceRidges(const RidgeInput& in, const RidgeParameters& params, cons
       out.EdgeB.push_back(atVertex >= 0 ? atVertex : edges.B[i]);
       out.EdgeParameter.push_back(atVertex >= 0 ? 0.0 : s);
       out.PointType.push_back(cls);
+      out.Support.push_back(crossings[i].Support);
     }
 
     // Segments per triangle (graph over the class's points).
@@ -432,6 +438,7 @@ RidgeLines TraceRidges(const RidgeInput& in, const RidgeParameters& params, cons
         out.EdgeB.push_back(-1);
         out.EdgeParameter.push_back(-1.0);
         out.PointType.push_back(cls);
+        out.Support.push_back(-1);
         for (int q = 0; q < 3; ++q)
         {
           segments.emplace_back(pts[q], centre);
@@ -675,6 +682,7 @@ JoinedLines JoinPieces(const std::vector<RidgeLines>& pieces,
       out.EdgeB.push_back(piece.EdgeB[p]);
       out.EdgeParameter.push_back(piece.EdgeParameter[p]);
       out.PointType.push_back(piece.PointType[p]);
+      out.Support.push_back(p < piece.Support.size() ? piece.Support[p] : -1);
       joined.PieceOfPoint.push_back(static_cast<int>(r));
       if (key >= 0)
       {
@@ -789,6 +797,35 @@ LineComponents ConnectLines(const RidgeLines& lines)
     out.ComponentOfPolyline.push_back(c);
   }
   return out;
+}
+
+std::vector<unsigned char> SupportedLines(const RidgeLines& lines)
+{
+  const LineComponents components = ConnectLines(lines);
+  const std::size_t numComponents = components.Strength.size();
+  std::vector<unsigned char> known(numComponents, 0), passes(numComponents, 0);
+  for (std::size_t l = 0; l < lines.Lines.size(); ++l)
+  {
+    const std::int64_t c = components.ComponentOfPolyline[l];
+    if (c < 0)
+    {
+      continue; // an empty polyline
+    }
+    for (std::int64_t p : lines.Lines[l])
+    {
+      const signed char support =
+        p < static_cast<std::int64_t>(lines.Support.size()) ? lines.Support[p] : -1;
+      known[c] = known[c] || support >= 0;
+      passes[c] = passes[c] || support == 1;
+    }
+  }
+  std::vector<unsigned char> kept(lines.Lines.size(), 1);
+  for (std::size_t l = 0; l < lines.Lines.size(); ++l)
+  {
+    const std::int64_t c = components.ComponentOfPolyline[l];
+    kept[l] = c < 0 || passes[c] || !known[c];
+  }
+  return kept;
 }
 
 } // namespace rv

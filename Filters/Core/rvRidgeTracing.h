@@ -88,6 +88,10 @@ struct RidgeLines
   std::vector<std::int64_t> EdgeB;
   std::vector<double> EdgeParameter; ///< crossing = (1 - s) A + s B; 0 at a vertex; -1 for junctions
   std::vector<int> PointType;        ///< 1 ridge, 2 valley
+  /// Per point, with DerivativeTest::Either and de/dt given: whether the analytic test holds at the
+  /// crossing (1) or not (0); -1 where it is not known (de/dt not finite at an end of the edge,
+  /// another test, a junction). Read by SupportedLines.
+  std::vector<signed char> Support;
   std::vector<std::vector<std::int64_t>> Lines;
   std::vector<int> LineType;         ///< 1 ridge, 2 valley
 
@@ -101,7 +105,8 @@ struct RidgeLines
  *     e = 0 counting as positive (so a line through a vertex where e is exactly 0, e.g. on a mirror
  *     plane of a symmetric mesh with exact derivatives, passes through it instead of breaking);
  *  3. test (4): e(v_i) [(v_{3-i} - v_i) . t(v_i)] > 0 for i = 1 or 2 (valleys: < 0), or, with the
- *     analytic test, de/dt at the crossing < 0 (valleys: > 0);
+ *     analytic test, de/dt at the crossing < 0 (valleys: > 0), or, with Either, one of the two (the
+ *     analytic test's outcome is kept in RidgeLines::Support for SupportedLines);
  *  4. the crossing p = (|e2| v1 + |e1| v2) / (|e1| + |e2|), with k interpolated by the same weights;
  *  5. with BridgeGaps, an edge passing 1-2 but not 3 gets its crossing when each of its two triangles
  *     holds a line end: exactly one other crossing, joined by a segment on its other side (a one-edge
@@ -119,14 +124,6 @@ RidgeLines TraceRidges(const RidgeInput& in, const RidgeParameters& params, cons
  */
 bool ZeroCrossingCondition(const RidgeInput& in, bool ridge, std::int64_t v1, std::int64_t v2,
   double& e1, double& e2, double t2[3]);
-
-/**
- * The paper's extremum test (4) on an edge that passed ZeroCrossingCondition (with its e1, e2, t2):
- * e(v_i) [(v_{3-i} - v_i) . t(v_i)] > 0 (ridge; < 0 valley) for i = 1 or 2. Reads the points and the
- * direction array of `in`.
- */
-bool PassesDifferenceTest(const RidgeInput& in, bool ridge, std::int64_t v1, std::int64_t v2,
-  double e1, double e2, const double t2[3]);
 
 /**
  * What one piece of a partitioned mesh needs from the other pieces to find the whole mesh's boundary
@@ -213,6 +210,17 @@ struct LineComponents
   std::vector<double> Strength;
 };
 LineComponents ConnectLines(const RidgeLines& lines);
+
+/**
+ * Per polyline, whether its connected line (ConnectLines) is a line of the Either test: one of its
+ * crossings at least passes the analytic test (Support 1), or none of them has a known de/dt. A line
+ * whose crossings all passed test (4) alone while the exact de/dt of F says a minimum at every one
+ * lies where the zero set of e runs along t rather than across it, so that e changes sign along the
+ * edges because it changes along the line, not across it; such lines are not crests. They are short
+ * pieces next to the junctions of crests (where e's zero set crosses itself), more of them the finer
+ * the mesh, with exact derivatives as with fitted ones.
+ */
+std::vector<unsigned char> SupportedLines(const RidgeLines& lines);
 
 } // namespace rv
 

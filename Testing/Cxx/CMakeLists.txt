@@ -27,7 +27,7 @@ add_executable(RidgeValleyTests
   TestPointHierarchy.cxx
   TestSparseSolver.cxx
   TestWendland.cxx
-  TestZeroAtVertices.cxx)
+  TestTracingOnAGrid.cxx)
 target_link_libraries(RidgeValleyTests PRIVATE
   RidgeValley::Filters
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources VTK::FiltersModeling

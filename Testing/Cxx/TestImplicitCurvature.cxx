@@ -317,7 +317,6 @@ TEST_F(ImplicitCurvatureTest, SecondDerivativesAtCrossingsOnlyGiveTheSameLines)
     curv->SetImplicitFunction(f);
     curv->ComputeSecondDerivativesOn();
     curv->SetSecondDerivativesAtCrossingsOnly(only == 1);
-    curv->SecondDerivativesForEitherTestOff(); // every candidate edge: the Analytic test reads them all
     vtkNew<vtkRidgeValleyExtractor> extract;
     extract->SetInputConnection(curv->GetOutputPort());
     extract->SetDerivativeTest(1);
@@ -351,10 +350,10 @@ TEST_F(ImplicitCurvatureTest, SecondDerivativesAtCrossingsOnlyGiveTheSameLines)
   rvtest::ExpectSameLines(lines[0], lines[1]);
 }
 
-TEST_F(ImplicitCurvatureTest, SecondDerivativesForTheEitherTestGiveTheSameLines)
+TEST_F(ImplicitCurvatureTest, SecondDerivativesAtCrossingsOnlyGiveTheSameLinesForTheEitherTest)
 {
-  // The default: de/dt only on candidate edges that fail test (4), which the Either test reads; the
-  // lines equal those of de/dt at every vertex, with fewer vertices evaluated.
+  // The defaults of both stages: de/dt only on candidate edges, which the Either test reads (at
+  // every crossing, for rv::SupportedLines); the lines equal those of de/dt at every vertex.
   vtkNew<vtkPolynomialImplicitFunction> f;
   f->SetToDodecahedronLike();
   vtkSmartPointer<vtkPolyData> mesh = rvtest::MeshImplicit(f, rvtest::Figure5Bounds, 60);
@@ -374,7 +373,7 @@ TEST_F(ImplicitCurvatureTest, SecondDerivativesForTheEitherTestGiveTheSameLines)
   }
   std::cout << "de/dt at " << evaluated[1] << " of " << evaluated[0] << " vertices\n";
   EXPECT_GT(evaluated[1], 0);
-  EXPECT_LT(evaluated[1], evaluated[0] / 5);
+  EXPECT_LT(evaluated[1], evaluated[0] / 3);
   rvtest::ExpectSameLines(lines[0], lines[1]);
 }
 

@@ -200,7 +200,7 @@ TEST_F(RidgeAccuracyTest, Figure5At1e5VerticesWithDefaults)
 {
   vtkNew<vtkPolynomialImplicitFunction> f;
   f->SetToDodecahedronLike();
-  vtkSmartPointer<vtkPolyData> mesh = rvtest::MeshImplicit(f, Bounds, 170);
+  vtkSmartPointer<vtkPolyData> mesh = rvtest::MeshImplicit(f, Bounds, 184); // the benchmark's 1e5 mesh
   ASSERT_GT(mesh->GetNumberOfPoints(), 80000);
   vtkNew<vtkRidgeValleyLines> lines;
   lines->SetInputData(mesh);
@@ -209,6 +209,31 @@ TEST_F(RidgeAccuracyTest, Figure5At1e5VerticesWithDefaults)
   // e_min whose error is small against e_min itself.
   ExpectAccurate(lines->GetOutput(), Figure5Reference(f), vtkRidgeValleyAccuracy::Diagonal(mesh), "fig5-1e5", 0.98,
     0.98);
+  // The surface's lines, whole: 18 ridges (12 of T 2.4 and 6 of T 9.7, between junctions) and 12
+  // valleys (T 0.24), as the octahedral symmetry repeats them; none of them a piece next to a junction of crests that test (4) alone took for a maximum
+  // (rv::SupportedLines; 16 such pieces, T < 0.03, without it). The exact-derivative reference is no
+  // yardstick for the count: its analytic test breaks crests where de/dt changes sign at the junctions.
+  const std::size_t expectedLines[2] = { 18, 12 };
+  for (int type = 1; type <= 2; ++type)
+  {
+    const auto strengths = [type](vtkPolyData* data) // of the lines of this class
+    {
+      std::vector<double> t;
+      vtkDataArray* ft = data->GetCellData()->GetArray("FeatureType");
+      vtkDataArray* st = data->GetCellData()->GetArray("Strength");
+      for (vtkIdType c = 0; c < data->GetNumberOfCells(); ++c)
+      {
+        if (ft->GetTuple1(c) == type)
+        {
+          t.push_back(st->GetTuple1(c));
+        }
+      }
+      return t;
+    };
+    const std::vector<double> detected = strengths(lines->GetOutput());
+    EXPECT_EQ(detected.size(), expectedLines[type - 1]) << (type == 1 ? "ridges" : "valleys");
+    EXPECT_GE(detected.empty() ? 0.0 : *std::min_element(detected.begin(), detected.end()), 0.2);
+  }
   // The four stages with their defaults give the one-step filter's lines.
   vtkNew<vtkCSRBFImplicitFitter> fit;
   fit->SetInputData(mesh);

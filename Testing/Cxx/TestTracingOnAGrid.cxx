@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// rv::TraceRidges where e is exactly 0 at vertices (a mirror plane of a symmetric mesh evaluated
-// with exact derivatives): the line passes through those vertices, one point each, unbroken.
+// rv::TraceRidges on a planar grid with prescribed curvature data: where e is exactly 0 at vertices
+// (a mirror plane of a symmetric mesh evaluated with exact derivatives) the line passes through those
+// vertices, one point each, unbroken; and rv::SupportedLines under the Either test.
 #include "rvRidgeTracing.h"
 
 #include <gtest/gtest.h>
@@ -17,7 +18,7 @@ namespace
 struct Grid
 {
   int Columns = 0, Rows = 0;
-  std::vector<double> Points, KMax, KMin, TMax, TMin, EMax, EMin;
+  std::vector<double> Points, KMax, KMin, TMax, TMin, EMax, EMin, DEMax, DEMin;
   std::vector<std::int64_t> Triangles;
 
   Grid(int m, int rows, double h, double x0)
@@ -36,6 +37,8 @@ struct Grid
         this->TMin.insert(this->TMin.end(), { 0.0, 1.0, 0.0 });
         this->EMax.push_back(-(x - x0));
         this->EMin.push_back(1.0); // no valley: k_min does not dominate anyway
+        this->DEMax.push_back(-1.0); // a maximum of k_max along t, as e says
+        this->DEMin.push_back(0.0);
       }
     }
     for (int j = 0; j + 1 < this->Rows; ++j)
@@ -55,7 +58,7 @@ struct Grid
     }
   }
 
-  rv::RidgeLines Trace() const
+  rv::RidgeLines Trace(rv::DerivativeTest test = rv::DerivativeTest::FiniteDifference) const
   {
     rv::RidgeInput in;
     in.NumberOfPoints = this->KMax.size();
@@ -68,7 +71,10 @@ struct Grid
     in.TMin = this->TMin.data();
     in.EMax = this->EMax.data();
     in.EMin = this->EMin.data();
+    in.DEMax = this->DEMax.data();
+    in.DEMin = this->DEMin.data();
     rv::RidgeParameters params;
+    params.Test = test;
     params.BoundaryRings = 0; // the grid's border is not the point here
     return rv::TraceRidges(in, params, rv::ExecutionContext());
   }
@@ -133,4 +139,53 @@ TEST(ZeroAtVerticesTest, AnEdgeWithEZeroAtBothEndsHasNoCrossing)
     e = 0.0; // no sign change anywhere: zeros count as positive
   }
   EXPECT_TRUE(grid.Trace().Lines.empty());
+}
+
+namespace
+{
+std::size_t SupportedCount(const rv::RidgeLines& lines)
+{
+  std::size_t n = 0;
+  for (unsigned char kept : rv::SupportedLines(lines))
+  {
+    n += kept;
+  }
+  return n;
+}
+} // namespace
+
+TEST(SupportedLinesTest, ALineThatTest4AloneCallsAMaximumIsDroppedUnderEither)
+{
+  // e = -(x - x0) changes sign across x0 as at a maximum (test (4) holds on every crossed edge), while
+  // de/dt says a minimum everywhere: the zero line of e is not a crest of F.
+  Grid grid(4, 8, 0.1, 0.03);
+  for (double& de : grid.DEMax)
+  {
+    de = 1.0;
+  }
+  const rv::RidgeLines either = grid.Trace(rv::DerivativeTest::Either);
+  ASSERT_EQ(either.Lines.size(), 1u); // traced: test (4) holds
+  EXPECT_EQ(SupportedCount(either), 0u);
+  EXPECT_TRUE(grid.Trace(rv::DerivativeTest::Analytic).Lines.empty());
+  // Test (4) alone keeps it: Support is not known there.
+  EXPECT_EQ(SupportedCount(grid.Trace(rv::DerivativeTest::FiniteDifference)), 1u);
+
+  // One crossing where de/dt says a maximum supports the whole line.
+  const std::int64_t middleRow = 4 * grid.Columns;
+  grid.DEMax[middleRow + 4] = grid.DEMax[middleRow + 5] = -1.0; // the edge across x0 on that row
+  EXPECT_EQ(SupportedCount(grid.Trace(rv::DerivativeTest::Either)), 1u);
+}
+
+TEST(SupportedLinesTest, ALineWithoutKnownSecondDerivativesIsKept)
+{
+  Grid grid(4, 8, 0.1, 0.03);
+  for (double& de : grid.DEMax)
+  {
+    de = std::nan(""); // not computed (vtkImplicitCurvature's NaN)
+  }
+  const rv::RidgeLines either = grid.Trace(rv::DerivativeTest::Either);
+  ASSERT_EQ(either.Lines.size(), 1u);
+  EXPECT_EQ(SupportedCount(either), 1u);
+  // A crest confirmed by de/dt is kept, of course.
+  EXPECT_EQ(SupportedCount(Grid(4, 8, 0.1, 0.03).Trace(rv::DerivativeTest::Either)), 1u);
 }
