@@ -101,7 +101,8 @@ Options:
   --version             the version and exit
   -h, --help            this text
 Options taking a value accept --option=value too.
-Exit status: 0 success, 1 bad usage, 2 unreadable or unusable input, 3 processing failed.
+Exit status: 0 success, 1 bad usage, 2 unreadable or unusable input, 3 processing failed (also:
+out of memory).
 )";
 
 /// Routes VTK errors and warnings to stderr as one line each, and counts errors.
@@ -111,6 +112,7 @@ public:
   static CommandLineOutputWindow* New();
   vtkTypeMacro(CommandLineOutputWindow, vtkOutputWindow);
   int Errors = 0;
+  bool OutOfMemory = false; ///< an algorithm ran out of memory (vtkRidgeValleyGuard)
   void DisplayErrorText(const char* text) override
   {
     ++this->Errors;
@@ -118,7 +120,9 @@ public:
     // algorithm's own error, which has been printed: not a second line.
     if (text && std::strstr(text, "returned failure for request"))
       return;
-    std::cerr << "ridgevalley: error: " << Message(text) << "\n";
+    const std::string message = Message(text);
+    this->OutOfMemory = this->OutOfMemory || vtkRidgeValleyMessages::IsOutOfMemory(message);
+    std::cerr << "ridgevalley: error: " << message << "\n";
   }
   bool Quiet = false;
   void DisplayWarningText(const char* text) override
@@ -472,6 +476,11 @@ int main(int argc, char** argv)
     {
       if (messages->Errors == 0)
         std::cerr << "ridgevalley: error: " << o.Input << " holds no points\n";
+      if (messages->OutOfMemory)
+      {
+        std::cerr << "ridgevalley: no lines: out of memory (see the error above)\n";
+        return 3;
+      }
       return 2;
     }
     if (mesh->GetNumberOfPolys() + mesh->GetNumberOfStrips() == 0)
@@ -502,6 +511,11 @@ int main(int argc, char** argv)
   lines->Update();
   if (progress.Enabled)
     std::fprintf(stderr, "\r%40s\r", "");
+  if (messages->OutOfMemory)
+  {
+    std::cerr << "ridgevalley: no lines: out of memory (see the error above)\n";
+    return 3;
+  }
   if (messages->Errors > 0)
   {
     std::cerr << "ridgevalley: no lines: the input cannot be processed (see the error above)\n";

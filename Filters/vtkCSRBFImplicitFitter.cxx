@@ -8,6 +8,7 @@
 #include "vtkRidgeValleyArrayNames.h"
 #include "vtkRidgeValleyExecution.h"
 #include "vtkRidgeValleyDistributed.h"
+#include "vtkRidgeValleyGuard.h"
 #include "vtkRidgeValleyMesh.h"
 
 #include "vtkDataSetAttributes.h"
@@ -527,6 +528,13 @@ void vtkCSRBFImplicitFitter::WriteFit(rv::CSRBFFitResult& fit, vtkPolyData* outp
 }
 
 int vtkCSRBFImplicitFitter::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  return vtkRidgeValleyGuard::Run(
+    this, outputVector, [&]() { return this->Process(request, inputVector, outputVector); });
+}
+
+int vtkCSRBFImplicitFitter::Process(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   if (this->CheckAbort())

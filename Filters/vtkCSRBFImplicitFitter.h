@@ -197,6 +197,8 @@ protected:
   ~vtkCSRBFImplicitFitter() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// RequestData's work, which RequestData runs under vtkRidgeValleyGuard.
+  int Process(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
   int FillInputPortInformation(int port, vtkInformation* info) override;
 
   bool UseInputNormals = true;

@@ -11,6 +11,7 @@
 #include "vtkRidgeValleyArrayNames.h"
 #include "vtkRidgeValleyExecution.h"
 #include "vtkRidgeValleyDistributed.h"
+#include "vtkRidgeValleyGuard.h"
 #include "vtkRidgeValleyMesh.h"
 
 #include "vtkDoubleArray.h"
@@ -457,6 +458,13 @@ bool vtkImplicitCurvature::EvaluateSecondDerivatives(const SurfaceEvaluator& eva
 }
 
 int vtkImplicitCurvature::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  return vtkRidgeValleyGuard::Run(
+    this, outputVector, [&]() { return this->Process(request, inputVector, outputVector); });
+}
+
+int vtkImplicitCurvature::Process(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   if (this->CheckAbort())

@@ -202,6 +202,8 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// RequestData's work, which RequestData runs under vtkRidgeValleyGuard.
+  int Process(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
 
   vtkImplicitFunction* ImplicitFunction = nullptr;
   int EvaluationLevel = 0;

@@ -12,6 +12,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
+#include "vtkRidgeValleyGuard.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -112,6 +113,13 @@ void ProjectOntoF(vtkPolyData* mesh, vtkImplicitFunction* f, double h)
 } // namespace
 
 int vtkImplicitSurfaceSource::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  return vtkRidgeValleyGuard::Run(
+    this, outputVector, [&]() { return this->Process(request, inputVector, outputVector); });
+}
+
+int vtkImplicitSurfaceSource::Process(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector);

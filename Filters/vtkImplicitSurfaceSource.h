@@ -75,6 +75,8 @@ protected:
 
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// RequestData's work, which RequestData runs under vtkRidgeValleyGuard.
+  int Process(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
 
   vtkImplicitFunction* ImplicitFunction = nullptr;
   double ModelBounds[6] = { -1.2, 1.2, -1.2, 1.2, -1.2, 1.2 };

@@ -21,6 +21,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkRidgeValleyGuard.h"
 
 #include <algorithm>
 #include <cmath>
@@ -139,6 +140,13 @@ vtkIdType LineIdOffset(vtkMultiProcessController* controller, vtkIdType keptLine
 } // namespace
 
 int vtkRidgeStrengthFilter::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  return vtkRidgeValleyGuard::Run(
+    this, outputVector, [&]() { return this->Process(request, inputVector, outputVector); });
+}
+
+int vtkRidgeStrengthFilter::Process(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   if (this->CheckAbort())

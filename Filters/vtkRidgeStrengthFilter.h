@@ -77,6 +77,8 @@ protected:
   ~vtkRidgeStrengthFilter() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// RequestData's work, which RequestData runs under vtkRidgeValleyGuard.
+  int Process(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
 
   double Threshold = 0.0;
   double ThicknessScale = 0.5;

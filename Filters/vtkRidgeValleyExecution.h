@@ -12,6 +12,8 @@
  * default: use the environment variable). Progress is
  * mapped into [begin, end] of the algorithm's progress and reported from the calling thread; abort is
  * the algorithm's CheckAbort() (its AbortExecute flag or its container's), polled from that thread.
+ * An exception thrown by a loop body on any thread is rethrown on the calling thread after the loop
+ * (the first one; vtkRidgeValleyGuard turns it into the algorithm's error).
  */
 #ifndef vtkRidgeValleyExecution_h
 #define vtkRidgeValleyExecution_h
@@ -25,6 +27,8 @@
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
+#include <mutex>
 
 namespace vtkRidgeValleyExecution
 {
@@ -65,6 +69,11 @@ inline rv::ExecutionContext Make(vtkAlgorithm* algorithm, double begin = 0.0, do
         constexpr std::size_t JobsPerThread = 16;
         const std::size_t threads =
           static_cast<std::size_t>(std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads()));
+        if (threads == 1)
+        {
+          body(b, e); // no thread to start (VTK 9.2's STDThread backend would start one)
+          return;
+        }
         const std::size_t jobs = JobsPerThread * threads;
         const std::size_t g = std::max(grain, (e - b + jobs - 1) / jobs);
         // On STDThread outside any vtkSMPTools loop, the persistent pool (same jobs, same threads).
@@ -74,9 +83,31 @@ inline rv::ExecutionContext Make(vtkAlgorithm* algorithm, double begin = 0.0, do
         {
           return;
         }
+        // An exception must not leave a vtkSMPTools worker thread (std::terminate): the first one
+        // is kept and rethrown here, on the calling thread, once the loop is over.
+        std::exception_ptr error;
+        std::mutex errorMutex;
         vtkSMPTools::For(static_cast<vtkIdType>(b), static_cast<vtkIdType>(e),
-          static_cast<vtkIdType>(g), [&body](vtkIdType i0, vtkIdType i1)
-          { body(static_cast<std::size_t>(i0), static_cast<std::size_t>(i1)); });
+          static_cast<vtkIdType>(g),
+          [&](vtkIdType i0, vtkIdType i1)
+          {
+            try
+            {
+              body(static_cast<std::size_t>(i0), static_cast<std::size_t>(i1));
+            }
+            catch (...)
+            {
+              std::lock_guard<std::mutex> lock(errorMutex);
+              if (!error)
+              {
+                error = std::current_exception();
+              }
+            }
+          });
+        if (error)
+        {
+          std::rethrow_exception(error);
+        }
       });
   };
   if (algorithm)

@@ -5,6 +5,7 @@
 #include "vtkRidgeValleyArrayNames.h"
 #include "vtkRidgeValleyExecution.h"
 #include "vtkRidgeValleyDistributed.h"
+#include "vtkRidgeValleyGuard.h"
 #include "vtkRidgeValleyMesh.h"
 
 #include "vtkCellArray.h"
@@ -159,8 +160,8 @@ rv::JoinedLines GatherAndJoin(vtkMultiProcessController* controller, const rv::R
     points.push_back(lines.EdgeParameter[p]);
     points.push_back(lines.PointType[p]);
     points.push_back(static_cast<double>(key));
-  }
     points.push_back(p < lines.Support.size() ? lines.Support[p] : -1.0);
+  }
   std::vector<long long> cells;
   for (std::size_t l = 0; l < lines.Lines.size(); ++l)
   {
@@ -190,8 +191,8 @@ rv::JoinedLines GatherAndJoin(vtkMultiProcessController* controller, const rv::R
       piece.EdgeParameter.push_back(rec[6]);
       piece.PointType.push_back(static_cast<int>(rec[7]));
       keys[r].push_back(static_cast<std::int64_t>(rec[8]));
-    }
       piece.Support.push_back(static_cast<signed char>(rec[9]));
+    }
     pOffset += pointCounts[r];
     const std::size_t cEnd = cOffset + cellCounts[r];
     while (cOffset < cEnd)
@@ -441,13 +442,20 @@ void vtkRidgeValleyExtractor::WriteJoinedLines(vtkMultiProcessController* contro
   }
   const rv::JoinedLines joined = GatherAndJoin(controller, lines, *piece.Shared, maxGap);
   const int rank = controller->GetLocalProcessId();
-  WriteLines(
   const std::vector<unsigned char> supported = rv::SupportedLines(joined.Lines);
+  WriteLines(
     joined.Lines, [&](std::size_t l) { return joined.PieceOfLine[l] == rank && supported[l]; },
     &joined.PieceOfPoint, output);
 }
 
 int vtkRidgeValleyExtractor::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  return vtkRidgeValleyGuard::Run(
+    this, outputVector, [&]() { return this->Process(request, inputVector, outputVector); });
+}
+
+int vtkRidgeValleyExtractor::Process(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   if (this->CheckAbort())

@@ -169,6 +169,8 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// RequestData's work, which RequestData runs under vtkRidgeValleyGuard.
+  int Process(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
 
   int DerivativeTest = EITHER;
   bool ExtractRidges = true;

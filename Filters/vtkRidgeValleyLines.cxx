@@ -4,6 +4,7 @@
 #include "vtkRidgeValleyArrayNames.h"
 #include "vtkRidgeValleyDistributed.h"
 #include "vtkRidgeValleyExecution.h"
+#include "vtkRidgeValleyGuard.h"
 #include "vtkRidgeValleyMesh.h"
 
 #include "rvCSRBFModel.h"
@@ -177,6 +178,13 @@ bool vtkRidgeValleyLines::StageAborted(vtkAlgorithm* stage)
 }
 
 int vtkRidgeValleyLines::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  return vtkRidgeValleyGuard::Run(
+    this, outputVector, [&]() { return this->Process(request, inputVector, outputVector); });
+}
+
+int vtkRidgeValleyLines::Process(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkDataObject* input = vtkDataObject::GetData(inputVector[0]);

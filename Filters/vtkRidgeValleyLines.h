@@ -209,6 +209,8 @@ protected:
   ~vtkRidgeValleyLines() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// RequestData's work, which RequestData runs under vtkRidgeValleyGuard.
+  int Process(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
   int FillInputPortInformation(int port, vtkInformation* info) override;
 
   int MaximumLevel = 16;

@@ -13,6 +13,7 @@
 #include "vtkOutputWindow.h"
 #include "vtkOBJReader.h"
 #include "vtkObjectFactory.h"
+#include "vtkRidgeValleyGuard.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -40,6 +41,7 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <vector>
 
 vtkStandardNewMacro(vtkTriangleMeshReader);
@@ -87,9 +89,9 @@ bool ReadBytes(const std::string& name, std::string& bytes, std::string& error)
   }
   try
   {
-    bytes.resize(size);
+    bytes.resize(size); // std::bad_alloc goes to RequestData's guard: "Out of memory"
   }
-  catch (const std::exception&)
+  catch (const std::length_error&)
   {
     error = "too large to hold in memory (" + std::to_string(size) + " bytes)";
     return false;
@@ -574,6 +576,13 @@ vtkSmartPointer<vtkAlgorithm> MakeVTKReader(const std::string& ext, const std::s
 } // namespace
 
 int vtkTriangleMeshReader::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  return vtkRidgeValleyGuard::Run(
+    this, outputVector, [&]() { return this->Process(request, inputVector, outputVector); });
+}
+
+int vtkTriangleMeshReader::Process(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector);

@@ -165,6 +165,18 @@ if(RIDGEVALLEY_PARAVIEW AND RIDGEVALLEY_XVFB_RUN AND TARGET RidgeValley)
   endif()
 endif()
 
+# Out of memory (ulimit -v) is an error and an empty output, never an abort: the command line and
+# pvpython with the plugin. Not with the sanitizers, whose shadow memory needs more address space
+# than any of these limits.
+if(RIDGEVALLEY_PVPYTHON AND TARGET RidgeValley AND NOT RIDGEVALLEY_ENABLE_SANITIZERS)
+  add_test(NAME Robustness.MemoryLimit
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/run-memory-limit-test.sh" "$<TARGET_FILE:ridgevalley>"
+            "$<TARGET_FILE:ridgevalley-benchmark>" "${RIDGEVALLEY_PVPYTHON}" "$<TARGET_FILE:RidgeValley>"
+            "${CMAKE_CURRENT_BINARY_DIR}/memory-limit")
+  set_tests_properties(Robustness.MemoryLimit PROPERTIES TIMEOUT 600 PROCESSORS 2
+    PASS_REGULAR_EXPRESSION "memory limit test OK")
+endif()
+
 # The benchmark's quick mode (timings are printed, never asserted): on 1 and then 2 threads the same
 # fit (6 levels, 24,536 centres) and the same 30 lines.
 add_test(NAME Benchmark.Quick COMMAND ridgevalley-benchmark --quick)

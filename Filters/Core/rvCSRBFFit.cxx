@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <new>
 #include <stdexcept>
 #include <string>
 
@@ -386,6 +387,10 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
     {
       AssembleLevel(ctx, model, k, params.Regularization, partitioned ? &rows : nullptr,
         previousAtCenter.empty() ? nullptr : previousAtCenter.data(), A, rhs);
+    }
+    catch (const std::bad_alloc&)
+    {
+      throw; // out of memory: the caller's to report (vtkRidgeValleyGuard)
     }
     catch (const std::exception& e)
     {
