@@ -15,7 +15,11 @@ threshold = float(sys.argv[4]) if len(sys.argv) > 4 else 0.5
 if plugin != "-":
     LoadPlugin(plugin, remote=False, ns=globals())
 
-mesh = OpenDataFile(mesh_file)
+# The plugin's reader for PLY (triangle strips too) and OFF, ParaView's for the other formats.
+if mesh_file.lower().endswith((".ply", ".off")):
+    mesh = RidgeValleyMeshReader(FileName=mesh_file)  # noqa: F821 (from the plugin)
+else:
+    mesh = OpenDataFile(mesh_file)
 lines = RidgeValleyLines(Input=mesh, Threshold=threshold)  # noqa: F821 (from the plugin)
 lines.SmoothingLevels = 0  # drop finest fit levels for smoother lines on noisy scans
 SaveData(output, proxy=lines)
