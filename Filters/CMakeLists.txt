@@ -103,8 +103,8 @@ vtk_module_add_module(RidgeValley::Filters
   CLASSES ${classes}
   HEADERS vtkRidgeValleyArrayNames.h vtkRidgeValleyMessages.h ${core_public_headers}
   SOURCES vtkRidgeValleyMesh.cxx vtkRidgeValleyDistributed.cxx vtkRidgeValleyThreadPool.cxx
-  PRIVATE_HEADERS vtkRidgeValleyDistributed.h vtkRidgeValleyExecution.h vtkRidgeValleyMesh.h
-    vtkRidgeValleyThreadPool.h)
+  PRIVATE_HEADERS vtkRidgeValleyDistributed.h vtkRidgeValleyExecution.h vtkRidgeValleyGuard.h
+    vtkRidgeValleyMesh.h vtkRidgeValleyThreadPool.h)
 vtk_module_link(RidgeValley::Filters PUBLIC RidgeValley::Core)
 # The kernel sums are compiled for several instruction sets (RV_CLONES, rvPlatform.h); no contraction
 # into FMA, so every clone and every derivative order rounds alike. -fno-math-errno lets sqrt
