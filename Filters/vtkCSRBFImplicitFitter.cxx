@@ -531,7 +531,8 @@ int vtkCSRBFImplicitFitter::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   return vtkRidgeValleyGuard::Run(
-    this, outputVector, [&]() { return this->Process(request, inputVector, outputVector); });
+    this, outputVector, [&]() { return this->Process(request, inputVector, outputVector); },
+    this->Controller);
 }
 
 int vtkCSRBFImplicitFitter::Process(

@@ -461,7 +461,8 @@ int vtkImplicitCurvature::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   return vtkRidgeValleyGuard::Run(
-    this, outputVector, [&]() { return this->Process(request, inputVector, outputVector); });
+    this, outputVector, [&]() { return this->Process(request, inputVector, outputVector); },
+    this->Controller);
 }
 
 int vtkImplicitCurvature::Process(

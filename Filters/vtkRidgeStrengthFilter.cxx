@@ -143,7 +143,8 @@ int vtkRidgeStrengthFilter::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   return vtkRidgeValleyGuard::Run(
-    this, outputVector, [&]() { return this->Process(request, inputVector, outputVector); });
+    this, outputVector, [&]() { return this->Process(request, inputVector, outputVector); },
+    this->Controller);
 }
 
 int vtkRidgeStrengthFilter::Process(

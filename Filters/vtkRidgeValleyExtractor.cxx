@@ -452,7 +452,8 @@ int vtkRidgeValleyExtractor::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   return vtkRidgeValleyGuard::Run(
-    this, outputVector, [&]() { return this->Process(request, inputVector, outputVector); });
+    this, outputVector, [&]() { return this->Process(request, inputVector, outputVector); },
+    this->Controller);
 }
 
 int vtkRidgeValleyExtractor::Process(

@@ -3,21 +3,24 @@
  * @file vtkRidgeValleyGuard.h
  * @brief (private) a filter that runs out of memory reports it instead of taking its application down
  *
- * Every RidgeValley algorithm's RequestData is Run(this, outputVector, body). An exception that
- * escapes body (std::bad_alloc where an allocation fails, e.g. under `ulimit -v` or with a mesh too
- * large for the machine; a std::system_error EAGAIN or ENOMEM where a thread cannot be started; any
- * other std::exception) becomes one error of the algorithm and empty
- * outputs, as for any input it cannot use, and the executive carries on: ParaView, pvpython and the
- * command line see an error, never an abort. The core's loops rethrow on the calling thread what a
+ * Every RidgeValley algorithm's RequestData is Run(this, outputVector, body, controller). An
+ * exception that escapes body (std::bad_alloc where an allocation fails, e.g. under `ulimit -v` or
+ * with a mesh too large for the machine; a std::system_error EAGAIN or ENOMEM where a thread cannot
+ * be started; any other std::exception) becomes one error of the algorithm and empty outputs, as for
+ * any input it cannot use, and the executive carries on: ParaView, pvpython and the command line see
+ * an error, never an abort. The core's loops rethrow on the calling thread what a
  * worker thread threw (vtkRidgeValleyExecution, vtkRidgeValleyThreadPool). The message of an
  * allocation failure starts with vtkRidgeValleyMessages::OutOfMemory.
  *
- * Not covered: a distributed run in which one rank runs out of memory between two of the stage's
- * collective exchanges; the other ranks then wait in the next exchange.
+ * Distributed runs (`controller` with more than one process): a rank that fails here has left its
+ * stage between two collective exchanges, in which the other ranks would then wait for ever. It
+ * reports the error, adds that it ends the run, and exits with status 3 (std::_Exit); mpirun then
+ * ends the other ranks.
  */
 #ifndef vtkRidgeValleyGuard_h
 #define vtkRidgeValleyGuard_h
 
+#include "vtkRidgeValleyDistributed.h"
 #include "vtkRidgeValleyMessages.h"
 
 #include "vtkAlgorithm.h"
@@ -25,6 +28,8 @@
 #include "vtkInformationVector.h"
 #include "vtkSetGet.h"
 
+#include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <new>
 #include <string>
@@ -33,7 +38,8 @@
 namespace vtkRidgeValleyGuard
 {
 template <typename Body>
-int Run(vtkAlgorithm* algorithm, vtkInformationVector* outputVector, Body&& body)
+int Run(vtkAlgorithm* algorithm, vtkInformationVector* outputVector, Body&& body,
+  vtkMultiProcessController* controller = nullptr)
 {
   bool outOfMemory = false;
   std::string what;
@@ -64,16 +70,27 @@ int Run(vtkAlgorithm* algorithm, vtkInformationVector* outputVector, Body&& body
       output->Initialize();
     }
   }
+  const bool distributed = vtkRidgeValleyDistributed::Active(controller) != nullptr;
+  const char* outcome = distributed
+    ? "; this rank ends the distributed run (the other ranks would wait for it)."
+    : "; the output is empty.";
   if (outOfMemory)
   {
     vtkErrorWithObjectMacro(algorithm, << vtkRidgeValleyMessages::OutOfMemory
                                        << ": an allocation failed while processing the input (a "
                                           "limit on this process's memory, or a mesh too large for "
-                                          "it); the output is empty.");
+                                          "it)"
+                                       << outcome);
   }
   else
   {
-    vtkErrorWithObjectMacro(algorithm, << "Internal error: " << what << "; the output is empty.");
+    vtkErrorWithObjectMacro(algorithm, << "Internal error: " << what << outcome);
+  }
+  if (distributed)
+  {
+    std::fflush(stdout);
+    std::fflush(stderr);
+    std::_Exit(3);
   }
   return 1;
 }

@@ -181,7 +181,8 @@ int vtkRidgeValleyLines::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   return vtkRidgeValleyGuard::Run(
-    this, outputVector, [&]() { return this->Process(request, inputVector, outputVector); });
+    this, outputVector, [&]() { return this->Process(request, inputVector, outputVector); },
+    this->Controller);
 }
 
 int vtkRidgeValleyLines::Process(

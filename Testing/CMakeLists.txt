@@ -166,14 +166,19 @@ if(RIDGEVALLEY_PARAVIEW AND RIDGEVALLEY_XVFB_RUN AND TARGET RidgeValley)
 endif()
 
 # Out of memory (ulimit -v) is an error and an empty output, never an abort: the command line and
-# pvpython with the plugin. Not with the sanitizers, whose shadow memory needs more address space
-# than any of these limits.
+# pvpython with the plugin; with MPI, 2 pvbatch ranks end the run with the error instead of waiting.
+# Not with the sanitizers, whose shadow memory needs more address space than any of these limits.
 if(RIDGEVALLEY_PVPYTHON AND TARGET RidgeValley AND NOT RIDGEVALLEY_ENABLE_SANITIZERS)
+  set(memory_limit_mpi "")
+  if(RIDGEVALLEY_MPIEXEC AND RIDGEVALLEY_PVBATCH)
+    set(memory_limit_mpi "${RIDGEVALLEY_MPIEXEC}" "${RIDGEVALLEY_PVBATCH}")
+  endif()
   add_test(NAME Robustness.MemoryLimit
     COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/run-memory-limit-test.sh" "$<TARGET_FILE:ridgevalley>"
             "$<TARGET_FILE:ridgevalley-benchmark>" "${RIDGEVALLEY_PVPYTHON}" "$<TARGET_FILE:RidgeValley>"
-            "${CMAKE_CURRENT_BINARY_DIR}/memory-limit")
-  set_tests_properties(Robustness.MemoryLimit PROPERTIES TIMEOUT 600 PROCESSORS 2
+            "${CMAKE_CURRENT_BINARY_DIR}/memory-limit" ${memory_limit_mpi})
+  set_tests_properties(Robustness.MemoryLimit PROPERTIES TIMEOUT 900 PROCESSORS 2
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none;OMPI_MCA_rmaps_base_oversubscribe=1"
     PASS_REGULAR_EXPRESSION "memory limit test OK")
 endif()
 

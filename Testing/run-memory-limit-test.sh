@@ -6,9 +6,12 @@
 # (the command line) or an empty output in a pvpython that carries on, and no output file; a signal
 # (an abort on an uncaught std::bad_alloc) or any other outcome fails. At least one run of each
 # program must hit the error and at least one must succeed, or the limits missed the point.
-#   usage: run-memory-limit-test.sh RIDGEVALLEY BENCHMARK PVPYTHON PLUGIN WORK_DIR
+# With MPIEXEC and PVBATCH, also 2 pvbatch ranks under each limit: a rank out of memory ends the
+# run with the error and exit status 3 (vtkRidgeValleyGuard), so no rank waits for it (a run still
+# going after 120 s fails).
+#   usage: run-memory-limit-test.sh RIDGEVALLEY BENCHMARK PVPYTHON PLUGIN WORK_DIR [MPIEXEC PVBATCH]
 set -u
-tool="$1" benchmark="$2" pvpython="$3" plugin="$4" work="$5"
+tool="$1" benchmark="$2" pvpython="$3" plugin="$4" work="$5" mpiexec="${6:-}" pvbatch="${7:-}"
 mkdir -p "$work"
 mesh="$work/mesh.vtp"
 "$benchmark" --sizes 1e5 --write-mesh "$mesh" > /dev/null || { echo "test FAILED: no mesh"; exit 1; }
@@ -73,6 +76,44 @@ for kb in 900000 1000000 1050000 1100000 1150000 1200000 1300000 4000000; do
   echo "pvpython, ulimit -v $kb: exit $rc"
 done
 [ "$oom" -ge 1 ] && [ "$ok" -ge 1 ] || fail "pvpython: $oom out-of-memory and $ok complete runs"
+
+# Two pvbatch ranks, the mesh redistributed.
+if [ -n "$mpiexec" ] && [ -n "$pvbatch" ]; then
+  cat > "$work/distributed.py" << 'PY'
+import sys
+from paraview.simple import LoadPlugin, RedistributeDataSet
+LoadPlugin(sys.argv[1], remote=False, ns=globals())
+print("plugin loaded", flush=True)
+mesh = RedistributeDataSet(Input=RidgeValleyMeshReader(FileName=sys.argv[2]))  # noqa: F821
+lines = RidgeValleyLines(Input=mesh)  # noqa: F821
+lines.UpdatePipeline()
+print("distributed run done: %d lines" % lines.GetDataInformation().GetNumberOfCells(), flush=True)
+PY
+  oom=0 ok=0
+  for kb in 950000 1000000 1050000 1100000 1200000 4000000; do
+    log="$work/mpi-$kb.txt"
+    (ulimit -v "$kb" && exec timeout 120 "$mpiexec" --oversubscribe -np 2 "$pvbatch" \
+      "$work/distributed.py" "$plugin" "$mesh") > "$log" 2>&1
+    rc=$?
+    if [ "$rc" -eq 124 ]; then
+      fail "2 ranks under ulimit -v $kb: still running after 120 s, $(tail -c 300 "$log")"
+    elif ! grep -q "plugin loaded" "$log"; then
+      : # MPI, the interpreter or ParaView did not fit
+    elif [ "$rc" -ge 128 ] && ! grep -q "libRidgeValley" "$log"; then
+      : # a ParaView filter (RedistributeDataSet) aborted, none of ours on its stack
+    elif [ "$rc" -eq 0 ] && grep -q "distributed run done: [1-9]" "$log"; then
+      ok=$((ok + 1))
+    elif [ "$rc" -eq 3 ] && grep -q "Out of memory.*ends the distributed run" "$log"; then
+      oom=$((oom + 1))
+    elif grep -q "MemoryError" "$log" && ! grep -q "Out of memory" "$log"; then
+      : # Python's own allocations failed first
+    else
+      fail "2 ranks under ulimit -v $kb: exit $rc, $(tail -c 300 "$log")"
+    fi
+    echo "2 pvbatch ranks, ulimit -v $kb: exit $rc"
+  done
+  [ "$oom" -ge 1 ] && [ "$ok" -ge 1 ] || fail "2 ranks: $oom out-of-memory and $ok complete runs"
+fi
 
 if [ "$failures" -eq 0 ]; then
   echo "memory limit test OK"
