@@ -124,6 +124,13 @@ public:
     this->OutOfMemory = this->OutOfMemory || vtkRidgeValleyMessages::IsOutOfMemory(message);
     std::cerr << "ridgevalley: error: " << message << "\n";
   }
+  /// After an out-of-memory error: says that no lines come of it (true), for exit status 3.
+  bool EndedOutOfMemory() const
+  {
+    if (this->OutOfMemory)
+      std::cerr << "ridgevalley: no lines: out of memory (see the error above)\n";
+    return this->OutOfMemory;
+  }
   bool Quiet = false;
   void DisplayWarningText(const char* text) override
   {
@@ -476,12 +483,7 @@ int main(int argc, char** argv)
     {
       if (messages->Errors == 0)
         std::cerr << "ridgevalley: error: " << o.Input << " holds no points\n";
-      if (messages->OutOfMemory)
-      {
-        std::cerr << "ridgevalley: no lines: out of memory (see the error above)\n";
-        return 3;
-      }
-      return 2;
+      return messages->EndedOutOfMemory() ? 3 : 2;
     }
     if (mesh->GetNumberOfPolys() + mesh->GetNumberOfStrips() == 0)
     {
@@ -511,11 +513,8 @@ int main(int argc, char** argv)
   lines->Update();
   if (progress.Enabled)
     std::fprintf(stderr, "\r%40s\r", "");
-  if (messages->OutOfMemory)
-  {
-    std::cerr << "ridgevalley: no lines: out of memory (see the error above)\n";
+  if (messages->EndedOutOfMemory())
     return 3;
-  }
   if (messages->Errors > 0)
   {
     std::cerr << "ridgevalley: no lines: the input cannot be processed (see the error above)\n";
