@@ -46,6 +46,7 @@
 #include <fstream>
 #include <initializer_list>
 #include <iostream>
+#include <new>
 #include <string>
 #include <thread>
 #include <utility>
@@ -403,9 +404,8 @@ int CountLines(vtkPolyData* lines, int type, double& length, int& polylines)
   }
   return count;
 }
-} // namespace
-
-int main(int argc, char** argv)
+/// The command line; main() adds the last word on running out of memory.
+int Run(int argc, char** argv)
 {
   Options o;
   if (const int status = Parse(argc, argv, o); status >= 0)
@@ -636,4 +636,20 @@ int main(int argc, char** argv)
       std::cout << "  picture written to " << o.Png << "\n";
   }
   return 0;
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+  // The filters report running out of memory as their error (vtkRidgeValleyGuard), writes as a
+  // failed write; this is for the rest (comparisons, statistics, the picture's rendering).
+  try
+  {
+    return Run(argc, argv);
+  }
+  catch (const std::bad_alloc&)
+  {
+    std::cerr << "ridgevalley: error: " << vtkRidgeValleyMessages::OutOfMemory << "\n";
+    return 3;
+  }
 }

@@ -8,6 +8,7 @@
 #include "vtkCommand.h"
 #include "vtkErrorCode.h"
 #include "vtkNew.h"
+#include "vtkSMPTools.h"
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -16,6 +17,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <new>
 
 namespace rvapp
 {
@@ -49,6 +51,21 @@ std::string Directory(const std::string& path)
   if (slash == std::string::npos)
     return ".";
   return slash == 0 ? "/" : path.substr(0, slash);
+}
+
+/// Calls `write` on `target`; running out of memory in it is a failed write ("out of memory").
+bool CallWriter(const std::function<bool(const std::string&, std::string&)>& write,
+  const std::string& target, std::string& reason)
+{
+  try
+  {
+    return write(target, reason);
+  }
+  catch (const std::bad_alloc&)
+  {
+    reason = "out of memory";
+    return false;
+  }
 }
 } // namespace
 
@@ -96,7 +113,7 @@ bool WriteAtomically(const std::string& path,
   if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
   {
     // A device or a FIFO (/dev/stdout, a pipe): written in place, as it cannot be replaced.
-    if (!write(path, reason))
+    if (!CallWriter(write, path, reason))
     {
       error = "cannot write " + path + ": " + (reason.empty() ? "the writer failed" : reason);
       return false;
@@ -128,7 +145,17 @@ bool WriteAtomically(const std::string& path,
   ::fchmod(fd, 0666 & ~mask);
   ::close(fd);
   const std::string temporary = PendingTemporary;
-  bool ok = write(temporary, reason);
+  bool ok = false;
+  try
+  {
+    ok = CallWriter(write, temporary, reason);
+  }
+  catch (...)
+  {
+    ::unlink(temporary.c_str());
+    PendingTemporary[0] = 0;
+    throw;
+  }
   if (ok && std::rename(temporary.c_str(), path.c_str()) != 0)
   {
     reason = std::strerror(errno);
@@ -158,7 +185,10 @@ bool RunWriter(vtkAlgorithm* writer, const std::function<int()>& write, std::str
   const unsigned long errorTag = writer->AddObserver(vtkCommand::ErrorEvent, capture);
   const unsigned long warningTag = writer->AddObserver(vtkCommand::WarningEvent, capture);
   errno = 0;
-  const int status = write();
+  // Sequential: VTK's writers compute array ranges with vtkSMPTools, and a std::bad_alloc on one
+  // of its worker threads would end the process (std::terminate) instead of failing the write.
+  int status = 0;
+  vtkSMPTools::LocalScope(vtkSMPTools::Config{ 1, "Sequential", false }, [&] { status = write(); });
   const int writeErrno = errno;
   const int code = static_cast<int>(writer->GetErrorCode());
   writer->RemoveObserver(errorTag);

@@ -14,8 +14,10 @@ namespace rvapp
  * Writes `path` through a temporary file in the same directory: `write` is given the temporary's
  * name and returns false with a reason on failure; only on success is the temporary renamed onto
  * `path` (with the permissions a new file would get), otherwise it is removed and `path` is left as
- * it was. On failure `error` reads "cannot write PATH: REASON". An existing target that is not a
- * regular file (a device such as /dev/stdout, a FIFO) is written in place.
+ * it was. On failure `error` reads "cannot write PATH: REASON"; a std::bad_alloc thrown by `write`
+ * is such a failure, with REASON "out of memory" (any other exception is passed on, the temporary
+ * removed). An existing target that is not a regular file (a device such as /dev/stdout, a FIFO)
+ * is written in place.
  *
  * While a write is under way, SIGINT, SIGTERM and SIGHUP remove the temporary before the process
  * ends; SIGXFSZ is ignored, so that a file-size limit is a failed write instead of a killed process.
@@ -26,6 +28,7 @@ bool WriteAtomically(const std::string& path,
 
 /// Runs `write` (e.g. a VTK writer's Write()) on `writer`, whose file name is set; false with a
 /// reason if it reports an error (its own messages are taken as the reason instead of being printed).
+/// `write` runs on VTK's Sequential backend (no worker thread that an exception could end).
 bool RunWriter(vtkAlgorithm* writer, const std::function<int()>& write, std::string& reason);
 
 /// The reason a write failed with `err` (an errno value): the file-size limit, a full device,

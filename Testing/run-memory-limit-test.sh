@@ -3,7 +3,8 @@
 # Out of memory is an error, never a crash: the command line, and pvpython with the plugin, run on a
 # 1e5-vertex mesh under address-space limits (ulimit -v) from where little fits to where all does.
 # Every run either succeeds with its lines written, or ends with the "Out of memory" error, exit 3
-# (the command line) or an empty output in a pvpython that carries on, and no output file; a signal
+# (the command line: in a filter, or "cannot write ...: out of memory" while writing, no temporary
+# file left) or an empty output in a pvpython that carries on, and no output file; a signal
 # (an abort on an uncaught std::bad_alloc) or any other outcome fails. At least one run of each
 # program must hit the error and at least one must succeed, or the limits missed the point.
 # With MPIEXEC and PVBATCH, also 2 pvbatch ranks under each limit: a rank out of memory ends the
@@ -28,12 +29,14 @@ for kb in 120000 140000 160000 180000 200000 220000 240000 260000 280000 300000 
   rc=$?
   if [ "$rc" -eq 0 ] && [ -s "$out" ]; then
     ok=$((ok + 1))
-  elif [ "$rc" -eq 3 ] && grep -q "error: Out of memory" "$err" &&
-    grep -q "no lines: out of memory" "$err" && [ ! -e "$out" ]; then
+  elif [ "$rc" -eq 3 ] && [ ! -e "$out" ] && grep -q "error: Out of memory\|error: cannot write $out: out of memory" "$err"; then
     oom=$((oom + 1))
   else
     fail "ridgevalley under ulimit -v $kb: exit $rc, $(head -c 300 "$err")"
   fi
+  leftover=$(find "$work" -name ".lines-*.partial-*")
+  [ -z "$leftover" ] || fail "ridgevalley under ulimit -v $kb left $leftover"
+  rm -f $leftover
   echo "ridgevalley, ulimit -v $kb, $threads thread(s): exit $rc"
 done
 [ "$oom" -ge 1 ] && [ "$ok" -ge 1 ] || fail "ridgevalley: $oom out-of-memory and $ok complete runs"

@@ -22,12 +22,16 @@ add_executable(RidgeValleyTests
   TestJet.cxx
   TestLineJoining.cxx
   TestMeshReader.cxx
+  TestOutputFile.cxx
   TestPartitionedFit.cxx
   TestPartitionedTracing.cxx
   TestPointHierarchy.cxx
   TestSparseSolver.cxx
   TestWendland.cxx
   TestTracingOnAGrid.cxx)
+# The command line's output files, tested directly (the tool's own tests run it as a program).
+target_sources(RidgeValleyTests PRIVATE "${PROJECT_SOURCE_DIR}/Applications/rvOutputFile.cxx")
+target_include_directories(RidgeValleyTests PRIVATE "${PROJECT_SOURCE_DIR}/Applications")
 target_link_libraries(RidgeValleyTests PRIVATE
   RidgeValley::Filters
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources VTK::FiltersModeling
