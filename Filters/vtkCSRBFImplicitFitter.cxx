@@ -23,8 +23,10 @@
 #include "vtkPolyData.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 vtkStandardNewMacro(vtkCSRBFImplicitFitter);
@@ -59,6 +61,14 @@ namespace
 /// Points whose second principal spread is at most this fraction of the first lie on a line (the
 /// relative rounding of float coordinates is 6e-8).
 constexpr double CollinearityTolerance = 1e-6;
+
+/// The sizes (bounding-box diagonal, input units) a mesh may have. Curvature derivatives scale as
+/// size^-3 and their products further: a unit ellipsoid scaled by 1e-45 to 1e65 gives the same lines,
+/// by 1e-50 every vertex counts as an umbilic, by 1e70 no line comes out, by 1e+-80 the triangles'
+/// normals under- or overflow. The range leaves 15 orders of magnitude on each side for features
+/// small against the mesh.
+constexpr double MinimumMeshSize = 1e-30;
+constexpr double MaximumMeshSize = 1e30;
 
 void AddLevelArray(vtkFieldData* fd, const char* name, const std::vector<rv::CSRBFLevelReport>& levels,
   double (*get)(const rv::CSRBFLevelReport&))
@@ -366,6 +376,51 @@ void vtkCSRBFImplicitFitter::SelectFitPoints(vtkIdType numLocal, OrientedPoints&
   o.NonFinite += gatheredNonFinite;
 }
 
+bool vtkCSRBFImplicitFitter::CheckSize(const std::vector<double>& points)
+{
+  vtkMultiProcessController* controller = vtkRidgeValleyDistributed::Active(this->Controller);
+  const int rank = controller ? controller->GetLocalProcessId() : 0;
+  // Bounds of the finite points: min x, y, z, then -max x, y, z (one minimum for both).
+  std::vector<double> bounds(6, std::numeric_limits<double>::infinity());
+  for (std::size_t i = 0; i + 2 < points.size(); i += 3)
+  {
+    const double* p = &points[i];
+    if (std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]))
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        bounds[c] = std::min(bounds[c], p[c]);
+        bounds[3 + c] = std::min(bounds[3 + c], -p[c]);
+      }
+    }
+  }
+  if (controller)
+  {
+    const std::vector<double> all = vtkRidgeValleyDistributed::AllGather(controller, bounds);
+    for (std::size_t j = 0; j < all.size(); ++j)
+    {
+      bounds[j % 6] = std::min(bounds[j % 6], all[j]);
+    }
+  }
+  if (!std::isfinite(bounds[0]))
+  {
+    return true; // no finite point: the checks that follow say so
+  }
+  const double size =
+    std::hypot(-bounds[3] - bounds[0], -bounds[4] - bounds[1], -bounds[5] - bounds[2]);
+  if (size == 0.0 || (size >= MinimumMeshSize && size <= MaximumMeshSize))
+  {
+    return true; // (all points in one: CheckSpansSurface's error)
+  }
+  if (rank == 0)
+  {
+    vtkErrorMacro("The mesh's size (bounding-box diagonal " << size << ") is outside "
+                  << MinimumMeshSize << " to " << MaximumMeshSize
+                  << " in its units, where curvature derivatives underflow or overflow: rescale it.");
+  }
+  return false;
+}
+
 bool vtkCSRBFImplicitFitter::CheckSpansSurface(const OrientedPoints& o)
 {
   vtkMultiProcessController* controller = vtkRidgeValleyDistributed::Active(this->Controller);
@@ -558,7 +613,7 @@ int vtkCSRBFImplicitFitter::Process(
   }
   OrientedPoints o;
   o.Points = input ? vtkRidgeValleyMesh::GetPoints(input) : std::vector<double>();
-  if (!this->ComputeNormals(input, o))
+  if (!this->CheckSize(o.Points) || !this->ComputeNormals(input, o))
   {
     return 1;
   }

@@ -44,8 +44,10 @@
  * zeros the matrix stores in its chunks' gaps are not counted.
  * GetImplicitFunction() returns the fitted function, rebuilt from this output after every update.
  *
- * Errors (empty output): no points; no normals and no triangles to estimate them; fewer than 4 usable
- * points; all points coincident or on a line (second principal spread <= 1e-6 of the first). Points with non-finite coordinates or without a usable normal are left
+ * Errors (empty output): no points; a mesh size (bounding-box diagonal of the finite points) outside
+ * 1e-30 to 1e30 in its units, where curvature derivatives underflow or overflow; no normals and no
+ * triangles to estimate them; fewer than 4 usable points; all points coincident or on a line (second
+ * principal spread <= 1e-6 of the first). Points with non-finite coordinates or without a usable normal are left
  * out of the fit with one summary warning; a level whose solver does not converge gives one warning.
  *
  * Distributed runs (SetController with several processes, each input one piece of a partitioned mesh,
@@ -224,6 +226,9 @@ private:
   bool ComputeNormals(vtkPolyData* input, OrientedPoints& o);
   /// Distributed: gathers every piece's points; then keeps the finite ones with a usable normal.
   void SelectFitPoints(vtkIdType numLocal, OrientedPoints& o);
+  /// The mesh size within the range the numerics hold in (false, with the error reported;
+  /// collective when distributed).
+  bool CheckSize(const std::vector<double>& points);
   /// At least 4 points not on one line (false, with the error reported).
   bool CheckSpansSurface(const OrientedPoints& o);
   void WarnAboutInput(const OrientedPoints& o, bool reporter);

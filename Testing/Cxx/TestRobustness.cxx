@@ -539,3 +539,49 @@ TEST_F(RobustnessTest, CellPointIdsOutOfRangeAreAnErrorInEveryStage)
     expectUnusable(extract);
   }
 }
+
+TEST_F(RobustnessTest, MeshSizesOutsideTheNumericalRangeAreAnError)
+{
+  // Inside 1e-30..1e30 (bounding-box diagonal) a scaled mesh gives the scaled lines; outside, where
+  // the curvature derivatives under- or overflow (at 1e-50 every vertex was an "umbilic", at 1e70
+  // no line came out, without a message), one error and an empty output.
+  vtkSmartPointer<vtkPolyData> mesh = rvtest::MakeEllipsoid(1.0, 0.8, 0.6, 4);
+  vtkSmartPointer<vtkPolyData> unit = rvtest::RidgeValleyLines(mesh);
+  ASSERT_GT(unit->GetNumberOfCells(), 0);
+  auto scaled = [](vtkPolyData* data, double s)
+  {
+    auto copy = vtkSmartPointer<vtkPolyData>::New();
+    copy->DeepCopy(data);
+    vtkPoints* p = copy->GetPoints();
+    for (vtkIdType i = 0; i < p->GetNumberOfPoints(); ++i)
+    {
+      double x[3];
+      p->GetPoint(i, x);
+      p->SetPoint(i, s * x[0], s * x[1], s * x[2]);
+    }
+    return copy;
+  };
+  const double diagonal = vtkRidgeValleyAccuracy::Diagonal(mesh);
+  for (const double s : { 1e-28, 1e28 })
+  {
+    vtkSmartPointer<vtkPolyData> lines = rvtest::RidgeValleyLines(scaled(mesh, s));
+    vtkSmartPointer<vtkPolyData> back = scaled(lines, 1.0 / s);
+    for (int type : { names::Ridge, names::Valley })
+    {
+      const std::array<double, 2> pr = Match(back, unit, 1e-3 * diagonal, type);
+      EXPECT_EQ(pr[0], 1.0) << "scale " << s << ", type " << type;
+      EXPECT_EQ(pr[1], 1.0) << "scale " << s << ", type " << type;
+    }
+  }
+  for (const double s : { 1e-35, 1e35, 1e-200, 1e200 })
+  {
+    vtkNew<vtkRidgeValleyLines> lines;
+    lines->SetInputData(scaled(mesh, s));
+    rvtest::ScopedExpectMessages expect;
+    lines->Update();
+    EXPECT_EQ(expect.NumberOfErrors(), 1) << expect.All();
+    EXPECT_TRUE(expect.HasError("is outside 1e-30 to 1e+30 in its units")) << s << expect.All();
+    EXPECT_EQ(expect.NumberOfWarnings(), 0) << expect.All();
+    EXPECT_EQ(lines->GetOutput()->GetNumberOfCells(), 0);
+  }
+}
