@@ -37,15 +37,24 @@ BigVector<std::size_t> CellGrid::Build(const double* points, std::size_t n, doub
   }
   this->Radius = radius;
   this->InverseBucketSize = Subdivision / radius;
+  // At most 2^21 buckets per axis keep the 63-bit bucket key and the int32 columns exact: an extent
+  // wider than that many half radii (points far apart against the radius) gets larger buckets, which
+  // still hold every point within Radius in the Subdivision buckets around a query, with more
+  // candidates.
+  constexpr double MaxCells = 2097152.0;
+  const double extent = std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2] });
+  if (!std::isfinite(extent))
+  {
+    throw std::invalid_argument("rv::CellGrid: points with non-finite coordinates");
+  }
+  if (!(std::floor(extent * this->InverseBucketSize) + 1.0 < MaxCells))
+  {
+    this->InverseBucketSize = (MaxCells - 2.0) / extent;
+  }
   for (int a = 0; a < 3; ++a)
   {
     this->Origin[a] = lo[a];
-    const double cells = std::floor((hi[a] - lo[a]) * this->InverseBucketSize) + 1.0;
-    if (!(cells < 2097152.0)) // 2^21 per axis keeps the 63-bit bucket key and the int32 columns exact
-    {
-      throw std::invalid_argument("rv::CellGrid: too many cells for the point extent");
-    }
-    this->Dims[a] = static_cast<long long>(cells);
+    this->Dims[a] = static_cast<long long>(std::floor((hi[a] - lo[a]) * this->InverseBucketSize) + 1.0);
   }
 
   // Bucket key, row-major over z, y, x: a row of buckets along x is a run of consecutive keys.

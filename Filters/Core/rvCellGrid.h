@@ -28,7 +28,8 @@ inline std::uint64_t MixBits(std::uint64_t key)
  * A uniform grid over a set of points for fixed-radius neighbour queries: ForEachNearbyRange(x) covers
  * every point within Radius of x (and some beyond it; the caller tests the distance).
  *
- * The buckets are cubes of edge h = Radius / Subdivision. Build() returns the permutation that sorts the
+ * The buckets are cubes of edge h = Radius / Subdivision (larger when the points' extent exceeds 2^21
+ * such edges: queries stay complete, with more candidates). Build() returns the permutation that sorts the
  * points by bucket, row-major over z, y, x (ties kept in input order); the owner stores its points in
  * that order, so every bucket, and every row of buckets along x, is one contiguous index range and a
  * query walks memory almost linearly (the cache-friendly centre ordering). A query visits the

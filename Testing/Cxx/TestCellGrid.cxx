@@ -6,9 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
 #include <random>
 #include <set>
+#include <stdexcept>
 
 namespace
 {
@@ -74,6 +76,43 @@ TEST(CellGridTest, FindsExactlyThePointsWithinTheRadius)
   grid.ForEachNearbyRange(far, [&](std::size_t, std::size_t) { ++visits; });
   grid.ForEachNearbyRange(nan, [&](std::size_t, std::size_t) { ++visits; });
   EXPECT_EQ(visits, 0);
+}
+
+TEST(CellGridTest, AnExtentOfMillionsOfRadiiGetsLargerBucketsAndStillFindsEveryNeighbour)
+{
+  // Two clusters 1e7 radii apart (two meshes far apart in one file; lines compared at a small
+  // tolerance): 2^21 buckets of half a radius per axis cannot cover the extent.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const std::size_t n = 4000;
+  const double h = 0.05, shift = 1e7 * h;
+  std::vector<double> pts(3 * n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int a = 0; a < 3; ++a)
+      pts[3 * i + a] = u(rng) + (a == 0 && i % 2 ? shift : 0.0);
+  rv::CellGrid grid;
+  const std::vector<double> sorted = grid.BuildSorted(pts.data(), n, h);
+  for (int q = 0; q < 200; ++q)
+  {
+    const double x[3] = { u(rng) + (q % 2 ? shift : 0.0), u(rng), u(rng) };
+    std::set<std::size_t> found;
+    grid.ForEachNearbyRange(x,
+      [&](std::size_t b, std::size_t e)
+      {
+        for (std::size_t i = b; i < e; ++i)
+        {
+          double d2 = 0;
+          for (int a = 0; a < 3; ++a)
+            d2 += (x[a] - sorted[3 * i + a]) * (x[a] - sorted[3 * i + a]);
+          if (d2 < h * h)
+            found.insert(i);
+        }
+      });
+    EXPECT_EQ(found, WithinRadius(sorted, x, h)) << "query " << q;
+  }
+  // Non-finite coordinates are the caller's error, reported as such.
+  pts[0] = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(grid.Build(pts.data(), n, h), std::invalid_argument);
 }
 
 TEST(CellGridTest, SparseGridsFindTheirRowsThroughTheHashTable)
