@@ -464,7 +464,8 @@ bool vtkCSRBFImplicitFitter::CheckSpansSurface(const OrientedPoints& o)
     }
     else
     {
-      vtkErrorMacro("The points lie on a line (spread along their principal axes "
+      vtkErrorMacro("The points lie on a line, or in parts far apart along one (spread along their "
+                    "principal axes "
         << extents[0] << ", " << extents[1] << ", " << extents[2] << "): there is no surface to fit.");
     }
   }
@@ -508,6 +509,22 @@ void vtkCSRBFImplicitFitter::WarnAboutUnconvergedLevels(const rv::CSRBFFitResult
                                                                 << " on level(s) "
                                                                 << unconverged.str() << ".");
   }
+}
+
+void vtkCSRBFImplicitFitter::WarnAboutCappedLevels(const rv::CSRBFFitResult& fit)
+{
+  const int levels = static_cast<int>(fit.Levels.size());
+  if (fit.RequiredLevels <= levels)
+  {
+    return;
+  }
+  vtkWarningMacro("The fit stops at MaximumLevel " << levels << " but the mesh needs "
+                  << fit.RequiredLevels << " levels: it extends over about 2^" << fit.RequiredLevels
+                  << " point spacings (" << fit.PointSpacing
+                  << "), e.g. parts far apart. F smooths away details smaller than its finest cells ("
+                  << fit.Cube.CellSize(levels)
+                  << ") and lines may be missing or misplaced: raise MaximumLevel (at most 20) or "
+                     "process far-apart parts separately.");
 }
 
 void vtkCSRBFImplicitFitter::WriteFit(rv::CSRBFFitResult& fit, vtkPolyData* output)
@@ -653,6 +670,10 @@ int vtkCSRBFImplicitFitter::Process(
     return 1;
   }
   this->WarnAboutUnconvergedLevels(fit);
+  if (rank == 0)
+  {
+    this->WarnAboutCappedLevels(fit);
+  }
   this->WriteFit(fit, output);
   return 1;
 }

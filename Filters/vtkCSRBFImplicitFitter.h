@@ -48,7 +48,9 @@
  * 1e-30 to 1e30 in its units, where curvature derivatives underflow or overflow; no normals and no
  * triangles to estimate them; fewer than 4 usable points; all points coincident or on a line (second
  * principal spread <= 1e-6 of the first). Points with non-finite coordinates or without a usable normal are left
- * out of the fit with one summary warning; a level whose solver does not converge gives one warning.
+ * out of the fit with one summary warning; a level whose solver does not converge gives one warning;
+ * so does a fit capped by MaximumLevel below the levels its point spacing needs (the finest cells
+ * wider than the spacing: an extent of many spacings, e.g. parts far apart).
  *
  * Distributed runs (SetController with several processes, each input one piece of a partitioned mesh,
  * a vtkPolyData or the vtkUnstructuredGrid of RedistributeDataSet): the fit is one global F. The
@@ -233,6 +235,8 @@ private:
   bool CheckSpansSurface(const OrientedPoints& o);
   void WarnAboutInput(const OrientedPoints& o, bool reporter);
   void WarnAboutUnconvergedLevels(const rv::CSRBFFitResult& fit);
+  /// When MaximumLevel capped the fit below the levels the point spacing needs.
+  void WarnAboutCappedLevels(const rv::CSRBFFitResult& fit);
   /// The fit data (this rank's piece, distributed), its field data, and the ImplicitFunction.
   void WriteFit(rv::CSRBFFitResult& fit, vtkPolyData* output);
 };

@@ -209,6 +209,7 @@ CSRBFFitResult FitCSRBF(const double* points, const double* normals, std::size_t
   const int autoDepth = ChooseFinestDepth(tree, n, params.FinestLevelOccupancy);
   const int maxLevel = params.MaximumLevel < 1 ? 1 : params.MaximumLevel;
   const bool capped = autoDepth > maxLevel;
+  result.RequiredLevels = autoDepth;
   const int numLevels = capped ? maxLevel : autoDepth;
 
   // The clustered levels and the point spacing are independent passes over the points: one task

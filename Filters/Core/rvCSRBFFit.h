@@ -108,6 +108,9 @@ struct CSRBFFitResult
   PrincipalFrame Frame; ///< the frame the octree was built in (rvPrincipalExtents.h)
   BoundingCube Cube;    ///< the octree's cube, in Frame's coordinates
   double PointSpacing = 0.0; ///< median nearest-neighbour distance of the input points
+  /// The levels the points need (ChooseFinestDepth); more than Levels.size() when MaximumLevel capped
+  /// the fit, whose finest cells are then wider than the point spacing.
+  int RequiredLevels = 0;
   std::vector<CSRBFLevelReport> Levels;
   double Seconds = 0.0;
   /// When the finest level is the input points: the input point of each of its centres (model order).

@@ -12,6 +12,7 @@
 #include "vtkRidgeValleyMesh.h"
 
 #include "vtkCellArray.h"
+#include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkCellData.h"
 #include "vtkClipPolyData.h"
@@ -31,6 +32,8 @@
 #include <cmath>
 #include <map>
 #include <random>
+#include <string>
+#include <utility>
 
 using RobustnessTest = rvtest::Test;
 namespace names = vtkRidgeValleyArrayNames;
@@ -583,5 +586,55 @@ TEST_F(RobustnessTest, MeshSizesOutsideTheNumericalRangeAreAnError)
     EXPECT_TRUE(expect.HasError("is outside 1e-30 to 1e+30 in its units")) << s << expect.All();
     EXPECT_EQ(expect.NumberOfWarnings(), 0) << expect.All();
     EXPECT_EQ(lines->GetOutput()->GetNumberOfCells(), 0);
+  }
+}
+
+TEST_F(RobustnessTest, AFitCappedBelowThePointSpacingSaysSo)
+{
+  // Two copies of an ellipsoid 1e5 of its sizes apart need more levels than MaximumLevel allows:
+  // the fit is too coarse for either copy, and a warning says why (it gave no lines, silently).
+  vtkSmartPointer<vtkPolyData> mesh = rvtest::MakeEllipsoid(1.0, 0.8, 0.6, 4);
+  auto twoCopies = [&](double distance)
+  {
+    auto both = vtkSmartPointer<vtkPolyData>::New();
+    both->DeepCopy(mesh);
+    vtkPoints* p = both->GetPoints();
+    const vtkIdType n = p->GetNumberOfPoints();
+    vtkCellArray* polys = both->GetPolys();
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      double x[3];
+      p->GetPoint(i, x);
+      p->InsertNextPoint(x[0] + distance, x[1], x[2]);
+    }
+    vtkNew<vtkIdList> cell;
+    const vtkIdType cells = polys->GetNumberOfCells();
+    for (vtkIdType c = 0; c < cells; ++c)
+    {
+      polys->GetCellAtId(c, cell);
+      for (vtkIdType j = 0; j < cell->GetNumberOfIds(); ++j)
+        cell->SetId(j, cell->GetId(j) + n);
+      polys->InsertNextCell(cell);
+    }
+    return both;
+  };
+  {
+    vtkNew<vtkCSRBFImplicitFitter> fitter;
+    fitter->SetInputData(twoCopies(10.0));
+    fitter->Update(); // no message (any would fail the test)
+  }
+  for (const auto& [distance, maximumLevel] : { std::pair<double, int>{ 1e5, 16 }, { 10.0, 3 } })
+  {
+    vtkNew<vtkCSRBFImplicitFitter> fitter;
+    fitter->SetInputData(twoCopies(distance));
+    fitter->SetMaximumLevel(maximumLevel);
+    rvtest::ScopedExpectMessages expect;
+    fitter->Update();
+    EXPECT_EQ(expect.NumberOfErrors(), 0) << expect.All();
+    EXPECT_EQ(expect.NumberOfWarnings(), 1) << expect.All();
+    EXPECT_TRUE(expect.HasWarning("The fit stops at MaximumLevel " + std::to_string(maximumLevel) +
+      " but the mesh needs"))
+      << expect.All();
+    EXPECT_EQ(fitter->GetNumberOfLevels(), maximumLevel);
   }
 }
