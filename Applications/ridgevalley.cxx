@@ -77,7 +77,7 @@ Options:
                         test (a clean mesh keeps the lines of off); off: take the mesh as exact;
                         on: adapt whatever the estimate (see vtkRidgeValleyLines)
   --noisy               the same as --noise-adaptation on
-  --max-level N         cap the number of fitted levels (default 16)
+  --max-level N         cap the number of fitted levels (default 20)
   --ridges-only         only ridges
   --valleys-only        only valleys
   --derivative-test T   how a crossing is told a maximum or a minimum: either (default; the paper's
@@ -151,7 +151,7 @@ struct Options
   std::string Input, Output, Png, Fit, Curvature, DemoMesh, Stats;
   double Threshold = -1.0; ///< < 0: vtkRidgeValleyLines' automatic threshold
   int Smoothing = 0;
-  int MaxLevel = 16;
+  int MaxLevel = 20;
   bool Ridges = true, Valleys = true, Demo = false, Quiet = false, Verbose = false, BridgeGaps = true;
   int NoiseAdaptation = 1; // vtkRidgeValleyLines::NOISE_ADAPTATION_AUTO
   int Threads = 0;

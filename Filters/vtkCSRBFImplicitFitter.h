@@ -97,7 +97,7 @@ public:
 
   ///@{
   /**
-   * Upper bound on the number of levels n (default 16, range 1..20). The automatic depth rule decides
+   * Upper bound on the number of levels n (default 20, range 1..20). The automatic depth rule decides
    * below it; a lower cap makes the finest level a clustering (a smoother fit that never interpolates the
    * raw points).
    */
@@ -206,7 +206,7 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
 
   bool UseInputNormals = true;
-  int MaximumLevel = 16;
+  int MaximumLevel = 20;
   double SupportFactor = 4.0;
   double FinestSupportFactor = 6.0;
   double RepresentativeFitRadius = DefaultRepresentativeFitRadius;

@@ -91,7 +91,7 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// Fit: level cap (default 16), support factor (4), regularisation (0.1); see vtkCSRBFImplicitFitter.
+  /// Fit: level cap (default 20), support factor (4), regularisation (0.1); see vtkCSRBFImplicitFitter.
   vtkSetClampMacro(MaximumLevel, int, 1, 20);
   vtkGetMacro(MaximumLevel, int);
   vtkSetClampMacro(SupportFactor, double, 0.75, 8.0);
@@ -213,7 +213,7 @@ protected:
   int Process(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
   int FillInputPortInformation(int port, vtkInformation* info) override;
 
-  int MaximumLevel = 16;
+  int MaximumLevel = 20;
   double SupportFactor = 4.0;
   double Regularization = 0.1;
   int SmoothingLevels = 0;

@@ -33,9 +33,9 @@
         <Documentation>Use the input's point normals when present (default on); otherwise vertex normals are the area-weighted sums of the incident triangle normals.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="MaximumLevel" command="SetMaximumLevel"
-                         number_of_elements="1" default_values="16">
+                         number_of_elements="1" default_values="20">
         <IntRangeDomain name="range" min="1" max="20"/>
-        <Documentation>Cap on the number of octree levels (default 16). The finest level is chosen automatically to match the point spacing; a lower cap makes the finest level a clustering, i.e. a smoother fit.</Documentation>
+        <Documentation>Cap on the number of octree levels (default 20). The finest level is chosen automatically to match the point spacing; a lower cap makes the finest level a clustering, i.e. a smoother fit.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="SupportFactor" command="SetSupportFactor"
                             number_of_elements="1" default_values="4.0" panel_visibility="advanced">
@@ -430,9 +430,9 @@
         <Documentation>Projection precision epsilon (default 1e-4).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="MaximumLevel" command="SetMaximumLevel"
-                         number_of_elements="1" default_values="16" panel_visibility="advanced">
+                         number_of_elements="1" default_values="20" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="20"/>
-        <Documentation>Cap on the number of fitted levels (default 16).</Documentation>
+        <Documentation>Cap on the number of fitted levels (default 20).</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="SupportFactor" command="SetSupportFactor"
                             number_of_elements="1" default_values="4.0" panel_visibility="advanced">

@@ -43,7 +43,7 @@ struct CSRBFFitParameters
   double SupportFactor = 4.0;
   double FinestSupportFactor = 6.0;
   double Regularization = 0.1;
-  int MaximumLevel = 16;
+  int MaximumLevel = 20;
   double FinestLevelOccupancy = 0.5;
   double SolverTolerance = 1e-4;
   int MaximumIterations = 2000;

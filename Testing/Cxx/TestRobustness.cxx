@@ -591,8 +591,9 @@ TEST_F(RobustnessTest, MeshSizesOutsideTheNumericalRangeAreAnError)
 
 TEST_F(RobustnessTest, AFitCappedBelowThePointSpacingSaysSo)
 {
-  // Two copies of an ellipsoid 1e5 of its sizes apart need more levels than MaximumLevel allows:
-  // the fit is too coarse for either copy, and a warning says why (it gave no lines, silently).
+  // Two copies of an ellipsoid 1e5 of its sizes apart need more levels (21) than MaximumLevel
+  // allows: the fit is too coarse for either copy, and a warning says why (it gave no lines,
+  // silently).
   vtkSmartPointer<vtkPolyData> mesh = rvtest::MakeEllipsoid(1.0, 0.8, 0.6, 4);
   auto twoCopies = [&](double distance)
   {
@@ -618,12 +619,16 @@ TEST_F(RobustnessTest, AFitCappedBelowThePointSpacingSaysSo)
     }
     return both;
   };
+  for (const double distance : { 10.0, 1e4 })
   {
+    // 1e4 apart needs 18 levels: within the default cap of 20.
     vtkNew<vtkCSRBFImplicitFitter> fitter;
-    fitter->SetInputData(twoCopies(10.0));
+    fitter->SetInputData(twoCopies(distance));
     fitter->Update(); // no message (any would fail the test)
+    EXPECT_LE(fitter->GetNumberOfLevels(), 19);
   }
-  for (const auto& [distance, maximumLevel] : { std::pair<double, int>{ 1e5, 16 }, { 10.0, 3 } })
+  for (const auto& [distance, maximumLevel] :
+    { std::pair<double, int>{ 1e5, 20 }, { 1e4, 16 }, { 10.0, 3 } })
   {
     vtkNew<vtkCSRBFImplicitFitter> fitter;
     fitter->SetInputData(twoCopies(distance));
