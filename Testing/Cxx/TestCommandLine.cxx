@@ -39,7 +39,7 @@ const std::string Tool = RIDGEVALLEY_TOOL;
 const std::string Out = RIDGEVALLEY_TEST_OUTPUT_DIR;
 
 // One log per test: ctest runs these tests in parallel processes, and a shared log was overwritten
-// by the neighbouring test between a run and its check (CI failure of 2026-12-13).
+// by the neighbouring test between a run and its check.
 std::string LogFile()
 {
   const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
