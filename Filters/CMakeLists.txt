@@ -19,6 +19,7 @@ set(classes
 set(core_sources
   Core/rvAnalyticSurface.cxx
   Core/rvCellGrid.cxx
+  Core/rvCoincidentPoints.cxx
   Core/rvCSRBFFit.cxx
   Core/rvCSRBFModel.cxx
   Core/rvCurvature.cxx
@@ -43,6 +44,7 @@ set(core_sources
 set(core_headers
   Core/rvAnalyticSurface.h
   Core/rvCellGrid.h
+  Core/rvCoincidentPoints.h
   Core/rvCSRBFFit.h
   Core/rvCSRBFModel.h
   Core/rvCurvature.h

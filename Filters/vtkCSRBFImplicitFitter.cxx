@@ -2,6 +2,7 @@
 #include "vtkCSRBFImplicitFitter.h"
 
 #include "rvCSRBFFit.h"
+#include "rvCoincidentPoints.h"
 #include "rvMeshNormals.h"
 #include "rvPrincipalExtents.h"
 #include "vtkCSRBFImplicitFunction.h"
@@ -511,6 +512,29 @@ void vtkCSRBFImplicitFitter::WarnAboutUnconvergedLevels(const rv::CSRBFFitResult
   }
 }
 
+void vtkCSRBFImplicitFitter::WarnAboutCoincidentPoints(const std::vector<double>& points, bool surface)
+{
+  vtkMultiProcessController* controller = vtkRidgeValleyDistributed::Active(this->Controller);
+  // (A point cloud's copies are just more samples: only a surface's triangles can fail to share.)
+  double copies = surface ? static_cast<double>(
+    rv::FindCoincidentPoints(points.data(), points.size() / 3).NumberOfCopies()) : 0.0;
+  double total = static_cast<double>(points.size() / 3);
+  if (controller)
+  {
+    copies = vtkRidgeValleyDistributed::AllSum(controller, copies);
+    total = vtkRidgeValleyDistributed::AllSum(controller, total);
+  }
+  if (copies > 0.0 && (!controller || controller->GetLocalProcessId() == 0))
+  {
+    vtkWarningMacro(<< copies << " of the " << total
+                    << " points are copies of another point (exactly the same coordinates), which "
+                       "their triangles do not share (e.g. the texture seams that VTK's OBJ reader "
+                       "splits): the lines cross no edge between such triangles. Merge them first "
+                       "(vtkRidgeValleyLines does; vtkStaticCleanPolyData or ParaView's Clean with "
+                       "tolerance 0).");
+  }
+}
+
 void vtkCSRBFImplicitFitter::WarnAboutCappedLevels(const rv::CSRBFFitResult& fit)
 {
   const int levels = static_cast<int>(fit.Levels.size());
@@ -634,6 +658,8 @@ int vtkCSRBFImplicitFitter::Process(
   {
     return 1;
   }
+  this->WarnAboutCoincidentPoints(o.Points,
+    input && (input->GetNumberOfPolys() > 0 || input->GetNumberOfStrips() > 0));
   this->SelectFitPoints(numLocal, o);
   if (!this->CheckSpansSurface(o))
   {

@@ -50,7 +50,9 @@
  * principal spread <= 1e-6 of the first). Points with non-finite coordinates or without a usable normal are left
  * out of the fit with one summary warning; a level whose solver does not converge gives one warning;
  * so does a fit capped by MaximumLevel below the levels its point spacing needs (the finest cells
- * wider than the spacing: an extent of many spacings, e.g. parts far apart).
+ * wider than the spacing: an extent of many spacings, e.g. parts far apart), and a surface with
+ * points at exactly the same coordinates (copies that the triangles do not share, such as the
+ * texture seams VTK's OBJ reader splits; vtkRidgeValleyLines merges them before its stages).
  *
  * Distributed runs (SetController with several processes, each input one piece of a partitioned mesh,
  * a vtkPolyData or the vtkUnstructuredGrid of RedistributeDataSet): the fit is one global F. The
@@ -235,6 +237,9 @@ private:
   bool CheckSpansSurface(const OrientedPoints& o);
   void WarnAboutInput(const OrientedPoints& o, bool reporter);
   void WarnAboutUnconvergedLevels(const rv::CSRBFFitResult& fit);
+  /// When points of a surface (an input with polygons or strips) coincide exactly (collective when
+  /// distributed).
+  void WarnAboutCoincidentPoints(const std::vector<double>& points, bool surface);
   /// When MaximumLevel capped the fit below the levels the point spacing needs.
   void WarnAboutCappedLevels(const rv::CSRBFFitResult& fit);
   /// The fit data (this rank's piece, distributed), its field data, and the ImplicitFunction.

@@ -27,6 +27,7 @@
 #include "vtkMath.h"
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointData.h"
 #include "vtkOutputWindow.h"
 #include "vtkPolyData.h"
 
@@ -199,7 +200,16 @@ int vtkRidgeValleyLines::Process(
   // Replace the stages' input only when the real input changed, so unchanged stages do not re-run.
   if (input->GetMTime() != this->InputTime)
   {
-    this->Input->ShallowCopy(surface);
+    // Points that coincide exactly are one vertex of the surface: a reader may have split them
+    // (VTK's OBJ reader gives every corner of a textured mesh its own point), and triangles that
+    // share no vertex leave the tracing no edge to cross.
+    vtkSmartPointer<vtkPolyData> merged =
+      vtkRidgeValleyMesh::MergeCoincidentPoints(surface, &this->InputFirstCopy);
+    if (!merged)
+    {
+      this->InputFirstCopy.clear();
+    }
+    this->Input->ShallowCopy(merged ? merged : surface);
     this->InputTime = input->GetMTime();
   }
   for (vtkAlgorithm* stage : this->Stages())
@@ -247,9 +257,34 @@ int vtkRidgeValleyLines::Process(
     return 1;
   }
   output->ShallowCopy(this->Strength->GetOutput());
+  this->MapMeshEdgesToInput(output);
   this->AddFieldData(output, clock.Seconds, evaluationLevel, threshold,
     vtkRidgeValleyDistributed::GetReceivedBytes() - bytesBefore);
   return 1;
+}
+
+void vtkRidgeValleyLines::MapMeshEdgesToInput(vtkPolyData* output)
+{
+  vtkDataArray* edges = output->GetPointData()->GetArray(names::MeshEdge);
+  if (this->InputFirstCopy.empty() || !edges)
+  {
+    return;
+  }
+  vtkSmartPointer<vtkDataArray> mapped = vtkSmartPointer<vtkDataArray>::Take(edges->NewInstance());
+  mapped->DeepCopy(edges);
+  const vtkIdType merged = static_cast<vtkIdType>(this->InputFirstCopy.size());
+  for (vtkIdType i = 0; i < mapped->GetNumberOfTuples(); ++i)
+  {
+    for (int c = 0; c < mapped->GetNumberOfComponents(); ++c)
+    {
+      const double v = mapped->GetComponent(i, c);
+      if (v >= 0.0 && v < static_cast<double>(merged))
+      {
+        mapped->SetComponent(i, c, static_cast<double>(this->InputFirstCopy[static_cast<std::size_t>(v)]));
+      }
+    }
+  }
+  output->GetPointData()->AddArray(mapped); // replaces the array of the same name
 }
 
 void vtkRidgeValleyLines::ConfigureFit(bool noisy)

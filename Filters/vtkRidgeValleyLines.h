@@ -42,6 +42,12 @@
  * What this gives on the noisy test surfaces, and where it falls short, is in
  * Documentation/accuracy.md.
  *
+ * Points with exactly the same coordinates are one vertex: they are merged before the stages
+ * (vtkRidgeValleyMesh::MergeCoincidentPoints; VTK's OBJ reader gives every corner of a textured mesh
+ * its own point, and triangles that share no vertex would leave the tracing no edge to cross), so
+ * GetFitter(), GetCurvature() and GetExtractor() then hold the merged mesh's results; MeshEdge ids
+ * are input ids (a merged point's first copy).
+ *
  * Output: the lines of vtkRidgeStrengthFilter (cell arrays FeatureType, Strength, LineId; point arrays
  * Curvature, MeshEdge, EdgeParameter, Thickness; MeshEdgePiece in distributed runs) and field data
  * StageSeconds (4 values: wall seconds of the fit, curvature, tracing and strength stages in the last
@@ -71,6 +77,7 @@ class vtkMultiProcessController;
 
 #include <array> // for Stages()
 #include <cstdint> // for std::uint64_t
+#include <vector>  // for InputFirstCopy
 
 namespace rv
 {
@@ -239,6 +246,8 @@ private:
 
   vtkSmartPointer<vtkPolyData> Input; ///< the stages' input, replaced only when the real input changes
   vtkMTimeType InputTime = 0;
+  /// When the input had coincident points (merged for the stages): the input id of each merged point.
+  std::vector<vtkIdType> InputFirstCopy;
 
   /// The last noise decision and what it was made for (so that an update refits only when needed).
   struct NoiseDecision
@@ -260,6 +269,8 @@ private:
   /// when the input or the fit settings changed; false when it failed or was aborted.
   bool Fit(StageClock& clock);
   void ConfigureFit(bool noisy);
+  /// The output's MeshEdge ids as input ids (after coincident points were merged).
+  void MapMeshEdgesToInput(vtkPolyData* output);
   /// The F_k traced: SmoothingLevels, else the noise-adapted level, else 0 (all levels).
   int EvaluationLevel(bool adapted);
   void AddFieldData(vtkPolyData* output, const double seconds[4], int evaluationLevel,

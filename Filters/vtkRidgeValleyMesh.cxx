@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkRidgeValleyMesh.h"
 
+#include "rvCoincidentPoints.h"
 #include "rvMeshEdges.h"
 
 #include "vtkCellArray.h"
@@ -354,6 +355,73 @@ std::vector<double> GetPoints(vtkPolyData* mesh)
     mesh->GetPoint(i, &pts[3 * i]);
   }
   return pts;
+}
+
+vtkSmartPointer<vtkPolyData> MergeCoincidentPoints(vtkPolyData* mesh, std::vector<vtkIdType>* firstCopy)
+{
+  const vtkIdType n = mesh ? mesh->GetNumberOfPoints() : 0;
+  if (n == 0)
+  {
+    return nullptr;
+  }
+  // Cells with ids out of range or malformed cell arrays: left to the stages to report.
+  TriangleStatistics stats;
+  ExtractTriangles(mesh, &stats);
+  if (stats.OutOfRange > 0)
+  {
+    return nullptr;
+  }
+  const std::vector<double> xyz = GetPoints(mesh);
+  const rv::CoincidentPoints c = rv::FindCoincidentPoints(xyz.data(), static_cast<std::size_t>(n));
+  if (c.NumberOfCopies() == 0)
+  {
+    return nullptr;
+  }
+  const vtkIdType m = static_cast<vtkIdType>(c.FirstCopy.size());
+  auto merged = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataType(mesh->GetPoints()->GetDataType());
+  points->SetNumberOfPoints(m);
+  vtkPointData* in = mesh->GetPointData();
+  vtkPointData* out = merged->GetPointData();
+  out->CopyAllocate(in, m);
+  for (vtkIdType j = 0; j < m; ++j)
+  {
+    const vtkIdType i = static_cast<vtkIdType>(c.FirstCopy[j]);
+    points->SetPoint(j, &xyz[3 * i]);
+    out->CopyData(in, i, j);
+  }
+  merged->SetPoints(points);
+  // The surface cells over the merged ids (vertices and lines, which no stage reads, are left out).
+  auto remap = [&c](vtkCellArray* cells)
+  {
+    auto result = vtkSmartPointer<vtkCellArray>::New();
+    if (!cells || cells->GetNumberOfCells() == 0)
+    {
+      return result;
+    }
+    vtkNew<vtkIdList> ids;
+    result->AllocateExact(cells->GetNumberOfCells(), cells->GetNumberOfConnectivityIds());
+    for (vtkIdType k = 0; k < cells->GetNumberOfCells(); ++k)
+    {
+      cells->GetCellAtId(k, ids);
+      for (vtkIdType q = 0; q < ids->GetNumberOfIds(); ++q)
+      {
+        const vtkIdType id = ids->GetId(q);
+        ids->SetId(q, static_cast<vtkIdType>(c.Merged[static_cast<std::size_t>(id)]));
+      }
+      result->InsertNextCell(ids);
+    }
+    return result;
+  };
+  merged->SetPolys(remap(mesh->GetPolys()));
+  merged->SetStrips(remap(mesh->GetStrips()));
+  merged->GetFieldData()->ShallowCopy(mesh->GetFieldData());
+  if (firstCopy)
+  {
+    firstCopy->assign(c.FirstCopy.begin(), c.FirstCopy.end());
+  }
+  return merged;
 }
 
 } // namespace vtkRidgeValleyMesh

@@ -60,6 +60,16 @@ vtkSmartPointer<vtkPolyData> AsSurface(vtkDataObject* input);
 /// Input port information accepting what AsSurface converts (vtkPolyData, vtkUnstructuredGrid).
 void AcceptSurfaces(vtkInformation* info);
 
+/**
+ * The mesh with its exactly coincident points merged (rv::FindCoincidentPoints): the first copy of
+ * each point in input order with its point data, the polygons and strips over the merged ids, the
+ * field data; no vertex or line cells, no cell data. firstCopy (if given) receives the input id of
+ * each merged point. nullptr when no two points coincide or the cells are unusable (ids out of
+ * range, malformed: ExtractTriangles says so).
+ */
+vtkSmartPointer<vtkPolyData> MergeCoincidentPoints(
+  vtkPolyData* mesh, std::vector<vtkIdType>* firstCopy = nullptr);
+
 /// The points as doubles, xyz interleaved.
 std::vector<double> GetPoints(vtkPolyData* mesh);
 } // namespace vtkRidgeValleyMesh

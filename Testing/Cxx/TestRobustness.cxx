@@ -2,6 +2,7 @@
 // Awkward input that is still usable: a result, at most a summary warning, never garbage.
 #include "rvTestUtilities.h"
 
+#include "rvCoincidentPoints.h"
 #include "rvMeshEdges.h"
 #include "rvMeshNormals.h"
 
@@ -18,6 +19,7 @@
 #include "vtkClipPolyData.h"
 #include "vtkDataArray.h"
 #include "vtkMath.h"
+#include "vtkOBJReader.h"
 #include "vtkPlane.h"
 #include "vtkPointData.h"
 #include "vtkTriangleFilter.h"
@@ -30,6 +32,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <fstream>
+#include <limits>
 #include <map>
 #include <random>
 #include <string>
@@ -642,4 +646,103 @@ TEST_F(RobustnessTest, AFitCappedBelowThePointSpacingSaysSo)
       << expect.All();
     EXPECT_EQ(fitter->GetNumberOfLevels(), maximumLevel);
   }
+}
+
+TEST(CoincidentPointsTest, CopiesMapToTheirFirstPoint)
+{
+  // Points 0, 2 and 4 coincide (4 as -0.0 for 0.0), 1 and 5; a NaN point coincides with nothing.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<double> p = { 0, 1, 2, /**/ 3, 4, 5, /**/ 0, 1, 2, /**/ nan, 0, 0, /**/ -0.0, 1, 2,
+    /**/ 3, 4, 5, /**/ nan, 0, 0, /**/ 6, 7, 8 };
+  const rv::CoincidentPoints c = rv::FindCoincidentPoints(p.data(), p.size() / 3);
+  EXPECT_EQ(c.FirstCopy, (std::vector<std::size_t>{ 0, 1, 3, 6, 7 }));
+  EXPECT_EQ(c.Merged, (std::vector<std::size_t>{ 0, 1, 0, 2, 0, 1, 3, 4 }));
+  EXPECT_EQ(c.NumberOfCopies(), 3u);
+  const std::vector<double> distinct = { 0, 0, 0, 1, 0, 0, 0, 1, 0 };
+  EXPECT_EQ(rv::FindCoincidentPoints(distinct.data(), 3).NumberOfCopies(), 0u);
+}
+
+TEST_F(RobustnessTest, ATexturedObjGivesTheLinesOfItsVertices)
+{
+  // A textured OBJ whose faces index two texture charts: VTK's OBJ reader gives every face corner
+  // its own point (a triangle soup, 6x the vertices), on which the lines were lost entirely (0 of
+  // 30 on the Fig. 5 mesh). vtkRidgeValleyLines merges the coincident points: the lines of the
+  // mesh as written, with MeshEdge ids of the reader's points; the fitter on its own warns.
+  vtkSmartPointer<vtkPolyData> mesh = rvtest::MakeEllipsoid(1.0, 0.8, 0.6, 4);
+  const std::string path = std::string(RIDGEVALLEY_TEST_OUTPUT_DIR) + "/textured-ellipsoid.obj";
+  {
+    std::ofstream obj(path);
+    obj.precision(17);
+    const vtkIdType n = mesh->GetNumberOfPoints();
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      double x[3];
+      mesh->GetPoint(i, x);
+      obj << "v " << x[0] << " " << x[1] << " " << x[2] << "\n";
+    }
+    for (int chart = 0; chart < 2; ++chart)
+    {
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        double x[3];
+        mesh->GetPoint(i, x);
+        obj << "vt " << 0.5 + 0.4 * x[0] << " " << 0.25 + 0.5 * chart + 0.2 * x[2] << "\n";
+      }
+    }
+    vtkNew<vtkIdList> cell;
+    for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+    {
+      mesh->GetCellPoints(c, cell);
+      double centroid = 0.0;
+      for (vtkIdType j = 0; j < 3; ++j)
+        centroid += mesh->GetPoint(cell->GetId(j))[1] / 3.0;
+      const vtkIdType chart = centroid > 0.1 ? n : 0;
+      obj << "f";
+      for (vtkIdType j = 0; j < 3; ++j)
+        obj << " " << cell->GetId(j) + 1 << "/" << cell->GetId(j) + 1 + chart;
+      obj << "\n";
+    }
+  }
+  vtkNew<vtkOBJReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkPolyData* soup = reader->GetOutput();
+  ASSERT_GT(soup->GetNumberOfPoints(), 2 * mesh->GetNumberOfPoints()); // what VTK's reader does
+
+  vtkSmartPointer<vtkPolyData> expected = rvtest::RidgeValleyLines(mesh);
+  ASSERT_GT(expected->GetNumberOfCells(), 0);
+  vtkSmartPointer<vtkPolyData> lines = rvtest::RidgeValleyLines(soup); // no message
+  const double tol = 1e-3 * vtkRidgeValleyAccuracy::Diagonal(mesh); // (the reader orders the points differently)
+  for (int type : { names::Ridge, names::Valley })
+  {
+    const std::array<double, 2> pr = Match(lines, expected, tol, type);
+    EXPECT_EQ(pr[0], 1.0) << type;
+    EXPECT_EQ(pr[1], 1.0) << type;
+  }
+  EXPECT_EQ(lines->GetNumberOfCells(), expected->GetNumberOfCells());
+  // MeshEdge: ids of the reader's points, whose segment holds the line point.
+  vtkDataArray* edges = lines->GetPointData()->GetArray(names::MeshEdge);
+  ASSERT_NE(edges, nullptr);
+  for (vtkIdType i = 0; i < lines->GetNumberOfPoints(); ++i)
+  {
+    const vtkIdType a = static_cast<vtkIdType>(edges->GetComponent(i, 0));
+    const vtkIdType b = static_cast<vtkIdType>(edges->GetComponent(i, 1));
+    if (a < 0)
+      continue; // a junction
+    ASSERT_LT(a, soup->GetNumberOfPoints());
+    ASSERT_LT(b, soup->GetNumberOfPoints());
+    double pa[3], pb[3], x[3];
+    soup->GetPoint(a, pa);
+    soup->GetPoint(b, pb);
+    lines->GetPoint(i, x);
+    const double along = std::sqrt(vtkMath::Distance2BetweenPoints(pa, x)) +
+      std::sqrt(vtkMath::Distance2BetweenPoints(x, pb));
+    EXPECT_LT(along - std::sqrt(vtkMath::Distance2BetweenPoints(pa, pb)), 0.05) << i;
+  }
+
+  vtkNew<vtkCSRBFImplicitFitter> fitter;
+  fitter->SetInputData(soup);
+  rvtest::ScopedExpectMessages expect;
+  fitter->Update();
+  EXPECT_TRUE(expect.HasWarning("points are copies of another point")) << expect.All();
 }
