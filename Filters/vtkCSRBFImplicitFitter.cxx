@@ -63,6 +63,11 @@ namespace
 /// relative rounding of float coordinates is 6e-8).
 constexpr double CollinearityTolerance = 1e-6;
 
+/// Input normals are used only if at most this fraction of the points with a triangle normal have
+/// an unusable one or one more than 60 degrees off the triangles' (split normals at a crease stay
+/// within 45 degrees of the area-weighted normal, 55 at a cube's corner).
+constexpr double BadInputNormalsFraction = 0.1;
+
 /// The sizes (bounding-box diagonal, input units) a mesh may have. Curvature derivatives scale as
 /// size^-3 and their products further: a unit ellipsoid scaled by 1e-45 to 1e65 gives the same lines,
 /// by 1e-50 every vertex counts as an umbilic, by 1e70 no line comes out, by 1e+-80 the triangles'
@@ -237,6 +242,10 @@ bool vtkCSRBFImplicitFitter::ComputeNormals(vtkPolyData* input, OrientedPoints& 
     useNormals = this->UseInputNormals && lacking == 0.0 &&
       vtkRidgeValleyDistributed::AllSum(controller, useNormals ? 1.0 : 0.0) > 0.0;
   }
+  if (useNormals && !this->InputNormalsFitTheTriangles(input, inputNormals, o.Points))
+  {
+    useNormals = false;
+  }
   o.InputNormals = useNormals;
   if (useNormals)
   {
@@ -310,6 +319,80 @@ bool vtkCSRBFImplicitFitter::ComputeNormals(vtkPolyData* input, OrientedPoints& 
       o.Points.data(), static_cast<std::size_t>(numLocal), triangles, o.Normals, o.Usable);
   }
   return true;
+}
+
+bool vtkCSRBFImplicitFitter::InputNormalsFitTheTriangles(
+  vtkPolyData* input, vtkDataArray* inputNormals, const std::vector<double>& points)
+{
+  vtkMultiProcessController* controller = vtkRidgeValleyDistributed::Active(this->Controller);
+  const bool reporter = !controller || controller->GetLocalProcessId() == 0;
+  const std::size_t n = points.size() / 3;
+  // The triangles' own normals (a piece's partial sums at its borders: directions enough here).
+  std::vector<std::int64_t> triangles;
+  vtkRidgeValleyMesh::TriangleStatistics stats;
+  if (input && (input->GetNumberOfPolys() > 0 || input->GetNumberOfStrips() > 0))
+  {
+    triangles = vtkRidgeValleyMesh::ExtractTriangles(input, &stats);
+  }
+  std::vector<double> sums;
+  if (!triangles.empty())
+  {
+    rv::OrientConsistently(triangles);
+    rv::AccumulateAreaWeightedNormals(points.data(), n, triangles, sums);
+  }
+  // Per point with a triangle normal: the input normal unusable, or (after one sign for the whole
+  // mesh: the input may be oriented the other way) more than 60 degrees off.
+  double counts[4] = { 0.0, 0.0, 0.0, 0.0 }; // compared, unusable, agreement sum, disagreeing
+  std::vector<double> dots;
+  for (std::size_t i = 0; i < n && !sums.empty(); ++i)
+  {
+    const double* t = &sums[3 * i];
+    const double lt = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+    if (!(lt > 0.0) || !std::isfinite(lt))
+    {
+      continue;
+    }
+    counts[0] += 1.0;
+    double m[3];
+    inputNormals->GetTuple(static_cast<vtkIdType>(i), m);
+    const double lm = std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
+    if (!(lm > 0.0) || !std::isfinite(lm))
+    {
+      counts[1] += 1.0;
+      continue;
+    }
+    const double dot = (m[0] * t[0] + m[1] * t[1] + m[2] * t[2]) / (lm * lt);
+    dots.push_back(dot);
+    counts[2] += dot;
+  }
+  if (controller)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      counts[c] = vtkRidgeValleyDistributed::AllSum(controller, counts[c]);
+    }
+  }
+  const double sign = counts[2] < 0.0 ? -1.0 : 1.0;
+  for (const double dot : dots)
+  {
+    counts[3] += sign * dot < 0.5 ? 1.0 : 0.0;
+  }
+  if (controller)
+  {
+    counts[3] = vtkRidgeValleyDistributed::AllSum(controller, counts[3]);
+  }
+  if (counts[0] == 0.0 || counts[1] + counts[3] <= BadInputNormalsFraction * counts[0])
+  {
+    return true;
+  }
+  if (reporter)
+  {
+    vtkWarningMacro("The input's point normals are unusable (zero or not finite) at "
+      << counts[1] << " and more than 60 degrees off its triangles' normals (orientation aside) at "
+      << counts[3] << " of " << counts[0]
+      << " points: the fit uses the normals of the triangles instead.");
+  }
+  return false;
 }
 
 void vtkCSRBFImplicitFitter::SelectFitPoints(vtkIdType numLocal, OrientedPoints& o)

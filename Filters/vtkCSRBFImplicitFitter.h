@@ -8,7 +8,10 @@
  * point array "Normals" (oriented points).
  *
  * Normals: when UseInputNormals is on (default) and the input has point normals (the active normals,
- * else an array named "Normals"), they are used after normalisation. Otherwise each vertex normal is
+ * else an array named "Normals"), they are used after normalisation, unless the input has triangles
+ * and more than a tenth of its points have an unusable normal (zero, not finite) or one more than
+ * 60 degrees off the triangles' normals (one sign for the whole mesh: the orientation may differ): a
+ * placeholder or foreign normal array is then replaced, with one warning. Otherwise each vertex normal is
  * the normalised sum of its incident triangles' normals weighted by triangle area. Quads and polygons
  * are fan-triangulated and triangle strips decomposed for this. The fit requires consistently oriented
  * outward normals: normals pointing inward give the mirrored surface (F > 0 inside), which swaps
@@ -75,6 +78,7 @@
 #include "RidgeValleyFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+class vtkDataArray;
 class vtkMultiProcessController;
 
 class vtkCSRBFImplicitFunction;
@@ -228,6 +232,11 @@ private:
   /// The normals of the input's points (o.Points): the input's, or area-weighted from its triangles
   /// (false, with the error reported, when there are neither; collective when distributed).
   bool ComputeNormals(vtkPolyData* input, OrientedPoints& o);
+  /// Whether the input's normals may be used: true unless, on a mesh with triangles, more than a
+  /// tenth of them are unusable or disagree with the triangles (warning; collective when
+  /// distributed).
+  bool InputNormalsFitTheTriangles(
+    vtkPolyData* input, vtkDataArray* inputNormals, const std::vector<double>& points);
   /// Distributed: gathers every piece's points; then keeps the finite ones with a usable normal.
   void SelectFitPoints(vtkIdType numLocal, OrientedPoints& o);
   /// The mesh size within the range the numerics hold in (false, with the error reported;

@@ -18,6 +18,7 @@
 #include "vtkCellData.h"
 #include "vtkClipPolyData.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkMath.h"
 #include "vtkOBJReader.h"
 #include "vtkPlane.h"
@@ -745,4 +746,67 @@ TEST_F(RobustnessTest, ATexturedObjGivesTheLinesOfItsVertices)
   rvtest::ScopedExpectMessages expect;
   fitter->Update();
   EXPECT_TRUE(expect.HasWarning("points are copies of another point")) << expect.All();
+}
+
+TEST_F(RobustnessTest, InputNormalsThatDoNotFitTheTrianglesAreReplaced)
+{
+  // A mesh whose Normals array is a placeholder (zeros, NaN) or belongs to something else (random,
+  // all +z): the input normals made the fit fail ("0 of N points have ... a usable normal") or gave
+  // other lines (39 and 67 instead of the Fig. 5 mesh's 30). Normals that fit the triangles, in
+  // either orientation, are still used.
+  vtkSmartPointer<vtkPolyData> mesh = rvtest::MakeEllipsoid(1.0, 0.8, 0.6, 4);
+  vtkSmartPointer<vtkPolyData> expected = rvtest::RidgeValleyLines(mesh);
+  const vtkIdType n = mesh->GetNumberOfPoints();
+  std::mt19937 rng(5);
+  std::normal_distribution<double> gauss;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (int kind = 0; kind < 4; ++kind)
+  {
+    vtkNew<vtkPolyData> withNormals;
+    withNormals->DeepCopy(mesh);
+    vtkNew<vtkDoubleArray> normals;
+    normals->SetName("Normals");
+    normals->SetNumberOfComponents(3);
+    normals->SetNumberOfTuples(n);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      const double random[3] = { gauss(rng), gauss(rng), gauss(rng) };
+      const double* v = kind == 0 ? std::array<double, 3>{ 0, 0, 0 }.data()
+        : kind == 1               ? std::array<double, 3>{ nan, nan, nan }.data()
+        : kind == 2               ? std::array<double, 3>{ 0, 0, 1 }.data()
+                                  : random;
+      normals->SetTuple(i, v);
+    }
+    withNormals->GetPointData()->SetNormals(normals);
+    vtkNew<vtkRidgeValleyLines> lines;
+    lines->SetInputData(withNormals);
+    rvtest::ScopedExpectMessages expect;
+    lines->Update();
+    EXPECT_EQ(expect.NumberOfErrors(), 0) << kind << expect.All();
+    EXPECT_EQ(expect.NumberOfWarnings(), 1) << kind << expect.All();
+    EXPECT_TRUE(expect.HasWarning("the fit uses the normals of the triangles instead")) << expect.All();
+    for (int type : { names::Ridge, names::Valley })
+    {
+      const std::array<double, 2> pr =
+        Match(lines->GetOutput(), expected, 1e-3 * vtkRidgeValleyAccuracy::Diagonal(mesh), type);
+      EXPECT_EQ(pr[0], 1.0) << kind << " " << type;
+      EXPECT_EQ(pr[1], 1.0) << kind << " " << type;
+    }
+  }
+  // The triangles' own area-weighted normals, as an input array: used, no message.
+  std::vector<double> sums;
+  std::vector<std::int64_t> triangles = vtkRidgeValleyMesh::ExtractTriangles(mesh);
+  const std::vector<double> points = vtkRidgeValleyMesh::GetPoints(mesh);
+  rv::AccumulateAreaWeightedNormals(points.data(), static_cast<std::size_t>(n), triangles, sums);
+  vtkNew<vtkDoubleArray> good;
+  good->SetName("Normals");
+  good->SetNumberOfComponents(3);
+  good->SetNumberOfTuples(n);
+  for (vtkIdType i = 0; i < n; ++i)
+    good->SetTuple(i, &sums[3 * i]);
+  vtkNew<vtkPolyData> withGood;
+  withGood->DeepCopy(mesh);
+  withGood->GetPointData()->SetNormals(good);
+  vtkSmartPointer<vtkPolyData> lines = rvtest::RidgeValleyLines(withGood); // no message
+  EXPECT_EQ(lines->GetNumberOfCells(), expected->GetNumberOfCells());
 }
