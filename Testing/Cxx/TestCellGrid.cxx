@@ -28,6 +28,26 @@ std::set<std::size_t> WithinRadius(const std::vector<double>& sorted, const doub
   }
   return within;
 }
+
+/// The indices of the points of `sorted` within h of x among the grid's candidates.
+std::set<std::size_t> FoundByTheGrid(
+  const rv::CellGrid& grid, const std::vector<double>& sorted, const double x[3], double h)
+{
+  std::set<std::size_t> found;
+  grid.ForEachNearbyRange(x,
+    [&](std::size_t b, std::size_t e)
+    {
+      for (std::size_t i = b; i < e; ++i)
+      {
+        double d2 = 0;
+        for (int a = 0; a < 3; ++a)
+          d2 += (x[a] - sorted[3 * i + a]) * (x[a] - sorted[3 * i + a]);
+        if (d2 < h * h)
+          found.insert(i);
+      }
+    });
+  return found;
+}
 } // namespace
 
 TEST(CellGridTest, FindsExactlyThePointsWithinTheRadius)
@@ -54,19 +74,7 @@ TEST(CellGridTest, FindsExactlyThePointsWithinTheRadius)
   for (int q = 0; q < 200; ++q)
   {
     const double x[3] = { u(rng) * 1.2, u(rng) * 1.2, u(rng) * 1.2 };
-    std::set<std::size_t> found;
-    grid.ForEachNearbyRange(x,
-      [&](std::size_t b, std::size_t e)
-      {
-        for (std::size_t i = b; i < e; ++i)
-        {
-          double d2 = 0;
-          for (int a = 0; a < 3; ++a)
-            d2 += (x[a] - sorted[3 * i + a]) * (x[a] - sorted[3 * i + a]);
-          if (d2 < h * h)
-            found.insert(i);
-        }
-      });
+    const std::set<std::size_t> found = FoundByTheGrid(grid, sorted, x, h);
     EXPECT_EQ(found, WithinRadius(sorted, x, h));
   }
   // Queries far away or NaN find nothing and do not crash.
@@ -95,19 +103,7 @@ TEST(CellGridTest, AnExtentOfMillionsOfRadiiGetsLargerBucketsAndStillFindsEveryN
   for (int q = 0; q < 200; ++q)
   {
     const double x[3] = { u(rng) + (q % 2 ? shift : 0.0), u(rng), u(rng) };
-    std::set<std::size_t> found;
-    grid.ForEachNearbyRange(x,
-      [&](std::size_t b, std::size_t e)
-      {
-        for (std::size_t i = b; i < e; ++i)
-        {
-          double d2 = 0;
-          for (int a = 0; a < 3; ++a)
-            d2 += (x[a] - sorted[3 * i + a]) * (x[a] - sorted[3 * i + a]);
-          if (d2 < h * h)
-            found.insert(i);
-        }
-      });
+    const std::set<std::size_t> found = FoundByTheGrid(grid, sorted, x, h);
     EXPECT_EQ(found, WithinRadius(sorted, x, h)) << "query " << q;
   }
   // Non-finite coordinates are the caller's error, reported as such.
