@@ -401,6 +401,12 @@ vtkSmartPointer<vtkPolyData> MergeCoincidentPoints(vtkPolyData* mesh, std::vecto
       return result;
     }
     vtkNew<vtkIdList> ids;
+    // 32-bit ids when they fit: the merged copy is held next to the input for the whole update.
+    if (c.FirstCopy.size() < static_cast<std::size_t>(VTK_INT_MAX) &&
+      cells->GetNumberOfConnectivityIds() < VTK_INT_MAX)
+    {
+      result->Use32BitStorage();
+    }
     result->AllocateExact(cells->GetNumberOfCells(), cells->GetNumberOfConnectivityIds());
     for (vtkIdType k = 0; k < cells->GetNumberOfCells(); ++k)
     {
