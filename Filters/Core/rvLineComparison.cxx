@@ -91,7 +91,11 @@ double SegmentSet::Length() const
 LineComparison CompareLines(const SegmentSet& detected, const SegmentSet& reference, double tolerance)
 {
   LineComparison c;
-  const double spacing = tolerance / 8.0;
+  // Tolerance / 8, but at most MaximumSamples per set: a tolerance tiny against the lines' length
+  // (1e-9 of it: 8e9 samples) would exhaust the memory.
+  const double longest = std::max(detected.Length(), reference.Length());
+  const double spacing =
+    std::max(tolerance / 8.0, longest / static_cast<double>(MaximumComparisonSamples));
   const Samples det = Sample(detected, spacing);
   const Samples ref = Sample(reference, spacing);
   const std::vector<double> dDet = NearestDistances(det, ref, tolerance);

@@ -28,10 +28,14 @@ struct LineComparison
   double ReferenceLength = 0.0;
 };
 
+/// The most samples CompareLines takes of a set (about that many; at least one per segment).
+constexpr std::size_t MaximumComparisonSamples = 2000000;
+
 /**
  * Compares detected lines with reference lines. Both are sampled every Tolerance / 8 along their
- * segments; a sample is matched when a sample of the other set lies within Tolerance (so distances
- * are resolved to Tolerance / 16). Precision and recall are length-weighted; empty sets give 1 for the
+ * segments (or, for a tolerance below 8 / MaximumComparisonSamples of the longer set's length, every
+ * length / MaximumComparisonSamples); a sample is matched when a sample of the other set lies within
+ * Tolerance (so distances are resolved to Tolerance / 16, or half the spacing). Precision and recall are length-weighted; empty sets give 1 for the
  * fraction that has nothing to match and 0 for the other.
  */
 LineComparison CompareLines(const SegmentSet& detected, const SegmentSet& reference, double tolerance);

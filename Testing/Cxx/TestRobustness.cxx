@@ -15,6 +15,7 @@
 #include "vtkCellArray.h"
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
+#include "vtkIntArray.h"
 #include "vtkCellData.h"
 #include "vtkClipPolyData.h"
 #include "vtkDataArray.h"
@@ -809,4 +810,36 @@ TEST_F(RobustnessTest, InputNormalsThatDoNotFitTheTrianglesAreReplaced)
   withGood->GetPointData()->SetNormals(good);
   vtkSmartPointer<vtkPolyData> lines = rvtest::RidgeValleyLines(withGood); // no message
   EXPECT_EQ(lines->GetNumberOfCells(), expected->GetNumberOfCells());
+}
+
+TEST_F(RobustnessTest, ComparingLinesAtATinyToleranceEndsWithAnAnswer)
+{
+  // vtkRidgeValleyAccuracy::Compare samples the lines every tolerance / 8: at 1e-9 of the lines'
+  // length that was 8e9 samples (140 s, then std::bad_alloc, which ends a Python process). The
+  // samples are now capped (rv::MaximumComparisonSamples): the same lines still match exactly.
+  vtkNew<vtkPolyData> lines;
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> cells;
+  const int n = 200;
+  cells->InsertNextCell(n);
+  for (int i = 0; i < n; ++i)
+  {
+    const double a = 2.0 * vtkMath::Pi() * i / (n - 1);
+    cells->InsertCellPoint(points->InsertNextPoint(std::cos(a), std::sin(a), 0.0));
+  }
+  lines->SetPoints(points);
+  lines->SetLines(cells);
+  vtkNew<vtkIntArray> type;
+  type->SetName(names::FeatureType);
+  type->InsertNextValue(names::Ridge);
+  vtkNew<vtkDoubleArray> strength;
+  strength->SetName(names::Strength);
+  strength->InsertNextValue(5.0);
+  lines->GetCellData()->AddArray(type);
+  lines->GetCellData()->AddArray(strength);
+  double r[5];
+  vtkRidgeValleyAccuracy::Compare(lines, lines, names::Ridge, 1e-9, 0.0, 0.0, r);
+  EXPECT_EQ(r[0], 1.0);
+  EXPECT_EQ(r[1], 1.0);
+  EXPECT_NEAR(r[3], 2.0 * vtkMath::Pi(), 1e-3);
 }
