@@ -242,7 +242,14 @@ bool vtkCSRBFImplicitFitter::ComputeNormals(vtkPolyData* input, OrientedPoints& 
     useNormals = this->UseInputNormals && lacking == 0.0 &&
       vtkRidgeValleyDistributed::AllSum(controller, useNormals ? 1.0 : 0.0) > 0.0;
   }
-  if (useNormals && !this->InputNormalsFitTheTriangles(input, inputNormals, o.Points))
+  // The triangles, consistently oriented (inconsistent faces would cancel in the normal sums; in a
+  // distributed run, within each piece): the check of input normals and the area-weighted normals
+  // both read them.
+  vtkRidgeValleyMesh::TriangleStatistics stats;
+  std::vector<std::int64_t> triangles =
+    input ? vtkRidgeValleyMesh::ExtractTriangles(input, &stats) : std::vector<std::int64_t>();
+  const std::size_t flipped = rv::OrientConsistently(triangles);
+  if (useNormals && !this->InputNormalsFitTheTriangles(triangles, inputNormals, o.Points))
   {
     useNormals = false;
   }
@@ -267,9 +274,6 @@ bool vtkCSRBFImplicitFitter::ComputeNormals(vtkPolyData* input, OrientedPoints& 
     }
     return true;
   }
-  vtkRidgeValleyMesh::TriangleStatistics stats;
-  std::vector<std::int64_t> triangles =
-    input ? vtkRidgeValleyMesh::ExtractTriangles(input, &stats) : std::vector<std::int64_t>();
   const double badCells = controller
     ? vtkRidgeValleyDistributed::AllSum(controller, static_cast<double>(stats.OutOfRange))
     : static_cast<double>(stats.OutOfRange);
@@ -298,9 +302,6 @@ bool vtkCSRBFImplicitFitter::ComputeNormals(vtkPolyData* input, OrientedPoints& 
     }
     return false;
   }
-  // Inconsistently oriented faces would cancel in the normal sums: orient them first (in a
-  // distributed run, within each piece).
-  const std::size_t flipped = rv::OrientConsistently(triangles);
   if (flipped > 0)
   {
     vtkWarningMacro("" << flipped << " of " << triangles.size() / 3
@@ -321,23 +322,16 @@ bool vtkCSRBFImplicitFitter::ComputeNormals(vtkPolyData* input, OrientedPoints& 
   return true;
 }
 
-bool vtkCSRBFImplicitFitter::InputNormalsFitTheTriangles(
-  vtkPolyData* input, vtkDataArray* inputNormals, const std::vector<double>& points)
+bool vtkCSRBFImplicitFitter::InputNormalsFitTheTriangles(const std::vector<std::int64_t>& triangles,
+  vtkDataArray* inputNormals, const std::vector<double>& points)
 {
   vtkMultiProcessController* controller = vtkRidgeValleyDistributed::Active(this->Controller);
   const bool reporter = !controller || controller->GetLocalProcessId() == 0;
   const std::size_t n = points.size() / 3;
   // The triangles' own normals (a piece's partial sums at its borders: directions enough here).
-  std::vector<std::int64_t> triangles;
-  vtkRidgeValleyMesh::TriangleStatistics stats;
-  if (input && (input->GetNumberOfPolys() > 0 || input->GetNumberOfStrips() > 0))
-  {
-    triangles = vtkRidgeValleyMesh::ExtractTriangles(input, &stats);
-  }
   std::vector<double> sums;
   if (!triangles.empty())
   {
-    rv::OrientConsistently(triangles);
     rv::AccumulateAreaWeightedNormals(points.data(), n, triangles, sums);
   }
   // Per point with a triangle normal: the input normal unusable, or (after one sign for the whole

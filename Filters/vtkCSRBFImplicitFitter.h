@@ -78,6 +78,9 @@
 #include "RidgeValleyFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+#include <cstdint> // for the private helpers' triangle lists
+#include <vector>  // for the private helpers' point lists
+
 class vtkDataArray;
 class vtkMultiProcessController;
 
@@ -232,11 +235,11 @@ private:
   /// The normals of the input's points (o.Points): the input's, or area-weighted from its triangles
   /// (false, with the error reported, when there are neither; collective when distributed).
   bool ComputeNormals(vtkPolyData* input, OrientedPoints& o);
-  /// Whether the input's normals may be used: true unless, on a mesh with triangles, more than a
+  /// Whether the input's normals may be used: true unless, on a mesh with (oriented) triangles, more than a
   /// tenth of them are unusable or disagree with the triangles (warning; collective when
   /// distributed).
-  bool InputNormalsFitTheTriangles(
-    vtkPolyData* input, vtkDataArray* inputNormals, const std::vector<double>& points);
+  bool InputNormalsFitTheTriangles(const std::vector<std::int64_t>& triangles,
+    vtkDataArray* inputNormals, const std::vector<double>& points);
   /// Distributed: gathers every piece's points; then keeps the finite ones with a usable normal.
   void SelectFitPoints(vtkIdType numLocal, OrientedPoints& o);
   /// The mesh size within the range the numerics hold in (false, with the error reported;

@@ -364,16 +364,16 @@ vtkSmartPointer<vtkPolyData> MergeCoincidentPoints(vtkPolyData* mesh, std::vecto
   {
     return nullptr;
   }
+  const std::vector<double> xyz = GetPoints(mesh);
+  const rv::CoincidentPoints c = rv::FindCoincidentPoints(xyz.data(), static_cast<std::size_t>(n));
+  if (c.NumberOfCopies() == 0)
+  {
+    return nullptr;
+  }
   // Cells with ids out of range or malformed cell arrays: left to the stages to report.
   TriangleStatistics stats;
   ExtractTriangles(mesh, &stats);
   if (stats.OutOfRange > 0)
-  {
-    return nullptr;
-  }
-  const std::vector<double> xyz = GetPoints(mesh);
-  const rv::CoincidentPoints c = rv::FindCoincidentPoints(xyz.data(), static_cast<std::size_t>(n));
-  if (c.NumberOfCopies() == 0)
   {
     return nullptr;
   }
